@@ -10,6 +10,7 @@ mod output;
 mod plot;
 mod reference;
 mod studies;
+mod sweep_file;
 
 use clap::{Parser, Subcommand};
 

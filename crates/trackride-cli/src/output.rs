@@ -104,13 +104,16 @@ pub fn write_atomic(path: &Path, text: &str) -> Result<(), CliError> {
 }
 
 /// Writes a file completely or not at all: the bytes go to a temporary file beside it, which is
-/// then renamed over the target.
+/// then renamed over the target. On a failure the temporary file is removed.
 pub fn write_atomic_bytes(path: &Path, contents: &[u8]) -> Result<(), CliError> {
     let fail = |e: std::io::Error| CliError::Failure(format!("cannot write {}: {e}", path.display()));
     let tmp = path.with_extension(format!("{}.tmp", path.extension().and_then(|e| e.to_str()).unwrap_or("out")));
     let mut file = std::fs::File::create(&tmp).map_err(fail)?;
-    file.write_all(contents).and_then(|_| file.sync_all()).map_err(fail)?;
-    std::fs::rename(&tmp, path).map_err(fail)
+    let written = file.write_all(contents).and_then(|_| file.sync_all()).and_then(|_| std::fs::rename(&tmp, path));
+    if written.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+    }
+    written.map_err(fail)
 }
 
 /// Formats a number with `digits` significant digits.

@@ -1,4 +1,4 @@
-//! Line and bar charts for `--plot FILE.png|FILE.svg` and the HTML report, drawn with `plotters`.
+//! Line and (grouped) bar charts for `--plot FILE.png|FILE.svg` and the HTML report, drawn with `plotters`.
 //!
 //! One font is embedded (DejaVu Sans, `assets/DejaVuSans.ttf`, Bitstream Vera licence in
 //! `assets/DejaVuSans-LICENSE.txt`) and registered as plotters' `sans-serif` family, so a PNG
@@ -92,6 +92,19 @@ pub enum Style {
     /// Bars of this width (in x units) from the bottom of the chart; several bar series are
     /// drawn side by side within the width.
     Bars(f64),
+    /// Bars as [`Style::Bars`], in a light tint of the colour with a border in the colour
+    /// (a reference value beside a computed one in the same colour).
+    LightBars(f64),
+}
+
+impl Style {
+    /// The width of a bar style, in x units; `None` for lines and markers.
+    pub fn bar_width(self) -> Option<f64> {
+        match self {
+            Style::Bars(w) | Style::LightBars(w) => Some(w),
+            Style::Line | Style::Dashed | Style::Markers => None,
+        }
+    }
 }
 
 /// One labelled series of (x, y) points.
@@ -117,6 +130,20 @@ impl Series {
     pub fn styled(self, style: Style) -> Self {
         Series { style, ..self }
     }
+}
+
+/// One series of a grouped bar chart ([`Chart::grouped_bars`]): a value per group.
+#[derive(Debug, Clone)]
+pub struct BarSeries {
+    /// Legend label.
+    pub label: String,
+    /// One value per group, in the groups' order; non-finite values (and non-positive ones on
+    /// a log axis) draw no bar.
+    pub values: Vec<f64>,
+    /// Colour index (into the palette).
+    pub colour: usize,
+    /// Light tint with a border ([`Style::LightBars`]) instead of solid.
+    pub light: bool,
 }
 
 /// A chart: title, axes and series.
@@ -165,6 +192,30 @@ impl Chart {
     /// A line chart with the given axes and series.
     pub fn new(title: impl Into<String>, x: Axis, y: Axis, series: Vec<Series>) -> Self {
         Chart { title: title.into(), x, y, series }
+    }
+
+    /// A grouped bar chart: one group of bars per name in `groups` (the categories of the x
+    /// axis, labelled `x_label`), within each group one bar per series side by side, in the
+    /// order of `bars`. A linear `y` axis is extended to zero.
+    pub fn grouped_bars(
+        title: impl Into<String>,
+        x_label: impl Into<String>,
+        groups: Vec<String>,
+        y: Axis,
+        bars: Vec<BarSeries>,
+    ) -> Self {
+        const GROUP_WIDTH: f64 = 0.8;
+        let series = bars
+            .into_iter()
+            .map(|b| Series {
+                label: b.label,
+                points: b.values.iter().enumerate().map(|(k, v)| ((k + 1) as f64, *v)).collect(),
+                style: if b.light { Style::LightBars(GROUP_WIDTH) } else { Style::Bars(GROUP_WIDTH) },
+                colour: b.colour,
+            })
+            .collect();
+        let y = if y.scale == Scale::Linear { Axis { from_zero: true, ..y } } else { y };
+        Chart::new(title, Axis::categorical(x_label, groups), y, series)
     }
 
     /// The chart as an SVG document of 800×500.
@@ -233,11 +284,7 @@ impl Chart {
         if x_values.is_empty() || y_values.is_empty() {
             return Err(failure(format!("`{}` has no finite points to draw", self.title)));
         }
-        let bar_pad = self
-            .series
-            .iter()
-            .filter_map(|s| if let Style::Bars(w) = s.style { Some(w / 2.0) } else { None })
-            .fold(0.0, f64::max);
+        let bar_pad = self.series.iter().filter_map(|s| s.style.bar_width()).fold(0.0, f64::max) / 2.0;
         let category_pad = if self.x.categories.is_empty() { 0.0 } else { 0.5 };
         let xr = range(&self.x, &x_values, bar_pad.max(category_pad), false);
         let yr = range(&self.y, &y_values, 0.0, true);
@@ -324,7 +371,7 @@ impl Chart {
         }
         mesh.draw().map_err(failure)?;
         let bar_series: Vec<usize> =
-            (0..self.series.len()).filter(|&i| matches!(self.series[i].style, Style::Bars(_))).collect();
+            (0..self.series.len()).filter(|&i| self.series[i].style.bar_width().is_some()).collect();
         for (i, s) in self.series.iter().enumerate() {
             let colour = COLOURS[s.colour % COLOURS.len()];
             let points = || {
@@ -347,16 +394,22 @@ impl Chart {
                 Style::Markers => {
                     chart.draw_series(points().map(|p| Circle::new(p, 3, colour.filled()))).map_err(failure)?;
                 }
-                Style::Bars(width) => {
+                Style::Bars(width) | Style::LightBars(width) => {
                     let n = bar_series.len().max(1) as f64;
                     let slot = bar_series.iter().position(|&b| b == i).unwrap_or(0) as f64;
                     let w = width / n;
-                    chart
-                        .draw_series(points().map(|(a, b)| {
-                            let left = a - width / 2.0 + slot * w;
-                            Rectangle::new([(left, y_bottom), (left + w * 0.9, b)], colour.filled())
-                        }))
-                        .map_err(failure)?;
+                    let corners = |(a, b): (f64, f64)| {
+                        let left = a - width / 2.0 + slot * w;
+                        [(left, y_bottom), (left + w * 0.9, b)]
+                    };
+                    let light = matches!(s.style, Style::LightBars(_));
+                    let fill = if light { tint(colour) } else { colour };
+                    chart.draw_series(points().map(|p| Rectangle::new(corners(p), fill.filled()))).map_err(failure)?;
+                    if light {
+                        chart
+                            .draw_series(points().map(|p| Rectangle::new(corners(p), colour.stroke_width(1))))
+                            .map_err(failure)?;
+                    }
                 }
             }
         }
@@ -386,6 +439,10 @@ impl Chart {
                 Style::Bars(_) => {
                     area.draw(&Rectangle::new([(10, y - 6), (30, y + 6)], colour.filled())).map_err(failure)?;
                 }
+                Style::LightBars(_) => {
+                    area.draw(&Rectangle::new([(10, y - 6), (30, y + 6)], tint(colour).filled())).map_err(failure)?;
+                    area.draw(&Rectangle::new([(10, y - 6), (30, y + 6)], colour.stroke_width(1))).map_err(failure)?;
+                }
             }
             let text = style.pos(plotters::style::text_anchor::Pos::new(
                 plotters::style::text_anchor::HPos::Left,
@@ -397,6 +454,12 @@ impl Chart {
     }
 }
 
+/// A light tint of `colour`: a third of the way from white to it.
+fn tint(colour: RGBColor) -> RGBColor {
+    let mix = |c: u8| 255 - ((255 - u16::from(c)) / 3) as u8;
+    RGBColor(mix(colour.0), mix(colour.1), mix(colour.2))
+}
+
 /// The drawn range of an axis over `values` (finite, positive for a log axis), padded.
 fn range(axis: &Axis, values: &[f64], pad: f64, pad_top: bool) -> std::ops::Range<f64> {
     let lo = values.iter().copied().fold(f64::INFINITY, f64::min);
@@ -406,10 +469,13 @@ fn range(axis: &Axis, values: &[f64], pad: f64, pad_top: bool) -> std::ops::Rang
             let (lo, hi) = if hi > lo * 1.0001 { (lo, hi) } else { (lo / 2.0, hi * 2.0) };
             if pad_top {
                 // A value axis starts at a power of ten: plotters places log ticks from the
-                // first one in range, and the values below it would have none.
-                10f64.powf(lo.log10().floor())..hi * 1.2
+                // first one in range, and the values below it would have none. Just below it,
+                // as plotters finds that power by rounding ln(start)/ln(10) up, which lands
+                // above the integer for some powers (0.1: -0.9999999999999998).
+                10f64.powf(lo.log10().floor()) * (1.0 - 1e-9)..hi * 1.2
             } else {
-                lo..hi
+                // Likewise, so that a grid starting at a power of ten gets its first tick.
+                lo * (1.0 - 1e-9)..hi
             }
         }
         Scale::Linear => {
@@ -448,7 +514,11 @@ fn log_tick(v: f64, decades: f64) -> String {
         return String::new();
     }
     let exponent = v.log10().floor();
-    let mantissa = (v / 10f64.powf(exponent) * 1000.0).round() / 1000.0;
+    let mut mantissa = (v / 10f64.powf(exponent) * 1000.0).round() / 1000.0;
+    if mantissa >= 10.0 {
+        // Just below a power of ten (0.09999999999999999 for 0.1).
+        mantissa /= 10.0;
+    }
     let shown: &[f64] = if decades <= 3.2 { &[1.0, 2.0, 5.0] } else { &[1.0] };
     if shown.iter().any(|m| (mantissa - m).abs() < 1e-6) { tick(v, 0.0) } else { String::new() }
 }
@@ -509,6 +579,31 @@ mod tests {
     }
 
     #[test]
+    fn grouped_bars_draw_one_rectangle_per_value() {
+        let bars = (0..3)
+            .map(|k| BarSeries {
+                label: format!("series {k}"),
+                values: vec![1.0 + k as f64, 10.0, f64::NAN, 0.5],
+                colour: k,
+                light: k == 1,
+            })
+            .collect();
+        let groups = ["a", "b", "c", "d"].map(String::from).to_vec();
+        let chart = Chart::grouped_bars("bars", "terrain", groups, Axis::log("absorbed power (W)"), bars);
+        assert!(chart.y.scale == Scale::Log && chart.x.categories.len() == 4);
+        assert_eq!(chart.series[1].style, Style::LightBars(0.8));
+        let svg = chart.to_svg().unwrap();
+        // 3 series x 3 finite values, the light series twice (fill and border), and the legend's
+        // 3 + 1 boxes, beside the background and the plotting area.
+        assert!(svg.matches("<rect").count() >= 9 + 3 + 4, "{}", svg.matches("<rect").count());
+        for text in ["terrain", "absorbed power (W)", "series 2", ">\nd\n<"] {
+            assert!(svg.contains(text), "no `{text}`");
+        }
+        let linear = Chart::grouped_bars("b", "x", vec!["a".into()], Axis::linear("y (W)"), Vec::new());
+        assert!(linear.y.from_zero);
+    }
+
+    #[test]
     fn ticks_are_short() {
         assert_eq!(tick(0.5, 1.0), "0.5");
         assert_eq!(tick(20.0, 1.0), "20");
@@ -519,6 +614,7 @@ mod tests {
         assert_eq!(log_tick(30.0, 2.0), "");
         assert_eq!(log_tick(20.0, 6.0), "");
         assert_eq!(log_tick(1e-4, 6.0), "1e-4");
+        assert_eq!(log_tick(0.09999999999999999, 2.0), "0.1");
     }
 
     #[test]

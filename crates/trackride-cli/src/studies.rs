@@ -1,17 +1,20 @@
 //! The thesis's sensitivity studies (the workspace's `studies/*.toml`, embedded) run by
 //! `reproduce`.
 
+macro_rules! study {
+    ($file:literal) => {
+        ($file, include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/../../studies/", $file)))
+    };
+}
+
 /// (file name, TOML text) of each study.
-pub const STUDIES: [(&str, &str); 5] = [
-    ("damping_a1.toml", include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/../../studies/damping_a1.toml"))),
-    (
-        "absorber_location_a2.toml",
-        include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/../../studies/absorber_location_a2.toml")),
-    ),
-    ("inclination_a1.toml", include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/../../studies/inclination_a1.toml"))),
-    ("torsion_bar_a1.toml", include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/../../studies/torsion_bar_a1.toml"))),
-    (
-        "track_tension_a1.toml",
-        include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/../../studies/track_tension_a1.toml")),
-    ),
+pub const STUDIES: [(&str, &str); 8] = [
+    study!("damping_a1.toml"),
+    study!("absorber_location_a2.toml"),
+    study!("inclination_a1.toml"),
+    study!("torsion_bar_a1.toml"),
+    study!("track_tension_a1.toml"),
+    study!("ride_damping_a1.toml"),
+    study!("ride_damping_a2.toml"),
+    study!("ride_torsion_bar_a2.toml"),
 ];

@@ -418,6 +418,40 @@ fn ride_and_terrain_commands() {
     }
 }
 
+/// `--band LO:HI` adds a band whose power is the sum of its bins: the 0.1–10 Hz band equals
+/// 0.1–4 plus 4.1–10 Hz; a band beyond the bins or reversed is refused, and `psd` refuses it.
+#[test]
+fn ride_reports_requested_bands() {
+    let base = ["ride", "--vehicle", "m113a2", "--model", "IV", "--terrain", "pasture", "--linearization", "linear"];
+    let mut args = base.to_vec();
+    args.extend(["--band", "0.1:4", "--band", "4.1:10", "--format", "json"]);
+    let doc: serde_json::Value = serde_json::from_str(&ok(&args)).unwrap();
+    let bands = doc["results"][0]["bands"].as_array().unwrap();
+    assert_eq!(bands.len(), 4);
+    for axis in ["vertical_w", "horizontal_w", "total_w"] {
+        let (whole, a, b) =
+            (bands[0][axis].as_f64().unwrap(), bands[2][axis].as_f64().unwrap(), bands[3][axis].as_f64().unwrap());
+        assert!(a > 0.0 && b > 0.0 && ((a + b) - whole).abs() < 1e-9 * whole, "{axis}: {a} + {b} vs {whole}");
+    }
+    let mut csv = base.to_vec();
+    csv.extend(["--band", "4:8", "--format", "csv"]);
+    assert!(ok(&csv).lines().next().unwrap().ends_with("vertical_4_8hz_w,horizontal_4_8hz_w,total_4_8hz_w"));
+    for (extra, phrase) in [
+        (vec!["--band", "8:4"], "0 < LO < HI"),
+        (vec!["--band", "1:30"], "outside the computed bins"),
+        (vec!["--band", "1-3"], "expected LO:HI"),
+    ] {
+        let mut a = base.to_vec();
+        a.extend(extra);
+        let r = trackride(&a);
+        assert_eq!(r.status.code(), Some(2), "{a:?}");
+        assert!(stderr(&r).contains(phrase), "{}", stderr(&r));
+    }
+    let r = trackride(&["psd", "--vehicle", "m113a1", "--model", "I", "--terrain", "pasture", "--band", "1:3"]);
+    assert_eq!(r.status.code(), Some(2));
+    assert!(stderr(&r).contains("applies to `trackride ride`"), "{}", stderr(&r));
+}
+
 #[test]
 fn sweep_shards_merge_to_the_whole() {
     let dir = scratch("sweep");
@@ -541,5 +575,7 @@ fn ride_limit_monte_carlo_and_synthesis() {
         "json",
     ]);
     let doc: serde_json::Value = serde_json::from_str(&mc).unwrap();
-    assert_eq!(doc["readings"].as_array().unwrap().len(), 2);
+    let readings: Vec<&str> =
+        doc["readings"].as_array().unwrap().iter().map(|r| r["linearization"].as_str().unwrap()).collect();
+    assert_eq!(readings, ["statistical", "harmonic", "thesis"]);
 }

@@ -92,6 +92,9 @@ fn reproduce_writes_a_self_contained_html_report() {
         .collect();
     ids.sort();
     assert!(ids.len() >= 12, "expected the reproduced tables, got {ids:?}");
+    for id in ["tables_5_2_to_5_5", "absorbed_power_vs_speed", "ride_limited_speed"] {
+        assert!(ids.iter().any(|i| i == id), "no {id}.csv");
+    }
     let sections = elements(&html, "section");
     for id in ids.iter().map(String::as_str).chain(["terrain_spectra"]) {
         let section = sections
@@ -107,30 +110,62 @@ fn reproduce_writes_a_self_contained_html_report() {
         }
     }
 
+    // Absorbed power against speed: 4 models x 3 presets x 4 terrains x 8 speeds; the
+    // ride-limited speed: 4 x 3 x 4 cases, then the roughness curve of Model IV on pasture.
+    let rows = |id: &str| {
+        let section = sections.iter().find(|s| s.starts_with(&format!("<section id=\"{id}\""))).unwrap();
+        count(elements(section, "tbody")[0], "<tr>")
+    };
+    assert_eq!(rows("absorbed_power_vs_speed"), 384);
+    assert!(rows("ride_limited_speed") > 48, "no roughness curve");
+    let csv = std::fs::read_to_string(dir.join("absorbed_power_vs_speed.csv")).unwrap();
+    assert!(csv.starts_with("model,vehicle,terrain,speed_kmh,vertical_w,horizontal_w,total_w\n"), "{csv}");
+    assert!(csv.contains("\nIV,m113a1half,mvee-random,40.0,"), "last case missing");
+    let csv = std::fs::read_to_string(dir.join("ride_limited_speed.csv")).unwrap();
+    assert!(csv.starts_with("model,vehicle,terrain,roughness_scale,rms_elevation_cm,ride_limited_speed_kmh,"), "{csv}");
+
     // Status cells are colour-coded.
     assert!(html.contains("<td class=\"ok\">within</td>"));
     assert!(html.contains("<td class=\"known\">known deviation</td>"));
 
     // Figures: each SVG draws lines and has axis text; each has a caption.
     let svgs = elements(&html, "svg");
-    assert!(svgs.len() >= 8, "expected at least 8 figures, got {}", svgs.len());
+    assert!(svgs.len() >= 24, "expected at least 24 figures, got {}", svgs.len());
     for svg in &svgs {
         assert!(svg.contains("<polyline") || svg.contains("<path"), "an SVG without lines");
         assert!(count(svg, "<text") >= 5, "an SVG without axis text");
     }
-    for needle in [
-        "terrain_spectra_thesis",
-        "transmissibility_m113a1",
-        "linearization_check_m113a1",
-        "transient_semicircle",
-        "absorbed_power_m113a1",
-    ] {
-        assert!(html.contains(&format!("<figure id=\"{needle}\"")), "no figure `{needle}`");
+    // Each figure in its section, as a file, and in report.md with its caption.
+    let report = std::fs::read_to_string(dir.join("report.md")).unwrap();
+    let mut expected: Vec<(String, &str)> = vec![
+        ("terrain_spectra_thesis".into(), "terrain_spectra"),
+        ("transmissibility_m113a1".into(), "table_4_17"),
+        ("linearization_check_m113a1".into(), "fig_4_18_linearization_check"),
+        ("transient_semicircle".into(), "transients"),
+        ("ride_limited_speed_vs_roughness".into(), "ride_limited_speed"),
+    ];
+    for model in ["i", "ii", "iii", "iv"] {
+        expected.push((format!("absorbed_power_bars_model_{model}"), "tables_5_2_to_5_5"));
+        for vehicle in ["m113a1", "m113a2", "m113a1half"] {
+            expected.push((format!("absorbed_power_vs_speed_{vehicle}_model_{model}"), "absorbed_power_vs_speed"));
+        }
+    }
+    for (needle, section_id) in &expected {
+        let section = sections.iter().find(|s| s.starts_with(&format!("<section id=\"{section_id}\""))).unwrap();
+        assert!(section.contains(&format!("<figure id=\"{needle}\"")), "no figure `{needle}` in `{section_id}`");
         let file = dir.join("figures").join(format!("{needle}.svg"));
         let svg = std::fs::read_to_string(&file).unwrap_or_else(|_| panic!("{} missing", file.display()));
         assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
+        if needle.contains("_bars_") {
+            // 3 presets x (thesis, trackride) x 4 terrains, and the legend.
+            assert!(count(&svg, "<rect") >= 24 + 6, "bar chart `{needle}` without bars");
+        }
+        let line = report.lines().find(|l| l.contains(&format!("(figures/{needle}.svg)")));
+        let line = line.unwrap_or_else(|| panic!("report.md lacks figure `{needle}`"));
+        assert!(line.starts_with("**Figure ") && line.len() > 80, "figure `{needle}` without caption: {line}");
     }
     assert_eq!(count(&html, "<figcaption>"), svgs.len(), "a figure without caption");
+    assert_eq!(count(&report, "](figures/"), svgs.len(), "report.md and index.html differ in figures");
     let _ = std::fs::remove_dir_all(&dir);
 }
 

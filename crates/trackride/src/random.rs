@@ -7,13 +7,23 @@
 //! profile (eqs 3.3–3.5). It has rank one, so the response PSD of any output r·q (eq 4.55–4.58)
 //! is |r·H(jω)u(ω)|² S(f) with u_k = e^{−jωτ_k}; accelerations multiply by ω⁴ (eq 4.57).
 //!
-//! The nonlinear models are linearized for the random input in one of two readings:
-//! - [`RandomLinearization::Thesis`], the thesis's eq 4.59: at each frequency f_j the local
+//! The nonlinear models are linearized for the random input in one of three readings:
+//! - [`RandomLinearization::Thesis`], eq 4.59 as printed: at each frequency f_j the local
 //!   coefficients of §4.6.1 are computed for a harmonic input whose amplitude is the rms of the
-//!   input spectrum in the bin around f_j, √(S(f_j)Δf);
+//!   input spectrum in the bin around f_j, √(S(f_j)Δf). The amplitudes are sub-millimetre, the
+//!   friction's equivalent damping F/v_f dominates and the absorbed power of Tables 5.2–5.5 comes
+//!   out 27–59 % high (table medians).
+//! - [`RandomLinearization::Harmonic`]: the same local coefficients per bin, for the moving
+//!   vehicle's harmonic input at a fixed amplitude y0 (the transmissibility linearization of
+//!   §4.6 applied to the wheelbase-delayed input). With y0 = 1 in this reproduces Tables 5.2–5.5
+//!   best of the readings tried (medians 22 / 6 / 9 / 3 %, the tracked models on the rough
+//!   terrains within 10 %); eq 4.59's "rms value of the terrain roughness" cannot be read to give
+//!   such an amplitude for every terrain, so this is a finding about the published numbers,
+//!   not a derivation.
 //! - [`RandomLinearization::Statistical`]: the Gaussian equivalent linearization, every
 //!   element's coefficient E[F v]/E[v²] for the total rms of its relative velocity over the
-//!   whole band, iterated to convergence.
+//!   whole band, iterated to convergence. The physically consistent reading: it agrees with
+//!   direct integration over a synthesized terrain (Monte Carlo) to 2 %.
 
 use crate::frequency::linearize::{LinearizationOptions, Linearizer};
 use crate::frequency::{self, C64, InputPattern};
@@ -22,13 +32,23 @@ use crate::terrain::spectrum::TerrainSpectrum;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
+/// Default amplitude of [`RandomLinearization::Harmonic`], m: 1 inch, the unit harmonic input of
+/// the thesis era (not fitted to Chapter 5; Table 4.10's fitted 0.0267 m does a little worse).
+pub const HARMONIC_AMPLITUDE_M: f64 = 0.0254;
+
 /// How the nonlinearities are treated under random input.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub enum RandomLinearization {
     /// The linear model with this damping (no friction, no bump stops).
     Linear(LinearDamping),
-    /// Eq 4.59: local coefficients per frequency for the band-rms amplitude.
+    /// Eq 4.59 as printed: local coefficients per frequency for the band-rms amplitude.
     Thesis,
+    /// Local coefficients per frequency for the moving vehicle's harmonic input of a fixed
+    /// amplitude.
+    Harmonic {
+        /// Input amplitude y0 at the wheels, m (the thesis-era unit: 0.0254 m).
+        amplitude_m: f64,
+    },
     /// Gaussian equivalent linearization from the total rms response.
     Statistical,
 }
@@ -120,6 +140,14 @@ pub fn random_response(
             reason: format!("must be positive, got {} km/h", speed_m_per_s * 3.6),
         });
     }
+    if let RandomLinearization::Harmonic { amplitude_m } = options.linearization
+        && !(amplitude_m.is_finite() && amplitude_m > 0.0)
+    {
+        return Err(RandomError::Invalid {
+            option: "harmonic amplitude",
+            reason: format!("must be positive, got {amplitude_m} m"),
+        });
+    }
     if !(options.step_hz > 0.0 && options.max_hz >= options.step_hz && options.max_hz / options.step_hz < 1e6) {
         return Err(RandomError::Invalid {
             option: "frequency bins",
@@ -151,12 +179,16 @@ pub fn random_response(
                 .collect();
             out.converged = vec![true; frequencies.len()];
         }
-        RandomLinearization::Thesis => {
+        RandomLinearization::Thesis | RandomLinearization::Harmonic { .. } => {
+            let amplitude = |s: f64| match options.linearization {
+                RandomLinearization::Harmonic { amplitude_m } => amplitude_m,
+                _ => (s * options.step_hz).sqrt().max(1e-12),
+            };
             let lin = Linearizer::new(model, options.elements);
             let points: Vec<_> = frequencies
                 .par_iter()
                 .zip(&input_psd)
-                .map(|(&f, s)| lin.at_amplitude(f, &pattern(f), (s * options.step_hz).sqrt().max(1e-12)))
+                .map(|(&f, s)| lin.at_amplitude(f, &pattern(f), amplitude(*s)))
                 .collect();
             let any = |pick: fn(&crate::frequency::linearize::LinearizedPoint) -> &Vec<bool>| -> Vec<bool> {
                 let len = points.first().map_or(0, |p| pick(p).len());

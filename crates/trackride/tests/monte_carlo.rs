@@ -27,7 +27,8 @@ fn frequency_domain_against_direct_integration() {
     assert!(td.relative_standard_error < 0.03, "scatter {}", td.relative_standard_error);
     assert!(((td.welch_total_w - total) / total).abs() < 0.05, "filter {total} vs Welch {}", td.welch_total_w);
     let mut best = f64::INFINITY;
-    for lin in [RandomLinearization::Thesis, RandomLinearization::Statistical] {
+    let harmonic = RandomLinearization::Harmonic { amplitude_m: trackride::random::HARMONIC_AMPLITUDE_M };
+    for lin in [RandomLinearization::Thesis, harmonic, RandomLinearization::Statistical] {
         let fd =
             ride_quality(&m, &pasture, 15.0, &RandomOptions { linearization: lin, ..base }, &[(0.1, 20.0)]).unwrap();
         let err = (fd.total_w - total) / total;

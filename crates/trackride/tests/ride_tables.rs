@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{num, read_table, rel_err};
+use common::{absorbed_power_deviation_classes, num, read_table, rel_err};
 use std::collections::HashMap;
 use trackride::model::{LinearDamping, ModelKind, RideModel};
 use trackride::random::{RandomLinearization, RandomOptions};
@@ -51,12 +51,60 @@ fn summary(label: &str, e: &[(String, String, f64)]) {
     }
 }
 
-/// The distribution of errors against Tables 5.2–5.5 for each linearization reading, as the
-/// random-terrain work stands (issue 5 is open: no reading reproduces the tables yet). Pins the
-/// linear reading's ≤ 10 Hz results of Model I on the three rough terrains, which lie 3.8–10.9 %
+/// The harmonic reading of the random-input linearization (see `RandomLinearization::Harmonic`):
+/// local coefficients per 0.1 Hz bin for the moving vehicle's input at a fixed amplitude of
+/// 1 inch. Not fitted to Chapter 5: 0.0254 m is the thesis-era unit harmonic amplitude, and
+/// Table 4.10's fit (0.0267 m) gives medians 25.7 / 8.0 / 9.1 / 6.3 % instead.
+const HARMONIC: RandomLinearization =
+    RandomLinearization::Harmonic { amplitude_m: trackride::random::HARMONIC_AMPLITUDE_M };
+
+/// Whether `label` ("model vehicle terrain axis band") falls in a known-deviation class.
+fn in_class(label: &str, class: &[Vec<String>; 5]) -> bool {
+    let parts: Vec<&str> = label.split_whitespace().collect();
+    class.iter().zip(&parts).all(|(allowed, part)| allowed.iter().any(|a| a == "*" || a == part))
+}
+
+/// Tables 5.2–5.5, all 192 entries, with the harmonic reading. Measured: medians 21.9 / 6.0 /
+/// 9.3 / 3.3 % (Tables 5.2 / 5.3 / 5.4 / 5.5), 123 of 192 within 10 %. Held: the medians; every
+/// entry of the tracked models (II, IV) on the three rough terrains below 10 Hz within 10 %
+/// (measured max 9.7 %); and every entry beyond 10 % belongs to a class of
+/// `known_deviations_absorbed_power.csv` (with its reason), each class holding at least one.
+#[test]
+fn tables_5_2_to_5_5_harmonic_reading() {
+    let e = errors(&RandomOptions { linearization: HARMONIC, ..RandomOptions::default() });
+    summary("harmonic 0.0254 m", &e);
+    for (table, bound) in [("5.2", 0.24), ("5.3", 0.07), ("5.4", 0.11), ("5.5", 0.04)] {
+        let mut a: Vec<f64> = e.iter().filter(|x| x.0 == table).map(|x| x.2.abs()).collect();
+        a.sort_by(f64::total_cmp);
+        assert!(a[a.len() / 2] <= bound, "Table {table}: median {:.1} %", 100.0 * a[a.len() / 2]);
+    }
+    let classes = absorbed_power_deviation_classes();
+    let mut used = vec![false; classes.len()];
+    let mut within = 0;
+    for (table, label, err) in &e {
+        let rough = !label.contains("belgian-pave");
+        if rough && label.ends_with(" 10") && (label.starts_with("II ") || label.starts_with("IV ")) {
+            assert!(err.abs() <= 0.10, "Table {table} {label}: {:+.1} %", 100.0 * err);
+        }
+        if err.abs() <= 0.10 {
+            within += 1;
+            continue;
+        }
+        let class = classes.iter().position(|(c, _)| in_class(label, c));
+        assert!(class.is_some(), "Table {table} {label}: {:+.1} % and in no known-deviation class", 100.0 * err);
+        used[class.unwrap_or_default()] = true;
+    }
+    eprintln!("harmonic 0.0254 m: {within} of {} entries within 10 %", e.len());
+    for ((class, reason), used) in classes.iter().zip(&used) {
+        assert!(*used, "known-deviation class {class:?} ({reason}) holds no entry beyond 10 %");
+    }
+}
+
+/// The distribution of errors for the other readings, for the record (printed), and a pin of
+/// the linear reading: Model I's ≤ 10 Hz results on the three rough terrains lie 3.8–10.9 %
 /// above the thesis (READING_NOTES: an independent linear Model I is +1…+27 % high there).
 #[test]
-fn tables_5_2_to_5_5_current_state() {
+fn tables_5_2_to_5_5_other_readings() {
     let linear = RandomOptions {
         linearization: RandomLinearization::Linear(LinearDamping::Nominal),
         ..RandomOptions::default()

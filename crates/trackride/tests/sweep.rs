@@ -97,14 +97,17 @@ fn study(file: &str) -> Vec<trackride::study::sweep::CaseResult> {
 /// power; §5.5.3: a tighter track improves the ride slightly and limits the wheel resonance.
 #[test]
 fn thesis_sensitivity_trends_hold() {
-    let tb = study("torsion_bar_a1.toml");
-    let (soft, nominal, stiff) = (&tb[0], &tb[2], &tb[4]); // pasture rows of the three configurations
+    let at_15_on_pasture = |rows: Vec<trackride::study::sweep::CaseResult>| {
+        rows.into_iter().filter(|r| r.case.terrain == "pasture" && r.case.speed_kmh == 15.0).collect::<Vec<_>>()
+    };
+    let tb = at_15_on_pasture(study("torsion_bar_a1.toml"));
+    let (soft, nominal, stiff) = (&tb[0], &tb[1], &tb[2]);
     let v = |r: &trackride::study::sweep::CaseResult, k: usize| r.outcome.as_ref().unwrap()[k];
-    assert_eq!((soft.case.terrain.as_str(), stiff.case.configuration.as_str()), ("pasture", "12.0 kN m/rad"));
+    assert_eq!(stiff.case.configuration, "12.0 kN m/rad");
     assert!(v(soft, 0) < v(nominal, 0) && v(nominal, 0) < v(stiff, 0), "bounce peaks");
     assert!(v(soft, 2) < v(nominal, 2) && v(nominal, 2) < v(stiff, 2), "absorbed power");
-    let tt = study("track_tension_a1.toml");
-    let pasture: Vec<_> = tt.iter().filter(|r| r.case.terrain == "pasture").collect();
+    let pasture = at_15_on_pasture(study("track_tension_a1.toml"));
+    let pasture: Vec<_> = pasture.iter().collect();
     assert!(v(pasture[0], 3) > v(pasture[1], 3) && v(pasture[1], 3) > v(pasture[2], 3), "power falls with tension");
     assert!((v(pasture[0], 3) - v(pasture[2], 3)) / v(pasture[1], 3) < 0.2, "only slightly");
     assert!(v(pasture[0], 2) > v(pasture[2], 2), "the wheel resonance is limited");

@@ -1,6 +1,8 @@
 //! `trackride reproduce --out DIR`: the thesis's results next to trackride's, per table, as
 //! `DIR/report.md`, one CSV per table, and `DIR/index.html`: the same tables colour-coded by
-//! verdict with the thesis's figures recomputed (inline SVG, also in `DIR/figures/`).
+//! verdict with the thesis's figures recomputed (inline SVG, also in `DIR/figures/`, which
+//! `report.md` links with the same numbers and captions). Chapter 5 (random terrain) is in
+//! [`ride_quality`].
 
 use crate::commands::progress;
 use crate::fail::{CliError, CliResult};
@@ -9,7 +11,7 @@ use crate::output::{TextTable, print, sig, write_atomic, write_atomic_bytes};
 use crate::plot::{Axis, Chart, Series, Style};
 use crate::reference::{
     KNOWN_DEVIATIONS, ReferenceTable, TABLE_4_5A, TABLE_4_5B, TABLE_4_6, TABLE_4_7, TABLE_4_8, TABLE_4_9, TABLE_4_10,
-    TABLE_4_11, TABLE_4_17, TABLES_5_2_TO_5_5,
+    TABLE_4_11, TABLE_4_17,
 };
 use rayon::prelude::*;
 use std::collections::HashMap;
@@ -22,11 +24,14 @@ use trackride::model::OutputKind;
 use trackride::model::forces::ForceLaws;
 use trackride::model::forces::{Contact, DamperLaw, FrictionLaw};
 use trackride::model::{LinearDamping, ModelKind, RideModel};
+use trackride::random::{HARMONIC_AMPLITUDE_M, RandomLinearization, RandomOptions};
 use trackride::study::Override;
 use trackride::transient::harmonic::{HarmonicOptions, steady_state};
 use trackride::transient::study::{ObstacleResponse, THESIS_BLOCK_LENGTH_M, cross_obstacle, thesis_obstacles};
 use trackride::transient::{TransientOptions, TransientResult};
 use trackride::vehicle::Vehicle;
+
+mod ride_quality;
 
 /// Options of `trackride reproduce`.
 #[derive(clap::Args)]
@@ -84,14 +89,19 @@ pub fn run(args: &Args) -> CliResult {
             }
             let (check, check_figure) = linearization_validation()?;
             sections.push(check);
-            sections.push(absorbed_power_tables()?);
+            let mut figures = vec![(FIG_4_18_ID, check_figure)];
+            for (section, placed) in ride_quality::sections()? {
+                sections.push(section);
+                figures.extend(placed);
+            }
             let (transients, findings, history) = transient_sections()?;
             sections.push(transients);
             sections.push(findings);
             for (file, text) in crate::studies::STUDIES {
                 sections.push(study_section(file, text)?);
             }
-            Ok((sections, vec![(FIG_4_18_ID, check_figure), (TRANSIENTS_ID, history)]))
+            figures.push((TRANSIENTS_ID, history));
+            Ok((sections, figures))
         },
         report_figures,
     );
@@ -109,18 +119,10 @@ pub fn run(args: &Args) -> CliResult {
         }
     }
     write_atomic(&args.out.join("index.html"), &html_report(&sections, &figures, &svgs, elapsed))?;
-    let mut report = String::from("# trackride reproduction of the thesis's results\n\n");
-    report.push_str(&summary(&sections, elapsed));
     for s in &sections {
         write_atomic(&args.out.join(format!("{}.csv", s.id)), &s.table.to_csv())?;
-        report.push_str(&format!("\n## {}\n\n", s.title));
-        for n in &s.notes {
-            report.push_str(&format!("- {n}\n"));
-        }
-        report.push('\n');
-        report.push_str(&s.table.to_markdown());
     }
-    write_atomic(&args.out.join("report.md"), &report)?;
+    write_atomic(&args.out.join("report.md"), &markdown_report(&sections, &figures, elapsed))?;
     print(&summary(&sections, elapsed))?;
     print(&format!(
         "report written to {} and {} ({} figures in {})\n",
@@ -129,6 +131,17 @@ pub fn run(args: &Args) -> CliResult {
         figures.len(),
         figures_dir.display()
     ))
+}
+
+/// The random-response options of every Chapter-5 (random-terrain) computation of the report:
+/// the linearization reading, the frequency bins and the element options. Tables 5.2–5.5,
+/// absorbed power against speed, the ride-limited speed and the studies' ride metrics all take
+/// theirs from here.
+fn ride_options() -> RandomOptions {
+    RandomOptions {
+        linearization: RandomLinearization::Harmonic { amplitude_m: HARMONIC_AMPLITUDE_M },
+        ..RandomOptions::default()
+    }
 }
 
 /// A figure and the id of the section it belongs to.
@@ -152,8 +165,43 @@ fn badges((within, known, outside): (usize, usize, usize)) -> String {
     )
 }
 
-/// `index.html`: summary, then each table's section with its figures; the terrain spectra get
-/// a section of their own before the ride-quality tables.
+/// One block of the report in document order: a table's section or the terrain spectra (no
+/// table), with its figures as (figure number, index into the figures).
+struct Entry<'a> {
+    id: &'a str,
+    title: &'a str,
+    notes: &'a [String],
+    section: Option<&'a Section>,
+    figures: Vec<(usize, usize)>,
+}
+
+/// The notes of the terrain spectra's block.
+fn terrain_notes() -> Vec<String> {
+    vec!["The built-in spatial roughness spectra Φ(Ω) (one-sided, m³ against cycles/m): the thesis's terrains of Table 3.2 and the ISO 8608 classes.".to_string()]
+}
+
+/// The report's blocks in document order, the terrain spectra before the ride-quality tables,
+/// with the figures numbered in that order.
+fn layout<'a>(sections: &'a [Section], figures: &[Placed], terrain_notes: &'a [String]) -> Vec<Entry<'a>> {
+    let mut entries = Vec::new();
+    for s in sections {
+        if s.id == ABSORBED_POWER_ID {
+            let title = "Terrain spectra (Figs 3.10-3.14)";
+            entries.push(Entry { id: TERRAIN_ID, title, notes: terrain_notes, section: None, figures: Vec::new() });
+        }
+        entries.push(Entry { id: s.id, title: &s.title, notes: &s.notes, section: Some(s), figures: Vec::new() });
+    }
+    let mut number = 0;
+    for e in &mut entries {
+        for (k, _) in figures.iter().enumerate().filter(|(_, (id, _))| *id == e.id) {
+            number += 1;
+            e.figures.push((number, k));
+        }
+    }
+    entries
+}
+
+/// `index.html`: summary, then each block with its table and figures.
 fn html_report(sections: &[Section], figures: &[Placed], svgs: &[String], elapsed: f64) -> String {
     let all: Vec<Status> = sections.iter().flat_map(|s| s.statuses.iter().copied()).collect();
     let mut summary = format!(
@@ -171,45 +219,51 @@ fn html_report(sections: &[Section], figures: &[Placed], svgs: &[String], elapse
         summary.push_str(&format!("<li><a href=\"#{}\">{}</a>: {line}</li>\n", s.id, html::escape(&s.title)));
     }
     summary.push_str("</ul>\n");
-    let numbered: Vec<(usize, &'static str, &Figure, &str)> =
-        figures.iter().zip(svgs).enumerate().map(|(k, ((id, f), svg))| (k + 1, *id, f, svg.as_str())).collect();
-    let figures_of = |id: &str| -> Vec<(usize, &Figure, &str)> {
-        numbered.iter().filter(|(_, i, _, _)| *i == id).map(|(n, _, f, s)| (*n, *f, *s)).collect()
-    };
-    let terrain_notes = vec![
-        "The built-in spatial roughness spectra Φ(Ω) (one-sided, m³ against cycles/m): the thesis's terrains of Table 3.2 and the ISO 8608 classes.".to_string(),
-    ];
-    let mut blocks = Vec::new();
-    for s in sections {
-        if s.id == ABSORBED_POWER_ID {
-            blocks.push(html::Block {
-                id: TERRAIN_ID,
-                title: "Terrain spectra (Figs 3.10-3.14)",
-                counts: String::new(),
-                notes: &terrain_notes,
-                table: None,
-                figures: figures_of(TERRAIN_ID),
-            });
-        }
-        blocks.push(html::Block {
-            id: s.id,
-            title: &s.title,
-            counts: if s.statuses.is_empty() { String::new() } else { badges(counts(&s.statuses)) },
-            notes: &s.notes,
-            table: Some(&s.table),
-            figures: figures_of(s.id),
-        });
-    }
+    let notes = terrain_notes();
+    let blocks: Vec<html::Block> = layout(sections, figures, &notes)
+        .into_iter()
+        .map(|e| html::Block {
+            id: e.id,
+            title: e.title,
+            counts: e.section.filter(|s| !s.statuses.is_empty()).map_or(String::new(), |s| badges(counts(&s.statuses))),
+            notes: e.notes,
+            table: e.section.map(|s| &s.table),
+            figures: e.figures.iter().map(|&(n, k)| (n, &figures[k].1, svgs[k].as_str())).collect(),
+        })
+        .collect();
     html::document("trackride reproduction of the thesis's results", &summary, &blocks)
 }
 
-/// The figures computed from scratch (not from a table's data): terrain spectra,
-/// transmissibility curves and absorbed power against speed.
+/// `report.md`: summary, then each block with its notes, table and figures (as SVG links).
+fn markdown_report(sections: &[Section], figures: &[Placed], elapsed: f64) -> String {
+    let mut report = String::from("# trackride reproduction of the thesis's results\n\n");
+    report.push_str(&summary(sections, elapsed));
+    let notes = terrain_notes();
+    for e in layout(sections, figures, &notes) {
+        report.push_str(&format!("\n## {}\n\n", e.title));
+        for n in e.notes {
+            report.push_str(&format!("- {n}\n"));
+        }
+        if let Some(s) = e.section {
+            report.push('\n');
+            report.push_str(&s.table.to_markdown());
+        }
+        for (number, k) in e.figures {
+            let f = &figures[k].1;
+            report.push_str(&format!(
+                "\n**Figure {number}.** {} ![{}](figures/{}.svg)\n",
+                f.caption, f.chart.title, f.id
+            ));
+        }
+    }
+    report
+}
+
+/// The figures computed from scratch (not from a table's data): terrain spectra and
+/// transmissibility curves.
 fn report_figures() -> Result<Vec<Placed>, CliError> {
-    let (transmissibility, power) = rayon::join(transmissibility_figures, absorbed_power_figures);
     let mut figures = terrain_figures()?;
-    figures.extend(transmissibility?);
-    figures.extend(power?);
+    figures.extend(transmissibility_figures()?);
     Ok(figures)
 }
 
@@ -297,64 +351,6 @@ fn transmissibility_figures() -> Result<Vec<Placed>, CliError> {
                     format!("{vehicle}: transmissibility, locally linearized"),
                     Axis::linear("frequency (Hz)"),
                     Axis::linear_from_zero("transmissibility (m/m)"),
-                    series,
-                ),
-            },
-        ));
-    }
-    Ok(figures)
-}
-
-/// Vertical absorbed power at the driver's seat against speed, 5-40 km/h, on each of the
-/// thesis's terrains, Model IV of each preset (Figs 5.5-5.20).
-fn absorbed_power_figures() -> Result<Vec<Placed>, CliError> {
-    use trackride::random::RandomOptions;
-    use trackride::ride::quality::ride_quality;
-    use trackride::terrain::spectrum::TerrainSpectrum;
-    const TERRAINS: [&str; 4] = ["belgian-pave", "pasture", "plowed-field", "mvee-random"];
-    let speeds: Vec<f64> = (1..=8).map(|k| 5.0 * k as f64).collect();
-    let mut jobs: Vec<(&str, &str, f64)> = Vec::new();
-    for v in VEHICLES {
-        for t in TERRAINS {
-            jobs.extend(speeds.iter().map(|s| (v, t, *s)));
-        }
-    }
-    let options = RandomOptions::default();
-    let values = jobs
-        .par_iter()
-        .map(|&(vehicle, terrain, speed)| {
-            let m = models_for(vehicle, ModelKind::IV)?;
-            let t = TerrainSpectrum::named(terrain).map_err(|e| CliError::Failure(e.to_string()))?;
-            let q = ride_quality(&m, &t, speed, &options, &[(0.1, 20.0)])
-                .map_err(|e| CliError::Failure(format!("{vehicle} {terrain} {speed} km/h: {e}")))?;
-            Ok(q.vertical_w)
-        })
-        .collect::<Result<Vec<f64>, CliError>>()?;
-    let mut figures = Vec::new();
-    for vehicle in VEHICLES {
-        let series = TERRAINS
-            .iter()
-            .enumerate()
-            .map(|(k, terrain)| {
-                let points = jobs
-                    .iter()
-                    .zip(&values)
-                    .filter(|((v, t, _), _)| *v == vehicle && t == terrain)
-                    .map(|((_, _, s), w)| (*s, *w))
-                    .collect();
-                Series::line(*terrain, points, k)
-            })
-            .flat_map(|s| [s.clone(), Series { label: String::new(), ..s.styled(Style::Markers) }])
-            .collect();
-        figures.push((
-            ABSORBED_POWER_ID,
-            Figure {
-                id: format!("absorbed_power_{vehicle}"),
-                caption: format!("Vertical absorbed power at the driver's seat (0.1-20 Hz) of the {vehicle}, Model IV, against speed on the thesis's four terrains, with the thesis's local linearization (Figs 5.5-5.20)."),
-                chart: Chart::new(
-                    format!("{vehicle} Model IV: vertical absorbed power at the driver's seat"),
-                    Axis::linear("speed (km/h)"),
-                    Axis::log("absorbed power (W)"),
                     series,
                 ),
             },
@@ -1163,77 +1159,6 @@ fn linearization_validation() -> Result<(Section, Figure), CliError> {
     Ok((section, figure))
 }
 
-/// Tables 5.2–5.5: absorbed power at the driver's seat at 15 km/h, with the thesis's reading of
-/// eq 4.59. The random-terrain work is open (issue 5): no reading reproduces these tables yet.
-fn absorbed_power_tables() -> Result<Section, CliError> {
-    use trackride::random::{RandomLinearization, RandomOptions};
-    use trackride::ride::quality::{RideQuality, ride_quality};
-    use trackride::terrain::spectrum::TerrainSpectrum;
-    let options = RandomOptions::default();
-    let linear = RandomOptions { linearization: RandomLinearization::Linear(LinearDamping::Nominal), ..options };
-    let mut table = TextTable::new(&[
-        "table",
-        "model",
-        "vehicle",
-        "terrain",
-        "axis",
-        "band_hz",
-        "thesis_w",
-        "trackride_w",
-        "error_pct",
-        "linear_w",
-        "linear_error_pct",
-        "status",
-    ]);
-    let mut statuses = Vec::new();
-    let mut cache: HashMap<String, (RideQuality, RideQuality)> = HashMap::new();
-    for row in TABLES_5_2_TO_5_5.rows() {
-        let key = format!("{} {} {}", row["model"], row["vehicle"], row["terrain"]);
-        if !cache.contains_key(&key) {
-            let m = models_for(row["vehicle"], row["model"].parse()?)?;
-            let t = TerrainSpectrum::named(row["terrain"]).map_err(|e| CliError::Failure(e.to_string()))?;
-            let run = |o: &RandomOptions| {
-                ride_quality(&m, &t, 15.0, o, &[(0.1, 10.0), (0.1, 20.0)]).map_err(|e| CliError::Failure(e.to_string()))
-            };
-            cache.insert(key.clone(), (run(&options)?, run(&linear)?));
-        }
-        let (q, l) = &cache[&key];
-        let band = usize::from(row["band_upper_hz"] != "10");
-        let pick = |r: &RideQuality| {
-            if row["axis"] == "vertical" { r.bands[band].vertical_w } else { r.bands[band].horizontal_w }
-        };
-        let published = parse(row["absorbed_power_w"], &TABLES_5_2_TO_5_5)?;
-        let (ours, lin) = (pick(q), pick(l));
-        let err = (ours - published) / published;
-        let status = if err.abs() <= 0.05 { Status::Within } else { Status::Outside };
-        statuses.push(status);
-        table.push(vec![
-            row["table"].into(),
-            row["model"].into(),
-            row["vehicle"].into(),
-            row["terrain"].into(),
-            row["axis"].into(),
-            format!("0.1-{}", row["band_upper_hz"]),
-            published.to_string(),
-            sig(ours, 4),
-            pct(err),
-            sig(lin, 4),
-            pct((lin - published) / published),
-            status.as_str().into(),
-        ]);
-    }
-    let mut notes: Vec<String> = TABLES_5_2_TO_5_5.notes().iter().map(|s| s.to_string()).collect();
-    notes.push("trackride: the thesis's reading of eq 4.59 (local equivalent coefficients per 0.1 Hz bin for the band-rms input amplitude), friction band 0.01 m/s, bump stops off; 'linear' is the linear model with nominal damping. Tolerance 5 %.".into());
-    notes.push("OPEN: no reading tried reproduces Tables 5.2-5.5 (the linear model is closest: medians 6-21 % per table, far off on the pave and in the 10-20 Hz band, where friction and the lightly damped wheel modes dominate). The random-terrain issue stays open; these rows are shown, not claimed.".into());
-    Ok(Section {
-        id: "tables_5_2_to_5_5",
-        title: "Tables 5.2-5.5: absorbed power at the driver's seat, 15 km/h (open)".into(),
-        notes,
-        table,
-        statuses,
-    })
-}
-
 /// One of the thesis's sensitivity studies (`studies/*.toml`) run as a sweep.
 fn study_section(file: &str, text: &str) -> Result<Section, CliError> {
     use trackride::study::definition::StudyFile;
@@ -1258,8 +1183,14 @@ fn study_section(file: &str, text: &str) -> Result<Section, CliError> {
     }
     let notes = vec![
         format!("{} Source: {}.", study.description, study.source),
-        format!("Study file studies/{file}; rerun with `trackride sweep-study studies/{file} --out results.csv`. The thesis's tables of this study are withheld from the reference copy, so only trackride's values are shown."),
-        "Peaks: low (<= 6 Hz) and high (>= 9 Hz) maxima of the locally linearized in-phase transmissibility (amplitude 0.0267 m); total_w: statistical linearization, 0.1-20 Hz.".into(),
+        format!(
+            "Study file studies/{file}; rerun with `trackride sweep-study studies/{file} --out results.csv`. The thesis's tables of this study are withheld from the reference copy, so only trackride's values are shown."
+        ),
+        format!(
+            "Peaks: low (<= 6 Hz) and high (>= 9 Hz) maxima of the locally linearized in-phase transmissibility (amplitude 0.0267 m); total_w: total absorbed power at the driver's seat, 0.1-20 Hz, with the study file's `linearization = \"{}\"`: {}.",
+            study.linearization,
+            ride_quality::reading(&sweep.random)
+        ),
     ];
     let id: &'static str = Box::leak(format!("study_{}", study.name.replace('-', "_")).into_boxed_str());
     Ok(Section { id, title: format!("Sensitivity study: {}", study.description), notes, table, statuses: Vec::new() })

@@ -7,19 +7,43 @@ use crate::output::{Format, TextTable, print, sig};
 use crate::plot::{Axis, Chart, Series, Style};
 use trackride::frequency::linearize::LinearizationOptions;
 use trackride::model::{LinearDamping, OutputKind, RideModel};
-use trackride::random::{RandomLinearization, RandomOptions, random_response};
+use trackride::random::{HARMONIC_AMPLITUDE_M, RandomLinearization, RandomOptions, random_response};
 use trackride::ride::quality::{RideQuality, ride_quality};
 use trackride::terrain::spectrum::{NAMES, TerrainSpectrum};
 
 /// `--linearization`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum LinearizationChoice {
-    /// Eq 4.59: local coefficients per 0.1 Hz bin for the band-rms amplitude.
-    Thesis,
-    /// Gaussian equivalent linearization from the total rms response.
+    /// Gaussian equivalent linearization from the total rms response (agrees with direct
+    /// integration over a synthesized terrain to 2 %).
     Statistical,
+    /// Local coefficients per 0.1 Hz bin for the moving vehicle's harmonic input of a fixed
+    /// amplitude (--amplitude-m, default 1 in): the reading closest to the thesis's Tables 5.2–5.5.
+    Harmonic,
+    /// Eq 4.59 as printed: local coefficients per 0.1 Hz bin for the band-rms amplitude.
+    Thesis,
     /// The linear model with nominal damping (no friction, no bump stops).
     Linear,
+}
+
+impl LinearizationChoice {
+    /// The library's reading; `amplitude_m` (m) is the harmonic reading's input amplitude and
+    /// is refused with the others.
+    pub fn reading(self, amplitude_m: Option<f64>) -> Result<RandomLinearization, CliError> {
+        match (self, amplitude_m) {
+            (LinearizationChoice::Harmonic, a) => {
+                let amplitude_m = a.unwrap_or(HARMONIC_AMPLITUDE_M);
+                if !(amplitude_m.is_finite() && amplitude_m > 0.0) {
+                    return Err(bad(format!("--amplitude-m must be positive, got {amplitude_m} m")));
+                }
+                Ok(RandomLinearization::Harmonic { amplitude_m })
+            }
+            (_, Some(_)) => Err(bad("--amplitude-m applies to --linearization harmonic only")),
+            (LinearizationChoice::Statistical, None) => Ok(RandomLinearization::Statistical),
+            (LinearizationChoice::Thesis, None) => Ok(RandomLinearization::Thesis),
+            (LinearizationChoice::Linear, None) => Ok(RandomLinearization::Linear(LinearDamping::Nominal)),
+        }
+    }
 }
 
 /// Options shared by `ride` and `psd`.
@@ -42,14 +66,21 @@ pub struct RandomArgs {
     #[arg(long, value_parser = parse_grid)]
     pub speeds: Option<Grid>,
     /// Treatment of the nonlinearities.
-    #[arg(long, value_enum, default_value = "thesis")]
+    #[arg(long, value_enum, default_value = "statistical")]
     pub linearization: LinearizationChoice,
+    /// Input amplitude of `--linearization harmonic`, m [default: 0.0254].
+    #[arg(long)]
+    pub amplitude_m: Option<f64>,
     /// Friction velocity band of the linearization, m/s.
     #[arg(long, default_value_t = 0.01)]
     pub friction_band: f64,
     /// Highest frequency bin, Hz (bins of 0.1 Hz from 0.1 Hz).
     #[arg(long, default_value_t = 20.0)]
     pub max_hz: f64,
+    /// Extra absorbed-power band LO:HI in Hz (bin centres, repeatable), reported after the
+    /// thesis's 0.1–10 Hz and 0.1–max-hz bands, e.g. `--band 4:8`.
+    #[arg(long = "band", value_name = "LO:HI", value_parser = parse_band)]
+    pub bands: Vec<(f64, f64)>,
     /// Output format.
     #[arg(long, value_enum, default_value = "table")]
     pub format: Format,
@@ -57,6 +88,17 @@ pub struct RandomArgs {
     /// --speeds, else each 0.1 Hz bin's contribution; `psd`, the acceleration spectra.
     #[arg(long, value_name = "FILE")]
     pub plot: Option<std::path::PathBuf>,
+}
+
+/// Parses `LO:HI` (Hz) of `--band`.
+pub fn parse_band(text: &str) -> Result<(f64, f64), String> {
+    let (lo, hi) = text.split_once(':').ok_or_else(|| format!("expected LO:HI in Hz, got `{text}`"))?;
+    let number = |s: &str| s.trim().parse::<f64>().map_err(|_| format!("`{s}` in `{text}` is not a number (Hz)"));
+    let (lo, hi) = (number(lo)?, number(hi)?);
+    if !(lo.is_finite() && hi.is_finite() && lo > 0.0 && hi > lo) {
+        return Err(format!("the band needs 0 < LO < HI, got {lo}:{hi} Hz"));
+    }
+    Ok((lo, hi))
 }
 
 fn bad(m: impl Into<String>) -> CliError {
@@ -86,17 +128,27 @@ impl RandomArgs {
         }
         Ok(RandomOptions {
             max_hz: self.max_hz,
-            linearization: match self.linearization {
-                LinearizationChoice::Thesis => RandomLinearization::Thesis,
-                LinearizationChoice::Statistical => RandomLinearization::Statistical,
-                LinearizationChoice::Linear => RandomLinearization::Linear(LinearDamping::Nominal),
-            },
+            linearization: self.linearization.reading(self.amplitude_m)?,
             elements: LinearizationOptions {
                 friction_band_m_per_s: self.friction_band,
                 ..LinearizationOptions::default()
             },
             ..RandomOptions::default()
         })
+    }
+
+    /// The thesis's bands (0.1–10 Hz, 0.1–max-hz), then the `--band`s, each checked against the bins.
+    fn bands(&self) -> Result<Vec<(f64, f64)>, CliError> {
+        let step = RandomOptions::default().step_hz;
+        if let Some((lo, hi)) = self.bands.iter().find(|(lo, hi)| *lo < step - 1e-9 || *hi > self.max_hz + 1e-9) {
+            return Err(bad(format!(
+                "--band {lo}:{hi} lies outside the computed bins {step}..{} Hz (raise --max-hz?)",
+                self.max_hz
+            )));
+        }
+        let mut bands = vec![(0.1, 10.0), (0.1, self.max_hz)];
+        bands.extend(&self.bands);
+        Ok(bands)
     }
 
     fn speeds(&self) -> Result<Vec<f64>, CliError> {
@@ -115,7 +167,7 @@ pub fn run_ride(args: &RandomArgs) -> CliResult {
     let model = RideModel::new(&vehicle, args.target.model)?;
     let spectrum = terrain(&args.terrain, args.roughness_scale)?;
     let options = args.options()?;
-    let bands = [(0.1, 10.0), (0.1, args.max_hz)];
+    let bands = args.bands()?;
     let mut results = Vec::new();
     for speed in args.speeds()? {
         results.push(ride_quality(&model, &spectrum, speed, &options, &bands).map_err(|e| bad(e.to_string()))?);
@@ -155,6 +207,11 @@ pub fn run_ride(args: &RandomArgs) -> CliResult {
                 "iso_wd_m_s2",
                 "converged",
             ]);
+            for (lo, hi) in &args.bands {
+                for axis in ["vertical", "horizontal", "total"] {
+                    t.header.push(format!("{axis}_{lo}_{hi}hz_w"));
+                }
+            }
             for q in &results {
                 t.push(vec![
                     sig(q.speed_kmh, 3),
@@ -167,6 +224,11 @@ pub fn run_ride(args: &RandomArgs) -> CliResult {
                     sig(q.iso_horizontal_wd_m_s2, 4),
                     q.converged.to_string(),
                 ]);
+                if let Some(row) = t.rows.last_mut() {
+                    for b in &q.bands[2..] {
+                        row.extend([sig(b.vertical_w, 4), sig(b.horizontal_w, 4), sig(b.total_w, 4)]);
+                    }
+                }
             }
             print(&if args.format == Format::Csv { t.to_csv() } else { t.to_text() })
         }
@@ -176,6 +238,9 @@ pub fn run_ride(args: &RandomArgs) -> CliResult {
 /// Runs `psd`: response spectra of the driver's accelerations and the hull coordinates.
 pub fn run_psd(args: &RandomArgs) -> CliResult {
     check_plot(args)?;
+    if !args.bands.is_empty() {
+        return Err(bad("--band applies to `trackride ride` (absorbed power), not to `psd`"));
+    }
     let vehicle = load_vehicle(&args.target.vehicle, &args.target.sets)?;
     let model = RideModel::new(&vehicle, args.target.model)?;
     let spectrum = terrain(&args.terrain, args.roughness_scale)?;

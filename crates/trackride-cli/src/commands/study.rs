@@ -4,12 +4,13 @@
 use crate::commands::{Grid, ModelArgs, json, load_vehicle, parse_grid, progress};
 use crate::fail::{CliError, CliResult};
 use crate::output::{Format, TextTable, print, sig, write_atomic};
+use crate::sweep_file::{Cell, FileFormat, Identity, Kind, Row, SweepTable, column_kinds};
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 use trackride::frequency::linearize::LinearizationOptions;
-use trackride::model::{LinearDamping, RideModel};
-use trackride::random::{RandomLinearization, RandomOptions};
-use trackride::ride::limit::{DEFAULT_LIMIT_W, ride_limit_curve};
+use trackride::model::RideModel;
+use trackride::random::RandomOptions;
+use trackride::ride::limit::{DEFAULT_LIMIT_W, PowerLimit, ride_limit_curve};
 use trackride::ride::monte_carlo::{MonteCarlo, MonteCarloOptions, time_domain_power};
 use trackride::ride::quality::ride_quality;
 use trackride::study::sweep::{Design, Metric, Sweep, Variation};
@@ -21,16 +22,12 @@ fn bad(m: impl Into<String>) -> CliError {
     CliError::BadInput(m.into())
 }
 
-fn random_options(choice: LinearizationChoice) -> RandomOptions {
-    RandomOptions {
-        linearization: match choice {
-            LinearizationChoice::Thesis => RandomLinearization::Thesis,
-            LinearizationChoice::Statistical => RandomLinearization::Statistical,
-            LinearizationChoice::Linear => RandomLinearization::Linear(LinearDamping::Nominal),
-        },
+fn random_options(choice: LinearizationChoice, amplitude_m: Option<f64>) -> Result<RandomOptions, CliError> {
+    Ok(RandomOptions {
+        linearization: choice.reading(amplitude_m)?,
         elements: LinearizationOptions::default(),
         ..RandomOptions::default()
-    }
+    })
 }
 
 /// Options of `trackride sweep`.
@@ -61,10 +58,13 @@ pub struct SweepArgs {
     /// Random-response linearization of the ride metrics.
     #[arg(long, value_enum, default_value = "statistical")]
     pub linearization: LinearizationChoice,
+    /// Input amplitude of `--linearization harmonic`, m [default: 0.0254].
+    #[arg(long)]
+    pub amplitude_m: Option<f64>,
     /// Run shard i of N (i from 1), e.g. `--shard 2/8`, for a cluster job array.
     #[arg(long)]
     pub shard: Option<String>,
-    /// Output CSV.
+    /// Output file: CSV, or Parquet for a `.parquet` name (needs the `parquet` feature).
     #[arg(long)]
     pub out: PathBuf,
 }
@@ -113,7 +113,7 @@ pub fn run_sweep(args: &SweepArgs) -> CliResult {
         terrains: args.terrains.clone(),
         speeds: args.speeds.0.clone(),
         metrics: args.metrics.clone(),
-        random: random_options(args.linearization),
+        random: random_options(args.linearization, args.amplitude_m)?,
     };
     let spec = format!(
         "{} {} {:?} {:?} {:?} {:?} {:?} {:?} {:?}",
@@ -144,8 +144,10 @@ fn case_count(sweep: &Sweep) -> Result<usize, CliError> {
         .ok_or_else(|| bad("the sweep has more than a million cases; reduce it or run it as several sweeps"))
 }
 
-/// Runs shard `(i, n)` of `sweep` and writes its CSV (first line: case count and fingerprint).
+/// Runs shard `(i, n)` of `sweep` and writes its result file (CSV, first line: case count and
+/// fingerprint; or Parquet, with them in the metadata).
 fn run_and_write(sweep: &Sweep, spec: &str, (shard, shards): (usize, usize), out: &std::path::Path) -> CliResult {
+    let format = FileFormat::for_output(out)?;
     let total = case_count(sweep)?;
     let mine = (0..total).filter(|i| i % shards == shard).count();
     let bar = progress(mine as u64, "sweep");
@@ -153,32 +155,36 @@ fn run_and_write(sweep: &Sweep, spec: &str, (shard, shards): (usize, usize), out
     let results = sweep.run(shard, shards, &|| bar.inc(1));
     bar.finish_and_clear();
     let elapsed = started.elapsed().as_secs_f64();
-    let mut text =
-        format!("# trackride sweep cases={total} shards={shards} shard={} spec={}\n", shard + 1, fingerprint(spec));
-    let mut header = vec!["case".to_string(), "configuration".to_string()];
-    header.extend(sweep.variations.iter().map(|v| v.field.clone()));
-    header.extend(["terrain".to_string(), "speed_kmh".to_string()]);
-    header.extend(sweep.metrics.iter().map(|m| m.name().to_string()));
-    header.push("error".into());
-    let mut table = TextTable { header, rows: Vec::new() };
+    let mut names = vec!["case".to_string(), "configuration".to_string()];
+    names.extend(sweep.variations.iter().map(|v| v.field.clone()));
+    names.extend(["terrain".to_string(), "speed_kmh".to_string()]);
+    names.extend(sweep.metrics.iter().map(|m| m.name().to_string()));
+    names.push("error".into());
+    let kinds = column_kinds(&names).ok_or_else(|| CliError::Failure(format!("unexpected sweep columns {names:?}")))?;
+    let mut rows = Vec::with_capacity(results.len());
     for r in &results {
-        let mut row = vec![r.case.index.to_string(), r.case.configuration.clone()];
-        row.extend(r.case.values.iter().map(|v| format!("{v}")));
-        row.extend([r.case.terrain.clone(), format!("{}", r.case.speed_kmh)]);
+        let mut cells = vec![Cell::Index(r.case.index), Cell::Text(r.case.configuration.clone())];
+        cells.extend(r.case.values.iter().map(|v| Cell::Number(*v)));
+        cells.extend([Cell::Text(r.case.terrain.clone()), Cell::Number(r.case.speed_kmh)]);
         match &r.outcome {
             Ok(values) => {
-                row.extend(values.iter().map(|v| format!("{v:.9e}")));
-                row.push(String::new());
+                cells.extend(values.iter().map(|v| Cell::Number(*v)));
+                cells.push(Cell::Empty);
             }
             Err(e) => {
-                row.extend(sweep.metrics.iter().map(|_| String::new()));
-                row.push(e.clone());
+                cells.extend(sweep.metrics.iter().map(|_| Cell::Empty));
+                cells.push(Cell::Text(e.clone()));
             }
         }
-        table.push(row);
+        rows.push(Row { at: rows.len() + 3, cells });
     }
-    text.push_str(&table.to_csv());
-    write_atomic(out, &text)?;
+    let table = SweepTable {
+        identity: Identity { cases: total, shards, shard: shard + 1, spec: fingerprint(spec) },
+        columns: names.into_iter().zip(kinds).collect::<Vec<(String, Kind)>>(),
+        rows,
+        source: FileFormat::Csv,
+    };
+    crate::sweep_file::write(out, &table, format)?;
     let failed = results.iter().filter(|r| r.outcome.is_err()).count();
     print(&format!(
         "{} of {total} cases (shard {}/{shards}) in {elapsed:.2} s ({:.1} cases/s), {failed} failed; written to {}\n",
@@ -197,7 +203,7 @@ pub struct StudyArgs {
     /// Run shard i of N (i from 1).
     #[arg(long)]
     pub shard: Option<String>,
-    /// Output CSV.
+    /// Output file: CSV, or Parquet for a `.parquet` name (needs the `parquet` feature).
     #[arg(long)]
     pub out: PathBuf,
 }
@@ -214,10 +220,10 @@ pub fn run_study(args: &StudyArgs) -> CliResult {
 /// Options of `trackride sweep-merge`.
 #[derive(Debug, Clone, clap::Args)]
 pub struct MergeArgs {
-    /// Shard files written by `sweep --shard i/N`.
+    /// Shard files written by `sweep --shard i/N`, CSV or Parquet (recognized by their content).
     #[arg(required = true)]
     pub files: Vec<PathBuf>,
-    /// Merged CSV.
+    /// Merged file: CSV, or Parquet for a `.parquet` name (needs the `parquet` feature).
     #[arg(long)]
     pub out: PathBuf,
 }
@@ -225,42 +231,35 @@ pub struct MergeArgs {
 /// Runs `sweep-merge`: joins shard files, checking that they belong to one sweep and that no
 /// case is missing or duplicated.
 pub fn run_merge(args: &MergeArgs) -> CliResult {
+    let format = FileFormat::for_output(&args.out)?;
     let mut spec: Option<(String, usize)> = None;
-    let mut header: Option<String> = None;
-    let mut rows: BTreeMap<usize, String> = BTreeMap::new();
+    let mut columns: Option<Vec<(String, Kind)>> = None;
+    let mut rows: BTreeMap<usize, Row> = BTreeMap::new();
     for file in &args.files {
-        let text = std::fs::read_to_string(file).map_err(|e| bad(format!("cannot read {}: {e}", file.display())))?;
-        let mut lines = text.lines();
-        let first = lines.next().unwrap_or_default();
-        let field = |key: &str| first.split_whitespace().find_map(|w| w.strip_prefix(key)).map(str::to_string);
-        let (Some(cases), Some(fp)) = (field("cases=").and_then(|c| c.parse::<usize>().ok()), field("spec=")) else {
-            return Err(bad(format!("{}: not a trackride sweep file (first line `{first}`)", file.display())));
-        };
+        let table = crate::sweep_file::read(file)?;
+        let (fp, cases) = (table.identity.spec.clone(), table.identity.cases);
         match &spec {
             Some((f, c)) if *f != fp || *c != cases => {
                 return Err(bad(format!("{}: belongs to another sweep (spec {fp}, {cases} cases)", file.display())));
             }
-            _ => spec = Some((fp.clone(), cases)),
+            _ => spec = Some((fp, cases)),
         }
-        let head = lines.next().unwrap_or_default().to_string();
-        if header.as_ref().is_some_and(|h| *h != head) {
+        if columns.as_ref().is_some_and(|c| *c != table.columns) {
             return Err(bad(format!("{}: columns differ from the other files", file.display())));
         }
-        header = Some(head);
-        for (k, line) in lines.enumerate() {
-            let index: usize = line
-                .split(',')
-                .next()
-                .and_then(|c| c.parse().ok())
-                .ok_or_else(|| bad(format!("{}:{}: no case number", file.display(), k + 3)))?;
+        columns = Some(table.columns);
+        let source = table.source;
+        for row in table.rows {
+            let Some(&Cell::Index(index)) = row.cells.first() else {
+                return Err(bad(format!("{}: no case number", source.place(file, row.at))));
+            };
             if index >= cases {
                 return Err(bad(format!(
-                    "{}:{}: case {index} is beyond the sweep's {cases} cases",
-                    file.display(),
-                    k + 3
+                    "{}: case {index} is beyond the sweep's {cases} cases",
+                    source.place(file, row.at)
                 )));
             }
-            if rows.insert(index, line.to_string()).is_some() {
+            if rows.insert(index, row).is_some() {
                 return Err(bad(format!("case {index} appears twice (again in {})", file.display())));
             }
         }
@@ -275,13 +274,13 @@ pub fn run_merge(args: &MergeArgs) -> CliResult {
             shown.join(", ")
         )));
     }
-    let mut text =
-        format!("# trackride sweep cases={cases} shards=1 shard=1 spec={fp}\n{}\n", header.unwrap_or_default());
-    for line in rows.values() {
-        text.push_str(line);
-        text.push('\n');
-    }
-    write_atomic(&args.out, &text)?;
+    let merged = SweepTable {
+        identity: Identity { cases, shards: 1, shard: 1, spec: fp },
+        columns: columns.unwrap_or_default(),
+        rows: rows.into_values().collect(),
+        source: FileFormat::Csv,
+    };
+    crate::sweep_file::write(&args.out, &merged, format)?;
     print(&format!("merged {cases} cases from {} files into {}\n", args.files.len(), args.out.display()))
 }
 
@@ -297,6 +296,9 @@ pub struct LimitArgs {
     /// Absorbed-power limit, W.
     #[arg(long, default_value_t = DEFAULT_LIMIT_W)]
     pub limit_w: f64,
+    /// Band LO:HI (Hz) of the total absorbed power held against the limit.
+    #[arg(long, default_value = "0.1:10", value_parser = super::ride::parse_band)]
+    pub band: (f64, f64),
     /// Speeds of the sweep that brackets the crossing, km/h.
     #[arg(long, default_value = "2:60:2", value_parser = parse_grid)]
     pub speeds: Grid,
@@ -306,6 +308,9 @@ pub struct LimitArgs {
     /// Random-response linearization.
     #[arg(long, value_enum, default_value = "statistical")]
     pub linearization: LinearizationChoice,
+    /// Input amplitude of `--linearization harmonic`, m [default: 0.0254].
+    #[arg(long)]
+    pub amplitude_m: Option<f64>,
     /// Output format.
     #[arg(long, value_enum, default_value = "table")]
     pub format: Format,
@@ -319,6 +324,13 @@ pub fn run_limit(args: &LimitArgs) -> CliResult {
     if !(args.limit_w.is_finite() && args.limit_w > 0.0) {
         return Err(bad(format!("--limit-w must be positive, got {}", args.limit_w)));
     }
+    let options = random_options(args.linearization, args.amplitude_m)?;
+    if args.band.0 < options.step_hz - 1e-9 || args.band.1 > options.max_hz + 1e-9 {
+        return Err(bad(format!(
+            "--band {}:{} lies outside the computed bins {}..{} Hz",
+            args.band.0, args.band.1, options.step_hz, options.max_hz
+        )));
+    }
     let mut speeds = args.speeds.0.clone();
     speeds.sort_by(f64::total_cmp);
     if speeds.first().is_none_or(|v| *v <= 0.0) {
@@ -327,15 +339,15 @@ pub fn run_limit(args: &LimitArgs) -> CliResult {
     let curve = ride_limit_curve(
         &model,
         &spectrum,
-        &random_options(args.linearization),
-        args.limit_w,
+        &options,
+        &PowerLimit { limit_w: args.limit_w, band_hz: args.band },
         &speeds,
         &args.roughness_scales.0,
     )
     .map_err(|e| bad(e.to_string()))?;
     match args.format {
         Format::Json => print(&json(
-            &serde_json::json!({"vehicle": vehicle.name, "model": args.target.model.as_str(), "terrain": args.terrain, "limit_w": args.limit_w, "curve": curve}),
+            &serde_json::json!({"vehicle": vehicle.name, "model": args.target.model.as_str(), "terrain": args.terrain, "limit_w": args.limit_w, "band_hz": args.band, "curve": curve}),
         )?),
         _ => {
             let mut t = TextTable::new(&["roughness_scale", "rms_elevation_m", "ride_limited_speed_kmh", "note"]);
@@ -394,12 +406,12 @@ pub fn run_monte_carlo(args: &MonteCarloArgs) -> CliResult {
     let options = MonteCarloOptions { length_m: args.length, seed: args.seed, ..MonteCarloOptions::default() };
     let failure = |e: trackride::ride::quality::QualityError| CliError::Failure(e.to_string());
     // One time-domain run serves both readings (its element set does not depend on them).
-    let base = random_options(LinearizationChoice::Statistical);
+    let base = random_options(LinearizationChoice::Statistical, None)?;
     let td = time_domain_power(&model, &spectrum, args.speed_kmh, &base, &options).map_err(failure)?;
     let mut rows = Vec::new();
-    for choice in [LinearizationChoice::Statistical, LinearizationChoice::Thesis] {
-        let fd = ride_quality(&model, &spectrum, args.speed_kmh, &random_options(choice), &[(0.1, base.max_hz)])
-            .map_err(failure)?;
+    for choice in [LinearizationChoice::Statistical, LinearizationChoice::Harmonic, LinearizationChoice::Thesis] {
+        let o = random_options(choice, None)?;
+        let fd = ride_quality(&model, &spectrum, args.speed_kmh, &o, &[(0.1, base.max_hz)]).map_err(failure)?;
         let r = MonteCarlo::combine(&fd, &td);
         rows.push((format!("{choice:?}").to_lowercase(), r));
     }

@@ -21,7 +21,7 @@
 //! iteration stops when every coefficient changes by less than `tolerance` (relative) or after
 //! `max_iterations`, which is then reported as not converged.
 
-use super::{C64, coordinate_response, output};
+use super::{C64, SMALL, coordinate_response, output, solve_small};
 use crate::linalg::Matrix;
 use crate::model::element::ElementKind;
 use crate::model::{LinearDamping, RideModel};
@@ -142,6 +142,8 @@ impl Default for LinearizationOptions {
 #[derive(Debug, Clone)]
 struct Nonlinear {
     row: Vec<f64>,
+    /// Non-zero products row[a]·row[b] (a, b, product): where the coefficient enters the matrices.
+    pairs: Vec<(usize, usize, f64)>,
     law: Equivalent,
 }
 
@@ -211,7 +213,9 @@ impl Linearizer {
                 _ => None,
             };
             if let Some(law) = law {
-                elements.push(Nonlinear { row: e.row.clone(), law });
+                let nz: Vec<(usize, f64)> = e.row.iter().copied().enumerate().filter(|(_, r)| *r != 0.0).collect();
+                let pairs = nz.iter().flat_map(|&(a, ra)| nz.iter().map(move |&(b, rb)| (a, b, ra * rb))).collect();
+                elements.push(Nonlinear { row: e.row.clone(), pairs, law });
             }
         }
         Linearizer { mass: lin.mass, stiffness: lin.stiffness, input: lin.input, elements, options }
@@ -244,6 +248,37 @@ impl Linearizer {
             }
         }
         crate::model::LinearModel { mass: self.mass.clone(), damping: c, stiffness: k, input: self.input.clone() }
+    }
+
+    /// Response of the coordinates of the model with element coefficients `coeffs` to the input
+    /// pattern `u` at `frequency_hz`: as [`coordinate_response`] of [`Linearizer::assemble`], but
+    /// built and solved on the stack (the inner loop of every linearization).
+    fn response(&self, coeffs: &[f64], frequency_hz: f64, u: &[C64]) -> Option<Vec<C64>> {
+        let n = self.mass.nrows();
+        if n > SMALL {
+            return coordinate_response(&self.assemble(coeffs), frequency_hz, u);
+        }
+        let w = std::f64::consts::TAU * frequency_hz;
+        let mut a = [[C64::new(0.0, 0.0); SMALL]; SMALL];
+        let mut b = [C64::new(0.0, 0.0); SMALL];
+        for (i, (row, bi)) in a.iter_mut().zip(b.iter_mut()).enumerate().take(n) {
+            for (j, x) in row.iter_mut().enumerate().take(n) {
+                x.re = self.stiffness[(i, j)] - w * w * self.mass[(i, j)];
+            }
+            *bi = u.iter().enumerate().map(|(k, uk)| uk * self.input[(i, k)]).sum();
+        }
+        for (e, &x) in self.elements.iter().zip(coeffs) {
+            let stiffness = matches!(e.law, Equivalent::Stop { .. });
+            for &(i, j, rr) in &e.pairs {
+                if stiffness {
+                    a[i][j].re += x * rr;
+                } else {
+                    a[i][j].im += w * x * rr;
+                }
+            }
+        }
+        solve_small(&mut a, &mut b, n)?;
+        Some(b[..n].to_vec())
     }
 
     /// New coefficients from the response (per metre of input) `q` at angular frequency `w`.
@@ -284,13 +319,34 @@ impl Linearizer {
         let o = &LinearizationOptions { amplitude_m, ..self.options };
         let mut q = vec![C64::new(0.0, 0.0); self.mass.nrows()];
         let (coeffs, converged, iterations) = self.fixed_point(o, |coeffs| {
-            q = coordinate_response(&self.assemble(coeffs), frequency_hz, u).unwrap_or_else(|| q.clone());
+            q = self.response(coeffs, frequency_hz, u).unwrap_or_else(|| q.clone());
             self.update(&q, w, amplitude_m)
         });
         if converged {
-            q = coordinate_response(&self.assemble(&coeffs), frequency_hz, u).unwrap_or(q);
+            q = self.response(&coeffs, frequency_hz, u).unwrap_or(q);
         }
         self.point(frequency_hz, q, coeffs, converged, iterations, amplitude_m)
+    }
+
+    /// Linearizes at `frequency_hz` for the input pattern `u_linearize` and amplitude
+    /// `amplitude_m`, then returns the response of that linearized model to `u_response`
+    /// (e.g. coefficients from the in-phase input, response to the moving vehicle's input).
+    pub fn at_amplitude_for(
+        &self,
+        frequency_hz: f64,
+        u_linearize: &[C64],
+        u_response: &[C64],
+        amplitude_m: f64,
+    ) -> LinearizedPoint {
+        let w = std::f64::consts::TAU * frequency_hz;
+        let o = &LinearizationOptions { amplitude_m, ..self.options };
+        let mut q = vec![C64::new(0.0, 0.0); self.mass.nrows()];
+        let (coeffs, converged, iterations) = self.fixed_point(o, |coeffs| {
+            q = self.response(coeffs, frequency_hz, u_linearize).unwrap_or_else(|| q.clone());
+            self.update(&q, w, amplitude_m)
+        });
+        let r = self.response(&coeffs, frequency_hz, u_response).unwrap_or(q);
+        self.point(frequency_hz, r, coeffs, converged, iterations, amplitude_m)
     }
 
     fn point(
@@ -394,17 +450,11 @@ impl Linearizer {
     ) -> StatisticalLinearization {
         let o = &self.options;
         let patterns: Vec<Vec<C64>> = frequencies.iter().map(|&f| pattern(f)).collect();
+        let start = self.coarse_start(frequencies, step_hz, input_psd, &patterns);
         let mut responses = Vec::new();
         let mut sigmas = (Vec::new(), Vec::new());
-        let (coeffs, converged, iterations) = self.fixed_point(o, |coeffs| {
-            let lin = self.assemble(coeffs);
-            responses = frequencies
-                .par_iter()
-                .zip(&patterns)
-                .map(|(&f, u)| {
-                    coordinate_response(&lin, f, u).unwrap_or_else(|| vec![C64::new(0.0, 0.0); self.mass.nrows()])
-                })
-                .collect();
+        let (coeffs, converged, iterations) = self.fixed_point_from(start, o, |coeffs| {
+            responses = self.responses(coeffs, frequencies, &patterns);
             sigmas = self.rms(frequencies, step_hz, input_psd, &responses);
             self.gaussian_update(&sigmas.0, &sigmas.1)
         });
@@ -431,6 +481,35 @@ impl Linearizer {
         result
     }
 
+    /// Responses at every frequency (in parallel) for the coefficients `coeffs`.
+    fn responses(&self, coeffs: &[f64], frequencies: &[f64], patterns: &[Vec<C64>]) -> Vec<Vec<C64>> {
+        frequencies
+            .par_iter()
+            .zip(patterns)
+            .map(|(&f, u)| self.response(coeffs, f, u).unwrap_or_else(|| vec![C64::new(0.0, 0.0); self.mass.nrows()]))
+            .collect()
+    }
+
+    /// Starting coefficients of the statistical iteration: its fixed point, to a loose
+    /// tolerance, on every `COARSE`-th bin (each standing for `COARSE` bins). Only a warm start:
+    /// the iteration on all bins then converges from here in a few steps, to the same fixed point.
+    fn coarse_start(&self, frequencies: &[f64], step_hz: f64, input_psd: &[f64], patterns: &[Vec<C64>]) -> Vec<f64> {
+        const COARSE: usize = 4;
+        if frequencies.len() < 16 * COARSE {
+            return self.initial();
+        }
+        let pick = |v: &[f64]| v.iter().copied().step_by(COARSE).collect::<Vec<f64>>();
+        let (f, s) = (pick(frequencies), pick(input_psd));
+        let u: Vec<Vec<C64>> = patterns.iter().step_by(COARSE).cloned().collect();
+        let loose = LinearizationOptions { tolerance: self.options.tolerance.max(1e-3), ..self.options };
+        let step = step_hz * COARSE as f64;
+        self.fixed_point(&loose, |coeffs| {
+            let (sv, sd) = self.rms(&f, step, &s, &self.responses(coeffs, &f, &u));
+            self.gaussian_update(&sv, &sd)
+        })
+        .0
+    }
+
     /// rms relative velocity and displacement of every element.
     fn rms(&self, frequencies: &[f64], step_hz: f64, psd: &[f64], responses: &[Vec<C64>]) -> (Vec<f64>, Vec<f64>) {
         self.elements
@@ -447,28 +526,31 @@ impl Linearizer {
             .unzip()
     }
 
+    /// Gaussian equivalent coefficients in closed form. For a zero-mean Gaussian x and an
+    /// odd, piecewise-linear law F, E[F(x) x]/σ² = E[F'(x)] (Price's theorem): the slope of each
+    /// piece weighted by the probability of being on it, P(|x| < a) = erf(a/(σ√2)). So the
+    /// damper gives C̄2 + (C̄1 − C̄2) erf(v_p/(σ√2)), the regularized friction
+    /// (F/v_f) erf(v_f/(σ√2)) and the bump stop K erfc(d/(σ√2)); [`gaussian_equivalent`]
+    /// integrates the same expectations numerically (the tests compare the two).
     fn gaussian_update(&self, sigma_v: &[f64], sigma_d: &[f64]) -> Vec<f64> {
         let band = self.options.friction_band_m_per_s;
-        let friction = move |force: f64| move |v: f64| force * (v / band).clamp(-1.0, 1.0);
+        let inside = |limit: f64, sigma: f64| {
+            if sigma > 0.0 {
+                libm::erf(limit / (sigma * std::f64::consts::SQRT_2))
+            } else {
+                f64::from(u8::from(limit > 0.0))
+            }
+        };
         self.elements
             .iter()
             .zip(sigma_v.iter().zip(sigma_d))
             .map(|(e, (&sv, &sd))| match e.law {
-                Equivalent::Damper { c1, c2, v_p, friction: f } => {
-                    let piecewise = self.options.piecewise_dampers;
-                    let damper = move |v: f64| {
-                        if !piecewise || v.abs() <= v_p {
-                            c1 * v
-                        } else {
-                            (c1 * v_p + c2 * (v.abs() - v_p)) * v.signum()
-                        }
-                    };
-                    gaussian_equivalent(&damper, sv) + if f > 0.0 { gaussian_equivalent(&friction(f), sv) } else { 0.0 }
+                Equivalent::Damper { c1, c2, v_p, friction } => {
+                    let viscous = if self.options.piecewise_dampers { c2 + (c1 - c2) * inside(v_p, sv) } else { c1 };
+                    viscous + friction / band * inside(band, sv)
                 }
-                Equivalent::Friction { force } => gaussian_equivalent(&friction(force), sv),
-                Equivalent::Stop { rate, clearance } => {
-                    gaussian_equivalent(&|d: f64| crate::model::forces::bump_stop_force(clearance, rate, d), sd)
-                }
+                Equivalent::Friction { force } => force / band * inside(band, sv),
+                Equivalent::Stop { rate, clearance } => rate * (1.0 - inside(clearance, sd)),
             })
             .collect()
     }
@@ -478,8 +560,18 @@ impl Linearizer {
     /// Iterates c ← g(c) from the initial coefficients (Anderson-accelerated) until every
     /// coefficient changes by less than the tolerance or the cap is reached: (coefficients,
     /// converged, iterations).
-    fn fixed_point(&self, o: &LinearizationOptions, mut g: impl FnMut(&[f64]) -> Vec<f64>) -> (Vec<f64>, bool, usize) {
-        let mut coeffs = self.initial();
+    fn fixed_point(&self, o: &LinearizationOptions, g: impl FnMut(&[f64]) -> Vec<f64>) -> (Vec<f64>, bool, usize) {
+        self.fixed_point_from(self.initial(), o, g)
+    }
+
+    /// As [`Linearizer::fixed_point`], from the coefficients `start`.
+    fn fixed_point_from(
+        &self,
+        start: Vec<f64>,
+        o: &LinearizationOptions,
+        mut g: impl FnMut(&[f64]) -> Vec<f64>,
+    ) -> (Vec<f64>, bool, usize) {
+        let mut coeffs = start;
         let mut history = Anderson::new(ANDERSON_DEPTH);
         for iterations in 1..=o.max_iterations {
             let target = g(&coeffs);
@@ -561,4 +653,49 @@ impl Anderson {
 /// Dot product helper re-exported for callers that map outputs.
 pub fn amplitude(row: &[f64], point: &LinearizedPoint) -> f64 {
     output(row, &point.response).norm()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// E[F(x) x]/σ² for Gaussian x by Simpson's rule on 400 000 intervals over ±9σ (fine
+    /// enough to resolve a kink at 0.01σ).
+    fn fine_expectation(force: &dyn Fn(f64) -> f64, sigma: f64) -> f64 {
+        let n = 400_000;
+        let step = 18.0 / n as f64;
+        let sum: f64 = (0..=n)
+            .map(|k| {
+                let x = -9.0 + k as f64 * step;
+                let w = if k == 0 || k == n { 1.0 } else { f64::from(2 + 2 * u8::from(k % 2 == 1)) };
+                w * force(x * sigma) * x * (-0.5 * x * x).exp()
+            })
+            .sum();
+        sum * step / 3.0 / (2.0 * std::f64::consts::PI).sqrt() / sigma
+    }
+
+    /// The closed forms of the statistical update (Price's theorem) equal the numerical
+    /// expectation E[F v]/E[v²] of each force law over a Gaussian velocity (displacement), from far
+    /// inside the linear range to far beyond the break; so does `gaussian_equivalent` to 1e-4.
+    #[test]
+    fn closed_form_gaussian_coefficients_match_the_integral() {
+        let (c1, c2, v_p, band, force, rate, clearance) = (45_000.0, 9_000.0, 0.4, 0.01, 444.8, 3.0e5, 0.12);
+        let inside = |a: f64, s: f64| libm::erf(a / (s * std::f64::consts::SQRT_2));
+        for sigma in [1e-4, 3e-3, 0.02, 0.1, 0.4, 1.0, 3.0] {
+            let damper = |v: f64| if v.abs() <= v_p { c1 * v } else { (c1 * v_p + c2 * (v.abs() - v_p)) * v.signum() };
+            let friction = |v: f64| force * (v / band).clamp(-1.0, 1.0);
+            let stop = |d: f64| crate::model::forces::bump_stop_force(clearance, rate, d);
+            let laws: [(&dyn Fn(f64) -> f64, f64); 3] = [
+                (&damper, c2 + (c1 - c2) * inside(v_p, sigma)),
+                (&friction, force / band * inside(band, sigma)),
+                (&stop, rate * (1.0 - inside(clearance, sigma))),
+            ];
+            for (law, closed) in laws {
+                let (fine, coarse) = (fine_expectation(law, sigma), gaussian_equivalent(law, sigma));
+                let scale = fine.abs().max(1e-9 * rate);
+                assert!((fine - closed).abs() <= 1e-8 * scale, "sigma {sigma}: {fine} vs {closed}");
+                assert!((coarse - closed).abs() <= 1e-4 * scale, "sigma {sigma}: {coarse} vs {closed}");
+            }
+        }
+    }
 }

@@ -86,15 +86,17 @@ pub fn coordinate_response(model: &LinearModel, frequency_hz: f64, u: &[C64]) ->
 }
 
 /// Largest system solved on the stack by [`coordinate_response`].
-const SMALL: usize = 16;
+pub(crate) const SMALL: usize = 16;
 
 /// Gaussian elimination with partial pivoting of the n×n leading block of `a` x = `b`, in place
 /// (x in `b`); `None` if singular.
-fn solve_small(a: &mut [[C64; SMALL]; SMALL], b: &mut [C64; SMALL], n: usize) -> Option<()> {
-    let scale = (0..n).flat_map(|i| (0..n).map(move |j| (i, j))).fold(0.0_f64, |m, (i, j)| m.max(a[i][j].norm()));
+pub(crate) fn solve_small(a: &mut [[C64; SMALL]; SMALL], b: &mut [C64; SMALL], n: usize) -> Option<()> {
+    // Squared moduli throughout: no square roots in the pivot search.
+    let scale2 = (0..n).flat_map(|i| (0..n).map(move |j| (i, j))).fold(0.0_f64, |m, (i, j)| m.max(a[i][j].norm_sqr()));
     for col in 0..n {
-        let pivot = (col..n).max_by(|&p, &q| a[p][col].norm().total_cmp(&a[q][col].norm()))?;
-        if a[pivot][col].norm() <= 1e-14 * scale || !a[pivot][col].norm().is_finite() {
+        let pivot = (col..n).max_by(|&p, &q| a[p][col].norm_sqr().total_cmp(&a[q][col].norm_sqr()))?;
+        let p2 = a[pivot][col].norm_sqr();
+        if p2 <= 1e-28 * scale2 || !p2.is_finite() {
             return None;
         }
         a.swap(col, pivot);
@@ -102,7 +104,7 @@ fn solve_small(a: &mut [[C64; SMALL]; SMALL], b: &mut [C64; SMALL], n: usize) ->
         let inv = C64::new(1.0, 0.0) / a[col][col];
         for row in col + 1..n {
             let factor = a[row][col] * inv;
-            if factor.norm() == 0.0 {
+            if factor.norm_sqr() == 0.0 {
                 continue;
             }
             let (top, bottom) = a.split_at_mut(row);

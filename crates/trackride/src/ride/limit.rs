@@ -11,14 +11,35 @@ use serde::Serialize;
 /// The customary absorbed-power limit for ride-limited speed, W.
 pub const DEFAULT_LIMIT_W: f64 = 6.0;
 
-/// Total absorbed power at the driver's seat over 0.1 Hz to `options.max_hz`, W.
+/// The band of the ride-limit criterion by default, Hz: the thesis assesses ride quality by the
+/// total absorbed power over 0.1–10 Hz (§5.4).
+pub const DEFAULT_BAND_HZ: (f64, f64) = (0.1, 10.0);
+
+/// The criterion: total (vertical + fore-aft) absorbed power over a band reaching a limit.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct PowerLimit {
+    /// Limit, W.
+    pub limit_w: f64,
+    /// Band of bin centres, Hz (within the bins of the random options).
+    pub band_hz: (f64, f64),
+}
+
+impl Default for PowerLimit {
+    /// 6 W over 0.1–10 Hz.
+    fn default() -> Self {
+        PowerLimit { limit_w: DEFAULT_LIMIT_W, band_hz: DEFAULT_BAND_HZ }
+    }
+}
+
+/// Total absorbed power at the driver's seat over `band_hz` (bin centres, Hz), W.
 pub fn total_power(
     model: &RideModel,
     spectrum: &TerrainSpectrum,
     speed_kmh: f64,
     options: &RandomOptions,
+    band_hz: (f64, f64),
 ) -> Result<f64, QualityError> {
-    Ok(ride_quality(model, spectrum, speed_kmh, options, &[(0.1, options.max_hz)])?.total_w)
+    Ok(ride_quality(model, spectrum, speed_kmh, options, &[band_hz])?.total_w)
 }
 
 /// Ride-limited speed.
@@ -34,26 +55,35 @@ pub struct RideLimit {
     pub sweep: Vec<(f64, f64)>,
 }
 
-/// The lowest speed at which the total absorbed power reaches `limit_w`: the sweep `speeds_kmh`
-/// (increasing) brackets the first crossing, then bisection on the speed finds it to 0.01 km/h.
+/// The lowest speed at which the total absorbed power over the criterion's band reaches its
+/// limit: the sweep `speeds_kmh` (increasing) brackets the first crossing, then bisection on the
+/// speed finds it to 0.01 km/h.
 pub fn ride_limited_speed(
     model: &RideModel,
     spectrum: &TerrainSpectrum,
     options: &RandomOptions,
-    limit_w: f64,
+    criterion: &PowerLimit,
     speeds_kmh: &[f64],
 ) -> Result<RideLimit, QualityError> {
+    let limit_w = criterion.limit_w;
+    let power = |v: f64| total_power(model, spectrum, v, options, criterion.band_hz);
     let mut sweep = Vec::with_capacity(speeds_kmh.len());
     for &v in speeds_kmh {
-        sweep.push((v, total_power(model, spectrum, v, options)?));
+        sweep.push((v, power(v)?));
     }
     let above_at_lowest = sweep.first().is_some_and(|(_, p)| *p >= limit_w);
-    let bracket = sweep.windows(2).find(|w| w[0].1 < limit_w && w[1].1 >= limit_w).map(|w| (w[0].0, w[1].0));
+    // Power already at the limit at the lowest speed: that speed is the first reaching it, even
+    // if the power dips below the limit and crosses again further up.
+    let bracket = if above_at_lowest {
+        None
+    } else {
+        sweep.windows(2).find(|w| w[0].1 < limit_w && w[1].1 >= limit_w).map(|w| (w[0].0, w[1].0))
+    };
     let speed_kmh = match bracket {
         Some((mut lo, mut hi)) => {
             while hi - lo > 0.01 {
                 let mid = 0.5 * (lo + hi);
-                if total_power(model, spectrum, mid, options)? >= limit_w {
+                if power(mid)? >= limit_w {
                     hi = mid;
                 } else {
                     lo = mid;
@@ -83,7 +113,7 @@ pub fn ride_limit_curve(
     model: &RideModel,
     spectrum: &TerrainSpectrum,
     options: &RandomOptions,
-    limit_w: f64,
+    criterion: &PowerLimit,
     speeds_kmh: &[f64],
     scales: &[f64],
 ) -> Result<Vec<RoughnessPoint>, QualityError> {
@@ -94,7 +124,7 @@ pub fn ride_limit_curve(
             Ok(RoughnessPoint {
                 scale,
                 rms_elevation_m: scaled.rms_elevation(0.05, 5.0),
-                limit: ride_limited_speed(model, &scaled, options, limit_w, speeds_kmh)?,
+                limit: ride_limited_speed(model, &scaled, options, criterion, speeds_kmh)?,
             })
         })
         .collect()

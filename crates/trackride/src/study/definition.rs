@@ -9,7 +9,8 @@
 //! metrics = ["bounce_peak_low", "pitch_peak_low"]
 //! terrains = ["pasture"]              # for ride metrics
 //! speeds_kmh = [15.0]
-//! linearization = "statistical"       # ride metrics: thesis | statistical | linear
+//! linearization = "statistical"       # ride metrics: statistical | harmonic | thesis | linear
+//! max_hz = 20.0                       # ride metrics sum 0.1 Hz .. max_hz
 //! [[vary]]
 //! field = "stations[*].trailing_arm.damper_mount.beta0_rad"
 //! from = 0.5
@@ -54,6 +55,10 @@ pub struct StudyFile {
     /// Linearization of the ride metrics.
     #[serde(default = "default_linearization")]
     pub linearization: String,
+    /// Highest 0.1 Hz bin of the ride metrics, Hz: their absorbed power sums 0.1 Hz to here
+    /// (default 20; the thesis's sensitivity studies of §5.5 use 10).
+    #[serde(default = "default_max_hz")]
+    pub max_hz: f64,
     /// Varied fields.
     #[serde(default)]
     pub vary: Vec<VaryEntry>,
@@ -74,6 +79,10 @@ fn default_speeds() -> Vec<f64> {
 
 fn default_linearization() -> String {
     "statistical".into()
+}
+
+fn default_max_hz() -> f64 {
+    RandomOptions::default().max_hz
 }
 
 /// One varied field of a study file.
@@ -130,10 +139,14 @@ impl StudyFile {
             .collect::<Result<Vec<_>, String>>()?;
         let linearization = match self.linearization.as_str() {
             "thesis" => RandomLinearization::Thesis,
+            "harmonic" => RandomLinearization::Harmonic { amplitude_m: crate::random::HARMONIC_AMPLITUDE_M },
             "statistical" => RandomLinearization::Statistical,
             "linear" => RandomLinearization::Linear(LinearDamping::Nominal),
-            other => return Err(format!("linearization `{other}`: use thesis, statistical or linear")),
+            other => return Err(format!("linearization `{other}`: use statistical, harmonic, thesis or linear")),
         };
+        if !(self.max_hz.is_finite() && (1.0..=1000.0).contains(&self.max_hz)) {
+            return Err(format!("max_hz must lie in 1..1000 Hz, got {}", self.max_hz));
+        }
         let design = match self.lhs {
             Some(samples) => Design::LatinHypercube { samples, seed: self.seed },
             None => Design::Grid,
@@ -147,7 +160,7 @@ impl StudyFile {
             terrains: self.terrains.clone(),
             speeds: self.speeds_kmh.clone(),
             metrics,
-            random: RandomOptions { linearization, ..RandomOptions::default() },
+            random: RandomOptions { linearization, max_hz: self.max_hz, ..RandomOptions::default() },
         })
     }
 }

@@ -33,3 +33,15 @@ pub fn known_deviations() -> Vec<(String, String)> {
         .map(|r| (r["table"].clone(), r["entry"].clone()))
         .collect()
 }
+
+/// The known-deviation classes of Tables 5.2–5.5 (`known_deviations_absorbed_power.csv`):
+/// (models, vehicles, terrains, axes, bands) as lists, `*` for any, and the reason.
+pub fn absorbed_power_deviation_classes() -> Vec<([Vec<String>; 5], String)> {
+    read_table("known_deviations_absorbed_power.csv")
+        .into_iter()
+        .map(|r| {
+            let list = |k: &str| r[k].split('|').map(str::to_string).collect::<Vec<_>>();
+            ([list("models"), list("vehicles"), list("terrains"), list("axes"), list("bands")], r["reason"].clone())
+        })
+        .collect()
+}

@@ -1,0 +1,500 @@
+//! Chapter 5 of the thesis in `trackride reproduce`: ride quality at the driver's seat over the
+//! thesis's random terrains. Tables 5.2–5.5 (absorbed power at 15 km/h, with bar charts of
+//! thesis against trackride), absorbed power against speed (the quantities of Tables 5.6–5.13
+//! and Figs 5.5–5.13, for all four models) and the ride-limited speed (6 W), also against the
+//! terrain's roughness. Every random-terrain computation takes its options from
+//! [`super::ride_options`].
+
+use super::{ABSORBED_POWER_ID, Placed, Section, Status, VEHICLES, models_for, parse, pct, ride_options};
+use crate::fail::CliError;
+use crate::html::Figure;
+use crate::output::{TextTable, sig};
+use crate::plot::{Axis, BarSeries, Chart, Series, Style};
+use crate::reference::TABLES_5_2_TO_5_5;
+use rayon::prelude::*;
+use std::collections::HashMap;
+use trackride::model::{LinearDamping, ModelKind};
+use trackride::random::{RandomLinearization, RandomOptions};
+use trackride::ride::limit::{DEFAULT_LIMIT_W, PowerLimit, RoughnessPoint, ride_limit_curve};
+use trackride::ride::quality::{BandPower, RideQuality, ride_quality};
+use trackride::terrain::spectrum::TerrainSpectrum;
+
+/// Section id of absorbed power against speed.
+pub(super) const VS_SPEED_ID: &str = "absorbed_power_vs_speed";
+/// Section id of the ride-limited speed.
+pub(super) const LIMIT_ID: &str = "ride_limited_speed";
+
+/// The thesis's four random terrains (Table 3.2), in the order of its tables.
+const TERRAINS: [&str; 4] = ["belgian-pave", "pasture", "plowed-field", "mvee-random"];
+/// The band of Tables 5.6–5.13 and of the ride-limited speed, Hz.
+const BAND_HZ: (f64, f64) = (0.1, 10.0);
+/// The speeds of Tables 5.6–5.13, km/h; also the sweep of the ride-limited speed.
+const SPEEDS_KMH: [f64; 8] = [5.0, 10.0, 15.0, 20.0, 25.0, 30.0, 35.0, 40.0];
+/// The terrain whose roughness is scaled for the ride-limited speed against roughness.
+const ROUGHNESS_TERRAIN: &str = "pasture";
+
+/// The options of absorbed power in [`BAND_HZ`] only: [`ride_options`], with the bins ending at
+/// the band's top where that changes no value in the band. The per-bin readings (the thesis's,
+/// the linear model) compute each bin independently of the others; the statistical reading's
+/// coefficients depend on the whole spectrum, so it keeps every bin, as does any other reading.
+fn band_options() -> RandomOptions {
+    let o = ride_options();
+    match o.linearization {
+        RandomLinearization::Thesis | RandomLinearization::Harmonic { .. } | RandomLinearization::Linear(_) => {
+            RandomOptions { max_hz: BAND_HZ.1.min(o.max_hz), ..o }
+        }
+        _ => o,
+    }
+}
+
+/// The options of the ride-limited speed: [`ride_options`] with the bins ending at 10 Hz, since
+/// the library's limit sums the total absorbed power from 0.1 Hz to `max_hz`. The same as
+/// [`band_options`] for the per-bin readings; for the statistical reading this also narrows the
+/// rms the coefficients are computed for.
+fn limit_options() -> RandomOptions {
+    RandomOptions { max_hz: BAND_HZ.1, ..ride_options() }
+}
+
+/// One sentence on how the random response is computed with `o`, for the notes.
+pub(super) fn reading(o: &RandomOptions) -> String {
+    let how = match o.linearization {
+        RandomLinearization::Thesis => {
+            "the thesis's reading of eq 4.59 (local equivalent coefficients per bin for the bin-rms input amplitude)"
+                .to_string()
+        }
+        RandomLinearization::Harmonic { amplitude_m } => format!(
+            "the harmonic reading (local equivalent coefficients per bin for the moving vehicle's input of fixed amplitude {amplitude_m} m)"
+        ),
+        RandomLinearization::Linear(d) => format!("the linear model with {d:?} damping"),
+        // The statistical reading, and any the library adds.
+        other => {
+            if other == RandomLinearization::Statistical {
+                "statistical (Gaussian equivalent) linearization from the total rms response".to_string()
+            } else {
+                format!("the {other:?} linearization")
+            }
+        }
+    };
+    format!(
+        "{how}, {} Hz bins up to {} Hz, friction band {} m/s, bump stops {}",
+        o.step_hz,
+        o.max_hz,
+        o.elements.friction_band_m_per_s,
+        format!("{:?}", o.elements.bump_stops).to_lowercase()
+    )
+}
+
+/// A built-in terrain spectrum by name.
+fn terrain(name: &str) -> Result<TerrainSpectrum, CliError> {
+    TerrainSpectrum::named(name).map_err(|e| CliError::Failure(e.to_string()))
+}
+
+/// The thesis's figure and tables of the absorbed power of `model` against speed, for the
+/// captions.
+fn thesis_reference(model: ModelKind) -> &'static str {
+    match model {
+        ModelKind::III => " (cf. Fig 5.5 and Tables 5.6-5.9)",
+        ModelKind::IV => " (cf. Fig 5.13 and Tables 5.10-5.13)",
+        ModelKind::I | ModelKind::II => " (the thesis shows Models III and IV only)",
+    }
+}
+
+/// A case of Tables 5.2–5.5: (model, vehicle, terrain).
+type TableCase = (&'static str, &'static str, &'static str);
+
+/// Ride quality at 15 km/h of every case of Tables 5.2–5.5 in both bands, with [`ride_options`]
+/// and with the linear model.
+fn table_cases(
+    rows: &[HashMap<&'static str, &'static str>],
+) -> Result<HashMap<TableCase, (RideQuality, RideQuality)>, CliError> {
+    let options = ride_options();
+    let linear = RandomOptions { linearization: RandomLinearization::Linear(LinearDamping::Nominal), ..options };
+    let mut keys: Vec<TableCase> = rows.iter().map(|r| (r["model"], r["vehicle"], r["terrain"])).collect();
+    keys.sort_unstable();
+    keys.dedup();
+    keys.par_iter()
+        .map(|&(model, vehicle, terrain_name)| {
+            let m = models_for(vehicle, model.parse()?)?;
+            let t = terrain(terrain_name)?;
+            let run = |o: &RandomOptions| {
+                ride_quality(&m, &t, 15.0, o, &[(0.1, 10.0), (0.1, 20.0)]).map_err(|e| CliError::Failure(e.to_string()))
+            };
+            Ok(((model, vehicle, terrain_name), (run(&options)?, run(&linear)?)))
+        })
+        .collect()
+}
+
+/// Tables 5.2–5.5: absorbed power at the driver's seat at 15 km/h with [`ride_options`], and one
+/// bar chart per model of the vertical 0.1–10 Hz values, thesis against trackride. The
+/// random-terrain work is open (issue 5): no reading reproduces these tables yet.
+pub(super) fn absorbed_power_tables() -> Result<(Section, Vec<Placed>), CliError> {
+    let mut table = TextTable::new(&[
+        "table",
+        "model",
+        "vehicle",
+        "terrain",
+        "axis",
+        "band_hz",
+        "thesis_w",
+        "trackride_w",
+        "error_pct",
+        "linear_w",
+        "linear_error_pct",
+        "status",
+    ]);
+    let rows = TABLES_5_2_TO_5_5.rows();
+    let computed = table_cases(&rows)?;
+    let mut statuses = Vec::new();
+    // (table, model, vehicle, terrain) → (thesis, trackride), vertical 0.1–10 Hz, for the bars.
+    let mut vertical: HashMap<(&str, &str, &str, &str), (f64, f64)> = HashMap::new();
+    for row in &rows {
+        let (q, l) = computed
+            .get(&(row["model"], row["vehicle"], row["terrain"]))
+            .ok_or_else(|| CliError::Failure("an absorbed-power case is missing".into()))?;
+        let band = usize::from(row["band_upper_hz"] != "10");
+        let pick = |r: &RideQuality| {
+            if row["axis"] == "vertical" { r.bands[band].vertical_w } else { r.bands[band].horizontal_w }
+        };
+        let published = parse(row["absorbed_power_w"], &TABLES_5_2_TO_5_5)?;
+        let (ours, lin) = (pick(q), pick(l));
+        if row["axis"] == "vertical" && band == 0 {
+            vertical.insert((row["table"], row["model"], row["vehicle"], row["terrain"]), (published, ours));
+        }
+        let err = (ours - published) / published;
+        let status = if err.abs() <= 0.05 { Status::Within } else { Status::Outside };
+        statuses.push(status);
+        table.push(vec![
+            row["table"].into(),
+            row["model"].into(),
+            row["vehicle"].into(),
+            row["terrain"].into(),
+            row["axis"].into(),
+            format!("0.1-{}", row["band_upper_hz"]),
+            published.to_string(),
+            sig(ours, 4),
+            pct(err),
+            sig(lin, 4),
+            pct((lin - published) / published),
+            status.as_str().into(),
+        ]);
+    }
+    let mut notes: Vec<String> = TABLES_5_2_TO_5_5.notes().iter().map(|s| s.to_string()).collect();
+    notes.push(format!(
+        "trackride: {}; 'linear' is the linear model with nominal damping. Tolerance 5 %.",
+        reading(&ride_options())
+    ));
+    notes.push("OPEN: no reading tried reproduces Tables 5.2-5.5 (the linear model is closest: medians 6-21 % per table, far off on the pave and in the 10-20 Hz band, where friction and the lightly damped wheel modes dominate). The random-terrain issue stays open; these rows are shown, not claimed.".into());
+    let section = Section {
+        id: ABSORBED_POWER_ID,
+        title: "Tables 5.2-5.5: absorbed power at the driver's seat, 15 km/h (open)".into(),
+        notes,
+        table,
+        statuses,
+    };
+    Ok((section, vertical_bars(&vertical)))
+}
+
+/// One grouped bar chart per table (model) of Tables 5.2–5.5: per terrain, the vertical
+/// absorbed power 0.1–10 Hz of each preset, the thesis's (light) beside trackride's (solid).
+fn vertical_bars(values: &HashMap<(&str, &str, &str, &str), (f64, f64)>) -> Vec<Placed> {
+    let mut tables: Vec<(&str, &str)> = values.keys().map(|(t, m, _, _)| (*t, *m)).collect();
+    tables.sort_unstable();
+    tables.dedup();
+    tables
+        .into_iter()
+        .map(|(table_no, model)| {
+            let mut bars = Vec::new();
+            for (k, vehicle) in VEHICLES.iter().enumerate() {
+                let pick = |thesis: bool| -> Vec<f64> {
+                    TERRAINS
+                        .iter()
+                        .map(|t| values.get(&(table_no, model, vehicle, t)).map_or(f64::NAN, |v| if thesis { v.0 } else { v.1 }))
+                        .collect()
+                };
+                bars.push(BarSeries { label: format!("{vehicle} thesis"), values: pick(true), colour: k, light: true });
+                bars.push(BarSeries { label: format!("{vehicle} trackride"), values: pick(false), colour: k, light: false });
+            }
+            let chart = Chart::grouped_bars(
+                format!("Model {model}: vertical absorbed power 0.1-10 Hz at 15 km/h (Table {table_no})"),
+                "terrain",
+                TERRAINS.iter().map(|t| t.to_string()).collect(),
+                Axis::log("vertical absorbed power, 0.1-10 Hz (W)"),
+                bars,
+            );
+            let figure = Figure {
+                id: format!("absorbed_power_bars_model_{}", model.to_ascii_lowercase()),
+                caption: format!("Vertical absorbed power at the driver's seat (0.1-10 Hz) at 15 km/h of the three presets in Model {model} on each terrain: the thesis's Table {table_no} (light bars) beside trackride's values (solid bars in the same colour), log scale."),
+                chart,
+            };
+            (ABSORBED_POWER_ID, figure)
+        })
+        .collect()
+}
+
+/// One case of absorbed power against speed.
+struct SpeedCase {
+    model: ModelKind,
+    vehicle: &'static str,
+    terrain: &'static str,
+    speed_kmh: f64,
+    power: BandPower,
+}
+
+/// Absorbed power 0.1–10 Hz of every model × preset × terrain × speed, in that order.
+fn speed_cases() -> Result<Vec<SpeedCase>, CliError> {
+    let options = band_options();
+    let mut jobs = Vec::new();
+    for model in ModelKind::ALL {
+        for vehicle in VEHICLES {
+            for terrain_name in TERRAINS {
+                jobs.extend(SPEEDS_KMH.iter().map(|&speed_kmh| (model, vehicle, terrain_name, speed_kmh)));
+            }
+        }
+    }
+    jobs.into_par_iter()
+        .map(|(model, vehicle, terrain_name, speed_kmh)| {
+            let m = models_for(vehicle, model)?;
+            let failed =
+                |e: String| CliError::Failure(format!("{vehicle} Model {model} {terrain_name} {speed_kmh} km/h: {e}"));
+            let q = ride_quality(&m, &terrain(terrain_name)?, speed_kmh, &options, &[BAND_HZ])
+                .map_err(|e| failed(e.to_string()))?;
+            let power = q.bands.into_iter().next().ok_or_else(|| failed("no band".into()))?;
+            Ok(SpeedCase { model, vehicle, terrain: terrain_name, speed_kmh, power })
+        })
+        .collect()
+}
+
+/// Absorbed power at the driver's seat against speed for all models, presets and terrains
+/// (the quantities of Tables 5.6–5.13, withheld from the reference copy), with one figure of
+/// the total per model × preset.
+pub(super) fn absorbed_power_vs_speed() -> Result<(Section, Vec<Placed>), CliError> {
+    let cases = speed_cases()?;
+    let mut table =
+        TextTable::new(&["model", "vehicle", "terrain", "speed_kmh", "vertical_w", "horizontal_w", "total_w"]);
+    for c in &cases {
+        table.push(vec![
+            c.model.to_string(),
+            c.vehicle.into(),
+            c.terrain.into(),
+            sig(c.speed_kmh, 3),
+            sig(c.power.vertical_w, 4),
+            sig(c.power.horizontal_w, 4),
+            sig(c.power.total_w, 4),
+        ]);
+    }
+    let mut figures = Vec::new();
+    for model in ModelKind::ALL {
+        for vehicle in VEHICLES {
+            figures.push((VS_SPEED_ID, speed_figure(&cases, model, vehicle)));
+        }
+    }
+    let notes = vec![
+        "Absorbed power at the driver's seat over 0.1-10 Hz (vertical, fore-aft and their sum, eq 5.7) of every model and preset on the thesis's four terrains from 5 to 40 km/h: the quantities of the thesis's Tables 5.6-5.9 (Model III) and 5.10-5.13 (Model IV) and Figs 5.5-5.13.".into(),
+        "Those tables are withheld from the reference copy of the thesis, so only trackride's values are shown, without verdicts.".into(),
+        format!("Random response: {}.", reading(&band_options())),
+    ];
+    let section = Section {
+        id: VS_SPEED_ID,
+        title: "Tables 5.6-5.13: absorbed power at the driver's seat against speed, 0.1-10 Hz".into(),
+        notes,
+        table,
+        statuses: Vec::new(),
+    };
+    Ok((section, figures))
+}
+
+/// Total absorbed power against speed of one model and preset, a series per terrain.
+fn speed_figure(cases: &[SpeedCase], model: ModelKind, vehicle: &str) -> Figure {
+    let series = TERRAINS
+        .iter()
+        .enumerate()
+        .map(|(k, terrain_name)| {
+            let points = cases
+                .iter()
+                .filter(|c| c.model == model && c.vehicle == vehicle && c.terrain == *terrain_name)
+                .map(|c| (c.speed_kmh, c.power.total_w))
+                .collect();
+            Series::line(*terrain_name, points, k)
+        })
+        .flat_map(|s| [s.clone(), Series { label: String::new(), ..s.styled(Style::Markers) }])
+        .collect();
+    Figure {
+        id: format!("absorbed_power_vs_speed_{vehicle}_model_{}", model.as_str().to_ascii_lowercase()),
+        caption: format!(
+            "Total absorbed power (vertical + fore-aft, 0.1-10 Hz) at the driver's seat of the {vehicle}, Model {model}, against speed on the thesis's four terrains{}, log scale.",
+            thesis_reference(model)
+        ),
+        chart: Chart::new(
+            format!("{vehicle} Model {model}: total absorbed power at the driver's seat, 0.1-10 Hz"),
+            Axis::linear("speed (km/h)"),
+            Axis::log("total absorbed power (W)"),
+            series,
+        ),
+    }
+}
+
+/// One ride-limited-speed case: model, preset, terrain and roughness scale, with its result.
+struct LimitCase {
+    model: ModelKind,
+    vehicle: &'static str,
+    terrain: &'static str,
+    point: RoughnessPoint,
+}
+
+/// The roughness scales of the curve against roughness: 0.02 to 0.78, geometric (16 points,
+/// 13 % apart, 6 % in rms elevation); scale 1 is the main table's row.
+fn roughness_scales() -> Vec<f64> {
+    (0..16).map(|k| 0.02 * 50f64.powf(k as f64 / 16.0)).collect()
+}
+
+/// The ride-limited speed of every model × preset × terrain (roughness scale 1), then Model IV
+/// of each preset on the scaled [`ROUGHNESS_TERRAIN`].
+fn limit_cases() -> Result<Vec<LimitCase>, CliError> {
+    let mut jobs = Vec::new();
+    for model in ModelKind::ALL {
+        for vehicle in VEHICLES {
+            jobs.extend(TERRAINS.iter().map(|t| (model, vehicle, *t, 1.0)));
+        }
+    }
+    for vehicle in VEHICLES {
+        jobs.extend(roughness_scales().into_iter().map(|s| (ModelKind::IV, vehicle, ROUGHNESS_TERRAIN, s)));
+    }
+    let options = limit_options();
+    jobs.into_par_iter()
+        .map(|(model, vehicle, terrain_name, scale)| {
+            let m = models_for(vehicle, model)?;
+            let failed = |e: String| CliError::Failure(format!("{vehicle} Model {model} {terrain_name} x{scale}: {e}"));
+            let curve = ride_limit_curve(
+                &m,
+                &terrain(terrain_name)?,
+                &options,
+                &PowerLimit { limit_w: DEFAULT_LIMIT_W, band_hz: BAND_HZ },
+                &SPEEDS_KMH,
+                &[scale],
+            )
+            .map_err(|e| failed(e.to_string()))?;
+            let point = curve.into_iter().next().ok_or_else(|| failed("no point".into()))?;
+            Ok(LimitCase { model, vehicle, terrain: terrain_name, point })
+        })
+        .collect()
+}
+
+/// The ride-limited speed of a case, km/h: `None` when the power is above the limit already at
+/// the lowest speed or stays below it up to the highest.
+fn limited_speed(point: &RoughnessPoint) -> Option<f64> {
+    if point.limit.above_at_lowest { None } else { point.limit.speed_kmh }
+}
+
+/// The ride-limited speed (6 W total, 0.1–10 Hz) of every model, preset and terrain, and its
+/// curve against roughness for Model IV on the scaled pasture.
+pub(super) fn ride_limited_speed() -> Result<(Section, Vec<Placed>), CliError> {
+    let cases = limit_cases()?;
+    let mut notes = limit_notes();
+    let figure = roughness_figure(&cases);
+    if figure.is_none() {
+        notes.push(format!("No scaled {ROUGHNESS_TERRAIN} reaches the limit within the speed range: no figure."));
+    }
+    let section = Section {
+        id: LIMIT_ID,
+        title: format!("Ride-limited speed ({DEFAULT_LIMIT_W} W absorbed power, 0.1-10 Hz)"),
+        notes,
+        table: limit_table(&cases),
+        statuses: Vec::new(),
+    };
+    Ok((section, figure.map(|f| (LIMIT_ID, f)).into_iter().collect()))
+}
+
+/// The table of the ride-limited speeds, with the power at both ends of the sweep.
+fn limit_table(cases: &[LimitCase]) -> TextTable {
+    let (lowest, highest) = (SPEEDS_KMH[0], SPEEDS_KMH[SPEEDS_KMH.len() - 1]);
+    let mut table = TextTable::new(&[
+        "model",
+        "vehicle",
+        "terrain",
+        "roughness_scale",
+        "rms_elevation_cm",
+        "ride_limited_speed_kmh",
+        "total_w_at_5_kmh",
+        "total_w_at_40_kmh",
+        "result",
+    ]);
+    for c in cases {
+        let power_at =
+            |v: f64| c.point.limit.sweep.iter().find(|(s, _)| *s == v).map_or("-".into(), |(_, p)| sig(*p, 4));
+        let result = match (c.point.limit.above_at_lowest, limited_speed(&c.point)) {
+            (true, _) => format!("above {DEFAULT_LIMIT_W} W already at {lowest} km/h"),
+            (false, Some(_)) => format!("reaches {DEFAULT_LIMIT_W} W"),
+            (false, None) => format!("below {DEFAULT_LIMIT_W} W up to {highest} km/h"),
+        };
+        table.push(vec![
+            c.model.to_string(),
+            c.vehicle.into(),
+            c.terrain.into(),
+            sig(c.point.scale, 3),
+            sig(100.0 * c.point.rms_elevation_m, 3),
+            limited_speed(&c.point).map_or("-".into(), |v| format!("{v:.2}")),
+            power_at(lowest),
+            power_at(highest),
+            result,
+        ]);
+    }
+    table
+}
+
+/// The notes of the ride-limited-speed section.
+fn limit_notes() -> Vec<String> {
+    let (lowest, highest) = (SPEEDS_KMH[0], SPEEDS_KMH[SPEEDS_KMH.len() - 1]);
+    let scales = roughness_scales();
+    vec![
+        format!("The ride-limited speed: the lowest speed at which the total absorbed power at the driver's seat (vertical + fore-aft, 0.1-10 Hz) reaches {DEFAULT_LIMIT_W} W, found by trackride's ride-limit (sweep {lowest}-{highest} km/h by 5 km/h, then bisection to 0.01 km/h), for every model, preset and terrain (roughness scale 1), then for Model IV of each preset on the {ROUGHNESS_TERRAIN} with its roughness coefficient scaled by {:.2}-{:.2} (rms elevation over 0.05-5 cycles/m).", scales[0], scales[scales.len() - 1]),
+        format!("'-' where the power is above {DEFAULT_LIMIT_W} W already at {lowest} km/h (ride-limited below the sweep, even where the power dips under the limit and crosses it again higher up) or stays below it up to {highest} km/h."),
+        "The thesis cites the six-watt limit in its review (Hoogterp [7], Chapter 1) but computes no ride-limited speed; only trackride's values are shown.".into(),
+        format!("Random response: {}.", reading(&limit_options())),
+    ]
+}
+
+/// Ride-limited speed against rms elevation, Model IV on the scaled pasture, a series per
+/// preset; `None` if no point reaches the limit within the sweep.
+fn roughness_figure(cases: &[LimitCase]) -> Option<Figure> {
+    let series: Vec<Series> = VEHICLES
+        .iter()
+        .enumerate()
+        .map(|(k, vehicle)| {
+            let mut points: Vec<(f64, f64)> = cases
+                .iter()
+                .filter(|c| c.model == ModelKind::IV && c.vehicle == *vehicle && c.terrain == ROUGHNESS_TERRAIN)
+                .filter_map(|c| limited_speed(&c.point).map(|v| (100.0 * c.point.rms_elevation_m, v)))
+                .collect();
+            points.sort_by(|a, b| a.0.total_cmp(&b.0));
+            // The A2 and the A1 1/2 nearly coincide (thesis 6.2.2 (f)): dash the last preset.
+            let line = Series::line(*vehicle, points, k);
+            if k == VEHICLES.len() - 1 { line.styled(Style::Dashed) } else { line }
+        })
+        .flat_map(|s| [s.clone(), Series { label: String::new(), ..s.styled(Style::Markers) }])
+        .collect();
+    if series.iter().all(|s| s.points.is_empty()) {
+        return None;
+    }
+    Some(Figure {
+        id: "ride_limited_speed_vs_roughness".into(),
+        caption: format!(
+            "Ride-limited speed ({DEFAULT_LIMIT_W} W total absorbed power, 0.1-10 Hz) of the three presets in Model IV against the rms elevation of the {ROUGHNESS_TERRAIN} spectrum scaled in roughness; roughnesses at which the limit is exceeded already at {} km/h or not reached by {} km/h are left out.",
+            SPEEDS_KMH[0],
+            SPEEDS_KMH[SPEEDS_KMH.len() - 1]
+        ),
+        chart: Chart::new(
+            format!("Model IV on scaled {ROUGHNESS_TERRAIN}: ride-limited speed ({DEFAULT_LIMIT_W} W)"),
+            Axis::linear("rms elevation, 0.05-5 cycles/m (cm)"),
+            Axis::linear_from_zero("ride-limited speed (km/h)"),
+            series,
+        ),
+    })
+}
+
+/// The Chapter-5 sections with their figures, computed side by side: Tables 5.2–5.5,
+/// absorbed power against speed and the ride-limited speed.
+pub(super) fn sections() -> Result<Vec<(Section, Vec<Placed>)>, CliError> {
+    let (tables, (speed, limit)) =
+        rayon::join(absorbed_power_tables, || rayon::join(absorbed_power_vs_speed, ride_limited_speed));
+    Ok(vec![tables?, speed?, limit?])
+}
