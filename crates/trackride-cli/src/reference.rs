@@ -43,6 +43,8 @@ pub const TABLE_4_17: ReferenceTable = table!("table_4_17_nominal_peaks.csv");
 pub const TABLES_5_2_TO_5_5: ReferenceTable = table!("tables_5_2_to_5_5_absorbed_power.csv");
 /// trackride's known deviations from the transmissibility tables, with reasons.
 pub const KNOWN_DEVIATIONS: ReferenceTable = table!("known_deviations_transmissibility.csv");
+/// trackride's known-deviation classes of Tables 5.2–5.5, with reasons.
+pub const KNOWN_DEVIATIONS_ABSORBED_POWER: ReferenceTable = table!("known_deviations_absorbed_power.csv");
 
 impl ReferenceTable {
     /// The comment lines (without `#`), which cite the table and say how it was read.

@@ -199,7 +199,7 @@ fn readme_commands_and_example_run() {
         assert!(out.status.success(), "README command `{command}` failed: {}", stderr(&out));
         ran += 1;
     }
-    assert_eq!(ran, 28, "README command list changed");
+    assert_eq!(ran, 30, "README command list changed");
 }
 
 #[test]

@@ -112,3 +112,46 @@ fn thesis_sensitivity_trends_hold() {
     assert!((v(pasture[0], 3) - v(pasture[2], 3)) / v(pasture[1], 3) < 0.2, "only slightly");
     assert!(v(pasture[0], 2) > v(pasture[2], 2), "the wheel resonance is limited");
 }
+
+/// Thesis §5.5.1 (Tables 5.14/5.15, withheld here; its text): lighter damping improves the ride of
+/// both the A1 and the A2 down to an optimum near C11/C21 = 12.5/2.5 kN s/m (A1) and 22.5/3.25
+/// (A2); the lightest dampers deteriorate it, above all the fore-aft absorbed power (measured
+/// 1.3-10x the nominal dampers' fore-aft power; held: more than 1.2x). §5.5.2:
+/// softer torsion bars improve the ride at every speed (A2). Checked on both terrains at every
+/// speed of the study files.
+#[test]
+fn thesis_ride_sensitivity_findings_hold() {
+    let value = |r: &trackride::study::sweep::CaseResult, k: usize| r.outcome.as_ref().unwrap()[k];
+    for (file, optimum) in [("ride_damping_a1.toml", "12.5 / 2.5"), ("ride_damping_a2.toml", "22.5 / 3.25")] {
+        let rows = study(file);
+        let mut cases: Vec<(String, f64)> = rows.iter().map(|r| (r.case.terrain.clone(), r.case.speed_kmh)).collect();
+        cases.sort_by(|a, b| a.partial_cmp(b).unwrap());
+        cases.dedup();
+        for (terrain, speed) in cases {
+            let at: Vec<_> = rows.iter().filter(|r| r.case.terrain == terrain && r.case.speed_kmh == speed).collect();
+            let best = at.iter().min_by(|a, b| value(a, 0).total_cmp(&value(b, 0))).unwrap();
+            assert_eq!(best.case.configuration, optimum, "{file} {terrain} {speed} km/h");
+            let (lightest, nominal) = (at[0], at[at.len() - 1]);
+            assert!(value(lightest, 2) > 1.2 * value(nominal, 2), "{file} {terrain} {speed}: fore-aft power");
+        }
+    }
+    let tb = study("ride_torsion_bar_a2.toml");
+    for r in tb.iter().filter(|r| r.case.configuration.starts_with("6.25")) {
+        let same = |name: &str| {
+            tb.iter()
+                .find(|s| {
+                    s.case.configuration.starts_with(name)
+                        && s.case.terrain == r.case.terrain
+                        && s.case.speed_kmh == r.case.speed_kmh
+                })
+                .unwrap()
+        };
+        let (nominal, stiff) = (same("8.35"), same("10.5"));
+        assert!(
+            value(r, 0) < value(nominal, 0) && value(nominal, 0) < value(stiff, 0),
+            "{} {}",
+            r.case.terrain,
+            r.case.speed_kmh
+        );
+    }
+}
