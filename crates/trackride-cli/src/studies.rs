@@ -8,8 +8,9 @@ macro_rules! study {
 }
 
 /// (file name, TOML text) of each study.
-pub const STUDIES: [(&str, &str); 8] = [
+pub const STUDIES: [(&str, &str); 9] = [
     study!("damping_a1.toml"),
+    study!("absorber_location_a1.toml"),
     study!("absorber_location_a2.toml"),
     study!("inclination_a1.toml"),
     study!("torsion_bar_a1.toml"),

@@ -17,6 +17,7 @@ fn bench_ride(c: &mut Criterion) {
     for (name, lin) in [
         ("linear", RandomLinearization::Linear(LinearDamping::Nominal)),
         ("thesis eq 4.59", RandomLinearization::Thesis),
+        ("harmonic 0.0254 m", RandomLinearization::Harmonic { amplitude_m: trackride::random::HARMONIC_AMPLITUDE_M }),
         ("statistical", RandomLinearization::Statistical),
     ] {
         let o = RandomOptions { linearization: lin, ..RandomOptions::default() };
