@@ -135,6 +135,24 @@ fn rk4_and_adaptive_agree_on_the_semicircle() {
     }
 }
 
+/// Two switching functions crossing nearly together once stalled the adaptive integrator (the
+/// A2, Model IV, 20.32 cm semicircle at 40 km/h: 240 000 events at one instant, 2.9 million
+/// right-hand sides for 3.4 s). Events now stay a fraction of the steps, and the run agrees with
+/// RK4.
+#[test]
+fn adaptive_run_does_not_chatter_at_nearly_simultaneous_kinks() {
+    let m = model("m113a2", ModelKind::IV);
+    let ex = semicircle(&m, 0.2032, 40.0);
+    let base = TransientOptions { duration_s: 3.0, ..TransientOptions::default() };
+    let adaptive = simulate(&m, &ex, &base).unwrap();
+    let rk4 = simulate(&m, &ex, &TransientOptions { method: Method::Rk4 { dt: 1e-4 }, ..base }).unwrap();
+    let s = &adaptive.stats;
+    eprintln!("steps {} events {} rhs {} rejected {}", s.steps, s.events, s.rhs_evaluations, s.rejected);
+    assert!(s.events < s.steps / 2 && s.rhs_evaluations < 200_000, "{s:?}");
+    let (a, b) = (peak(&rk4, "driver_vertical_acc_m_s2"), peak(&adaptive, "driver_vertical_acc_m_s2"));
+    assert!(((a - b) / a).abs() < 0.01, "{a} vs {b}");
+}
+
 #[test]
 fn bad_options_are_clear_errors() {
     let m = model("m113a1", ModelKind::IV);

@@ -288,8 +288,12 @@ impl<'a, S: OdeSystem> Run<'a, S> {
             }
         }
         let earliest = hi;
-        // Do not re-take a step that would be negligibly short: the kink is at its end anyway.
-        (earliest - t0 > 1e-6 * step && earliest < t1 - 1e-9 * step).then_some(earliest)
+        // Do not re-take a step that would be negligibly short: a kink at its end is reached
+        // anyway, and one in its first thousandth is integrated across (the error control
+        // judges it). Ending steps ever closer to a kink would stall the integration where two
+        // switching functions cross nearly together (Zeno-like chattering: 240 000 events at one
+        // instant were seen at 40 km/h over the semicircle).
+        (earliest - t0 > 1e-3 * step && earliest < t1 - 1e-9 * step).then_some(earliest)
     }
 
     /// One Dormand–Prince step of size h from the current state: (y1, f(t + h, y1), error norm).
