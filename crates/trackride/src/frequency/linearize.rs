@@ -315,17 +315,7 @@ impl Linearizer {
 
     /// As [`Linearizer::at`] for the input amplitude `amplitude_m` (m) instead of the options'.
     pub fn at_amplitude(&self, frequency_hz: f64, u: &[C64], amplitude_m: f64) -> LinearizedPoint {
-        let w = std::f64::consts::TAU * frequency_hz;
-        let o = &LinearizationOptions { amplitude_m, ..self.options };
-        let mut q = vec![C64::new(0.0, 0.0); self.mass.nrows()];
-        let (coeffs, converged, iterations) = self.fixed_point(o, |coeffs| {
-            q = self.response(coeffs, frequency_hz, u).unwrap_or_else(|| q.clone());
-            self.update(&q, w, amplitude_m)
-        });
-        if converged {
-            q = self.response(&coeffs, frequency_hz, u).unwrap_or(q);
-        }
-        self.point(frequency_hz, q, coeffs, converged, iterations, amplitude_m)
+        self.at_amplitude_for(frequency_hz, u, u, amplitude_m)
     }
 
     /// Linearizes at `frequency_hz` for the input pattern `u_linearize` and amplitude
