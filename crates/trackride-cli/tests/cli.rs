@@ -440,6 +440,8 @@ fn ride_reports_requested_bands() {
         (vec!["--band", "8:4"], "0 < LO < HI"),
         (vec!["--band", "1:30"], "outside the computed bins"),
         (vec!["--band", "1-3"], "expected LO:HI"),
+        (vec!["--band", "4.01:4.05"], "holds no 0.1 Hz bin centre"),
+        (vec!["--amplitude-m", "0.01"], "applies to --linearization harmonic only"),
     ] {
         let mut a = base.to_vec();
         a.extend(extra);
@@ -447,6 +449,18 @@ fn ride_reports_requested_bands() {
         assert_eq!(r.status.code(), Some(2), "{a:?}");
         assert!(stderr(&r).contains(phrase), "{}", stderr(&r));
     }
+    let harmonic =
+        ["ride", "--vehicle", "m113a2", "--model", "IV", "--terrain", "pasture", "--linearization", "harmonic"];
+    let r = trackride(&[&harmonic[..], &["--amplitude-m=-1"]].concat());
+    assert_eq!(r.status.code(), Some(2));
+    assert!(stderr(&r).contains("--amplitude-m must be positive"), "{}", stderr(&r));
+    // The amplitude is the harmonic reading's: a larger one softens the dampers (less power).
+    let power = |a: &str| -> f64 {
+        let doc: serde_json::Value =
+            serde_json::from_str(&ok(&[&harmonic[..], &["--amplitude-m", a, "--format", "json"]].concat())).unwrap();
+        doc["results"][0]["bands"][0]["vertical_w"].as_f64().unwrap()
+    };
+    assert!(power("0.05") < power("0.0254"));
     let r = trackride(&["psd", "--vehicle", "m113a1", "--model", "I", "--terrain", "pasture", "--band", "1:3"]);
     assert_eq!(r.status.code(), Some(2));
     assert!(stderr(&r).contains("applies to `trackride ride`"), "{}", stderr(&r));
@@ -578,4 +592,40 @@ fn ride_limit_monte_carlo_and_synthesis() {
     let readings: Vec<&str> =
         doc["readings"].as_array().unwrap().iter().map(|r| r["linearization"].as_str().unwrap()).collect();
     assert_eq!(readings, ["statistical", "harmonic", "thesis"]);
+}
+
+/// Shards run with different harmonic amplitudes are different sweeps: the merge refuses them.
+#[test]
+fn shards_of_different_amplitudes_do_not_merge() {
+    let dir = scratch("amplitude_shards");
+    let shard = |k: usize, amplitude: &str| {
+        let out = dir.join(format!("part{k}.csv"));
+        let shard = format!("{k}/2");
+        ok(&[
+            "sweep",
+            "--vehicle",
+            "m113a2",
+            "--model",
+            "II",
+            "--vary",
+            "shock_absorbers[1].c1_ns_per_m=30000:60000:2",
+            "--metrics",
+            "total_w",
+            "--linearization",
+            "harmonic",
+            "--amplitude-m",
+            amplitude,
+            "--shard",
+            &shard,
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        out
+    };
+    let (a, b) = (shard(1, "0.005"), shard(2, "0.05"));
+    let merged = dir.join("merged.csv");
+    let r = trackride(&["sweep-merge", a.to_str().unwrap(), b.to_str().unwrap(), "--out", merged.to_str().unwrap()]);
+    assert_eq!(r.status.code(), Some(2));
+    assert!(stderr(&r).contains("belongs to another sweep"), "{}", stderr(&r));
+    assert!(!merged.exists());
 }

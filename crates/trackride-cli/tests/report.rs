@@ -127,6 +127,8 @@ fn reproduce_writes_a_self_contained_html_report() {
     // Status cells are colour-coded.
     assert!(html.contains("<td class=\"ok\">within</td>"));
     assert!(html.contains("<td class=\"known\">known deviation</td>"));
+    // Every published number is reproduced within the tests' tolerance or a listed deviation.
+    assert!(!html.contains("<td class=\"bad\">OUTSIDE</td>"), "a published number outside tolerance and unlisted");
 
     // Figures: each SVG draws lines and has axis text; each has a caption.
     let svgs = elements(&html, "svg");

@@ -17,7 +17,7 @@
 //!   vehicle's harmonic input at a fixed amplitude y0 (the transmissibility linearization of
 //!   §4.6 applied to the wheelbase-delayed input). With y0 = 1 in this reproduces Tables 5.2–5.5
 //!   best of the readings tried (medians 22 / 6 / 9 / 3 %, the tracked models on the rough
-//!   terrains within 10 %); eq 4.59's "rms value of the terrain roughness" cannot be read to give
+//!   terrains within 10 % below 10 Hz); eq 4.59's "rms value of the terrain roughness" cannot be read to give
 //!   such an amplitude for every terrain, so this is a finding about the published numbers,
 //!   not a derivation.
 //! - [`RandomLinearization::Statistical`]: the Gaussian equivalent linearization, every

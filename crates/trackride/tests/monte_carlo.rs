@@ -40,6 +40,10 @@ fn frequency_domain_against_direct_integration() {
             100.0 * err
         );
         best = best.min(err.abs());
+        if lin == RandomLinearization::Statistical {
+            // Measured -1.9 %; held within twice the estimate's standard error plus 1 %.
+            assert!(err.abs() < 2.0 * td.relative_standard_error + 0.01, "statistical {:+.1} %", 100.0 * err);
+        }
     }
     assert!(best < 0.10, "best linearization reading is {:.1} % off", 100.0 * best);
 }

@@ -59,13 +59,24 @@ fn over_the_limit_at_the_lowest_speed_is_limited_there() {
     assert!(!never.above_at_lowest);
 }
 
-/// The criterion's band is the band summed: the limited speed for 0.5–12 Hz is where that band's
-/// power, not the whole spectrum's, reaches the limit.
+/// The criterion's band is the band summed: the power over 0.5–12 Hz equals the sum of the
+/// per-bin contributions of the whole spectrum's bins in that band, and a band outside the bins
+/// is refused.
 #[test]
 fn criterion_sums_its_band() {
     let (model, pave, options) = setup();
-    let whole = total_power(&model, &pave, 20.0, &options, (0.1, 20.0)).unwrap();
     let part = total_power(&model, &pave, 20.0, &options, BAND).unwrap();
-    let q = trackride::ride::quality::ride_quality(&model, &pave, 20.0, &options, &[BAND]).unwrap();
-    assert!(part < whole && (part - q.bands[0].total_w).abs() <= 1e-12 * part);
+    let q = trackride::ride::quality::ride_quality(&model, &pave, 20.0, &options, &[(0.1, 20.0)]).unwrap();
+    let in_band = |f: &f64| *f >= BAND.0 - 1e-9 && *f <= BAND.1 + 1e-9;
+    let sum: f64 = q
+        .frequencies_hz
+        .iter()
+        .zip(q.vertical_contributions_w.iter().zip(&q.horizontal_contributions_w))
+        .filter(|(f, _)| in_band(f))
+        .map(|(_, (v, h))| v + h)
+        .sum();
+    assert!(part < q.total_w && (part - sum).abs() <= 1e-9 * sum, "{part} vs {sum} (whole {})", q.total_w);
+    let outside = PowerLimit { limit_w: 6.0, band_hz: (0.1, 30.0) };
+    let err = ride_limited_speed(&model, &pave, &options, &outside, &[5.0, 10.0]).unwrap_err().to_string();
+    assert!(err.contains("ride limit") && err.contains("0.1..30"), "{err}");
 }

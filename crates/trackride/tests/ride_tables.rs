@@ -35,7 +35,9 @@ fn errors(options: &RandomOptions) -> Vec<(String, String, f64)> {
         .collect()
 }
 
-fn summary(label: &str, e: &[(String, String, f64)]) {
+/// Prints the distribution per table; returns the medians of |error| of Tables 5.2–5.5.
+fn summary(label: &str, e: &[(String, String, f64)]) -> Vec<f64> {
+    let mut medians = Vec::new();
     for table in ["5.2", "5.3", "5.4", "5.5"] {
         let mut a: Vec<f64> = e.iter().filter(|x| x.0 == table).map(|x| x.2.abs()).collect();
         a.sort_by(f64::total_cmp);
@@ -48,7 +50,9 @@ fn summary(label: &str, e: &[(String, String, f64)]) {
             100.0 * a[a.len() - 1],
             100.0 * mean
         );
+        medians.push(a[a.len() / 2]);
     }
+    medians
 }
 
 /// The harmonic reading of the random-input linearization (see `RandomLinearization::Harmonic`):
@@ -58,17 +62,12 @@ fn summary(label: &str, e: &[(String, String, f64)]) {
 const HARMONIC: RandomLinearization =
     RandomLinearization::Harmonic { amplitude_m: trackride::random::HARMONIC_AMPLITUDE_M };
 
-/// Whether `label` ("model vehicle terrain axis band") falls in a known-deviation class.
-fn in_class(label: &str, class: &[Vec<String>; 5]) -> bool {
-    let parts: Vec<&str> = label.split_whitespace().collect();
-    class.iter().zip(&parts).all(|(allowed, part)| allowed.iter().any(|a| a == "*" || a == part))
-}
-
 /// Tables 5.2–5.5, all 192 entries, with the harmonic reading. Measured: medians 21.9 / 6.0 /
 /// 9.3 / 3.3 % (Tables 5.2 / 5.3 / 5.4 / 5.5), 123 of 192 within 10 %. Held: the medians; every
 /// entry of the tracked models (II, IV) on the three rough terrains below 10 Hz within 10 %
 /// (measured max 9.7 %); and every entry beyond 10 % belongs to a class of
-/// `known_deviations_absorbed_power.csv` (with its reason), each class holding at least one.
+/// `known_deviations_absorbed_power.csv` (with its reason) and lies in the class's measured band,
+/// each class holding at least one.
 #[test]
 fn tables_5_2_to_5_5_harmonic_reading() {
     let e = errors(&RandomOptions { linearization: HARMONIC, ..RandomOptions::default() });
@@ -90,13 +89,20 @@ fn tables_5_2_to_5_5_harmonic_reading() {
             within += 1;
             continue;
         }
-        let class = classes.iter().position(|(c, _)| in_class(label, c));
+        let class = classes.iter().position(|c| c.holds(label));
         assert!(class.is_some(), "Table {table} {label}: {:+.1} % and in no known-deviation class", 100.0 * err);
-        used[class.unwrap_or_default()] = true;
+        let k = class.unwrap_or_default();
+        let (lo, hi) = classes[k].range;
+        assert!(
+            (lo..=hi).contains(err),
+            "Table {table} {label}: {:+.1} % outside its class's band {lo}..{hi}",
+            100.0 * err
+        );
+        used[k] = true;
     }
     eprintln!("harmonic 0.0254 m: {within} of {} entries within 10 %", e.len());
-    for ((class, reason), used) in classes.iter().zip(&used) {
-        assert!(*used, "known-deviation class {class:?} ({reason}) holds no entry beyond 10 %");
+    for (class, used) in classes.iter().zip(&used) {
+        assert!(*used, "known-deviation class {:?} ({}) holds no entry beyond 10 %", class.fields, class.reason);
     }
 }
 
@@ -117,8 +123,17 @@ fn tables_5_2_to_5_5_other_readings() {
             assert!(*err > 0.0 && *err < 0.12, "{label}: {:+.1} %", 100.0 * err);
         }
     }
-    for lin in [RandomLinearization::Thesis, RandomLinearization::Statistical] {
-        summary(&format!("{lin:?}"), &errors(&RandomOptions { linearization: lin, ..RandomOptions::default() }));
+    // The medians the README and the report quote (measured 30.6 / 26.5 / 58.8 / 53.8 % and
+    // 47.3 / 37.2 / 46.5 / 47.8 %), held to 2 points.
+    for (lin, quoted) in [
+        (RandomLinearization::Thesis, [0.306, 0.265, 0.588, 0.538]),
+        (RandomLinearization::Statistical, [0.473, 0.372, 0.465, 0.478]),
+    ] {
+        let medians =
+            summary(&format!("{lin:?}"), &errors(&RandomOptions { linearization: lin, ..RandomOptions::default() }));
+        for (m, q) in medians.iter().zip(quoted) {
+            assert!((m - q).abs() < 0.02, "{lin:?}: median {m} against the quoted {q}");
+        }
     }
 }
 

@@ -133,10 +133,10 @@ pub fn run(args: &Args) -> CliResult {
     ))
 }
 
-/// The random-response options of every Chapter-5 (random-terrain) computation of the report:
-/// the linearization reading, the frequency bins and the element options. Tables 5.2–5.5,
-/// absorbed power against speed, the ride-limited speed and the studies' ride metrics all take
-/// theirs from here.
+/// The random-response options of the report's Chapter-5 (random-terrain) computations: the
+/// harmonic reading (the one closest to Tables 5.2–5.5), the frequency bins and the element
+/// options. Tables 5.2–5.5, absorbed power against speed and the ride-limited speed take theirs
+/// from here; the studies use their files' own settings (`linearization`, `max_hz`).
 fn ride_options() -> RandomOptions {
     RandomOptions {
         linearization: RandomLinearization::Harmonic { amplitude_m: HARMONIC_AMPLITUDE_M },
@@ -1187,7 +1187,8 @@ fn study_section(file: &str, text: &str) -> Result<Section, CliError> {
             "Study file studies/{file}; rerun with `trackride sweep-study studies/{file} --out results.csv`. The thesis's tables of this study are withheld from the reference copy, so only trackride's values are shown."
         ),
         format!(
-            "Peaks: low (<= 6 Hz) and high (>= 9 Hz) maxima of the locally linearized in-phase transmissibility (amplitude 0.0267 m); total_w: total absorbed power at the driver's seat, 0.1-20 Hz, with the study file's `linearization = \"{}\"`: {}.",
+            "Peaks: low (<= 6 Hz) and high (>= 9 Hz) maxima of the locally linearized in-phase transmissibility (amplitude 0.0267 m); total_w: total absorbed power at the driver's seat, 0.1-{} Hz, with the study file's `linearization = \"{}\"`: {}.",
+            sweep.random.max_hz,
             study.linearization,
             ride_quality::reading(&sweep.random)
         ),

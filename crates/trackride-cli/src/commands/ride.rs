@@ -146,6 +146,11 @@ impl RandomArgs {
                 self.max_hz
             )));
         }
+        if let Some((lo, hi)) =
+            self.bands.iter().find(|(lo, hi)| (hi / step + 1e-9).floor() < (lo / step - 1e-9).ceil())
+        {
+            return Err(bad(format!("--band {lo}:{hi} holds no {step} Hz bin centre: widen it")));
+        }
         let mut bands = vec![(0.1, 10.0), (0.1, self.max_hz)];
         bands.extend(&self.bands);
         Ok(bands)

@@ -125,7 +125,7 @@ pub fn run_sweep(args: &SweepArgs) -> CliResult {
         sweep.terrains,
         sweep.speeds,
         sweep.metrics,
-        args.linearization
+        sweep.random
     );
     run_and_write(&sweep, &spec, (shard, shards), &args.out)
 }

@@ -525,7 +525,7 @@ impl Linearizer {
     fn gaussian_update(&self, sigma_v: &[f64], sigma_d: &[f64]) -> Vec<f64> {
         let band = self.options.friction_band_m_per_s;
         let inside = |limit: f64, sigma: f64| {
-            if sigma > 0.0 {
+            if sigma > 0.0 || sigma.is_nan() {
                 libm::erf(limit / (sigma * std::f64::consts::SQRT_2))
             } else {
                 f64::from(u8::from(limit > 0.0))
@@ -646,8 +646,42 @@ pub fn amplitude(row: &[f64], point: &LinearizedPoint) -> f64 {
 }
 
 #[cfg(test)]
+#[allow(clippy::expect_used)]
 mod tests {
     use super::*;
+
+    /// The warm start of the statistical iteration (its fixed point on every fourth bin) leads
+    /// to the fixed point the cold start from the low-velocity slopes reaches: the same
+    /// coefficients to the iteration's tolerance, for the A1 and A2 in Models I and IV.
+    #[test]
+    fn warm_and_cold_starts_reach_one_statistical_fixed_point() {
+        use crate::frequency::{InputPattern, input_vector, linear_grid};
+        use crate::model::{ModelKind, RideModel};
+        use crate::terrain::spectrum::TerrainSpectrum;
+        use crate::vehicle::Vehicle;
+        let pasture = TerrainSpectrum::named("pasture").expect("terrain");
+        for (vehicle, kind) in [("m113a1", ModelKind::I), ("m113a2", ModelKind::IV)] {
+            let model = RideModel::new(&Vehicle::load(vehicle).expect("preset"), kind).expect("model");
+            let lin = Linearizer::new(&model, LinearizationOptions::default());
+            let (v, step) = (15.0 / 3.6, 0.1);
+            let f = linear_grid(step, 20.0, step);
+            let psd: Vec<f64> = f.iter().map(|&x| pasture.temporal_psd(x, v)).collect();
+            let wheels: Vec<f64> = model.contact_points()[..model.station_count()].to_vec();
+            let patterns: Vec<Vec<C64>> =
+                f.iter().map(|&x| input_vector(InputPattern::Moving { speed_m_per_s: v }, &wheels, x)).collect();
+            let warm = lin.coarse_start(&f, step, &psd, &patterns);
+            assert_ne!(warm, lin.initial(), "{vehicle} {kind}: the warm start is used");
+            let solve = |start: Vec<f64>| {
+                lin.fixed_point_from(start, &lin.options, |c| {
+                    let (sv, sd) = lin.rms(&f, step, &psd, &lin.responses(c, &f, &patterns));
+                    lin.gaussian_update(&sv, &sd)
+                })
+            };
+            let ((a, ok_a, _), (b, ok_b, _)) = (solve(warm), solve(lin.initial()));
+            assert!(ok_a && ok_b, "{vehicle} {kind}: converged");
+            assert!(max_relative_change(&a, &b) < 1e-5, "{vehicle} {kind}: {a:?} vs {b:?}");
+        }
+    }
 
     /// E[F(x) x]/σ² for Gaussian x by Simpson's rule on 400 000 intervals over ±9σ (fine
     /// enough to resolve a kink at 0.01σ).

@@ -4,7 +4,7 @@
 
 use super::quality::{QualityError, ride_quality};
 use crate::model::RideModel;
-use crate::random::RandomOptions;
+use crate::random::{RandomError, RandomOptions};
 use crate::terrain::spectrum::TerrainSpectrum;
 use serde::Serialize;
 
@@ -66,6 +66,17 @@ pub fn ride_limited_speed(
     speeds_kmh: &[f64],
 ) -> Result<RideLimit, QualityError> {
     let limit_w = criterion.limit_w;
+    let (lo, hi) = criterion.band_hz;
+    if !(limit_w.is_finite() && limit_w > 0.0 && lo < hi && lo >= options.step_hz - 1e-9 && hi <= options.max_hz + 1e-9)
+    {
+        return Err(QualityError::Random(RandomError::Invalid {
+            option: "ride limit",
+            reason: format!(
+                "needs a positive limit and a band within the bins {}..{} Hz, got {limit_w} W over {lo}..{hi} Hz",
+                options.step_hz, options.max_hz
+            ),
+        }));
+    }
     let power = |v: f64| total_power(model, spectrum, v, options, criterion.band_hz);
     let mut sweep = Vec::with_capacity(speeds_kmh.len());
     for &v in speeds_kmh {

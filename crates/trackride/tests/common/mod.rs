@@ -34,14 +34,36 @@ pub fn known_deviations() -> Vec<(String, String)> {
         .collect()
 }
 
-/// The known-deviation classes of Tables 5.2–5.5 (`known_deviations_absorbed_power.csv`):
-/// (models, vehicles, terrains, axes, bands) as lists, `*` for any, and the reason.
-pub fn absorbed_power_deviation_classes() -> Vec<([Vec<String>; 5], String)> {
+/// A known-deviation class of Tables 5.2–5.5 (`known_deviations_absorbed_power.csv`).
+pub struct DeviationClass {
+    /// Allowed models, vehicles, terrains, axes, bands (`*` = any).
+    pub fields: [Vec<String>; 5],
+    /// Band of the errors beyond the tolerance, as fractions.
+    pub range: (f64, f64),
+    /// Why.
+    pub reason: String,
+}
+
+impl DeviationClass {
+    /// Whether `label` ("model vehicle terrain axis band") falls in the class.
+    pub fn holds(&self, label: &str) -> bool {
+        let parts: Vec<&str> = label.split_whitespace().collect();
+        parts.len() == 5
+            && self.fields.iter().zip(&parts).all(|(allowed, part)| allowed.iter().any(|a| a == "*" || a == part))
+    }
+}
+
+/// The known-deviation classes of Tables 5.2–5.5.
+pub fn absorbed_power_deviation_classes() -> Vec<DeviationClass> {
     read_table("known_deviations_absorbed_power.csv")
         .into_iter()
         .map(|r| {
             let list = |k: &str| r[k].split('|').map(str::to_string).collect::<Vec<_>>();
-            ([list("models"), list("vehicles"), list("terrains"), list("axes"), list("bands")], r["reason"].clone())
+            DeviationClass {
+                fields: [list("models"), list("vehicles"), list("terrains"), list("axes"), list("bands")],
+                range: (num(&r, "min_pct") / 100.0, num(&r, "max_pct") / 100.0),
+                reason: r["reason"].clone(),
+            }
         })
         .collect()
 }

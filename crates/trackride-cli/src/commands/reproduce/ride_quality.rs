@@ -47,12 +47,10 @@ fn band_options() -> RandomOptions {
     }
 }
 
-/// The options of the ride-limited speed: [`ride_options`] with the bins ending at 10 Hz, since
-/// the library's limit sums the total absorbed power from 0.1 Hz to `max_hz`. The same as
-/// [`band_options`] for the per-bin readings; for the statistical reading this also narrows the
-/// rms the coefficients are computed for.
+/// The options of the ride-limited speed (whose criterion sums [`BAND_HZ`]): those of
+/// [`band_options`], the bins ending at the band's top where that changes no value in it.
 fn limit_options() -> RandomOptions {
-    RandomOptions { max_hz: BAND_HZ.1, ..ride_options() }
+    band_options()
 }
 
 /// One sentence on how the random response is computed with `o`, for the notes.
@@ -102,14 +100,30 @@ fn thesis_reference(model: ModelKind) -> &'static str {
 /// Tolerance of Tables 5.2–5.5 (the tests' `tables_5_2_to_5_5_harmonic_reading`).
 const TOLERANCE: f64 = 0.10;
 
-/// The known-deviation classes of Tables 5.2–5.5: per class, the allowed models, vehicles,
-/// terrains, axes and bands (`*` = any).
-fn deviation_classes() -> Vec<[Vec<&'static str>; 5]> {
+/// A known-deviation class of Tables 5.2–5.5: the allowed models, vehicles, terrains, axes and
+/// bands (`*` = any) and the band of its errors (fractions).
+type DeviationClass = ([Vec<&'static str>; 5], (f64, f64));
+
+/// The known-deviation classes of Tables 5.2–5.5 (`known_deviations_absorbed_power.csv`).
+fn deviation_classes() -> Result<Vec<DeviationClass>, CliError> {
     KNOWN_DEVIATIONS_ABSORBED_POWER
         .rows()
         .iter()
-        .map(|r| ["models", "vehicles", "terrains", "axes", "bands"].map(|k| r[k].split('|').collect()))
+        .map(|r| {
+            let fields = ["models", "vehicles", "terrains", "axes", "bands"].map(|k| r[k].split('|').collect());
+            let pct = |k: &str| parse(r[k], &KNOWN_DEVIATIONS_ABSORBED_POWER).map(|v| v / 100.0);
+            Ok((fields, (pct("min_pct")?, pct("max_pct")?)))
+        })
         .collect()
+}
+
+/// Whether the entry (model, vehicle, terrain, axis, band) with relative error `err` is a known
+/// deviation: in a class and inside the class's band.
+fn known_deviation(classes: &[DeviationClass], entry: [&str; 5], err: f64) -> bool {
+    classes.iter().any(|(fields, (lo, hi))| {
+        fields.iter().zip(entry).all(|(allowed, e)| allowed.iter().any(|a| *a == "*" || *a == e))
+            && (*lo..=*hi).contains(&err)
+    })
 }
 
 /// A case of Tables 5.2–5.5: (model, vehicle, terrain).
@@ -155,7 +169,7 @@ pub(super) fn absorbed_power_tables() -> Result<(Section, Vec<Placed>), CliError
         "statistical_error_pct",
         "status",
     ]);
-    let classes = deviation_classes();
+    let classes = deviation_classes()?;
     let rows = TABLES_5_2_TO_5_5.rows();
     let computed = table_cases(&rows)?;
     let mut statuses = Vec::new();
@@ -178,10 +192,7 @@ pub(super) fn absorbed_power_tables() -> Result<(Section, Vec<Placed>), CliError
         let entry = [row["model"], row["vehicle"], row["terrain"], row["axis"], row["band_upper_hz"]];
         let status = if err.abs() <= TOLERANCE {
             Status::Within
-        } else if classes
-            .iter()
-            .any(|c| c.iter().zip(entry).all(|(allowed, e)| allowed.iter().any(|a| *a == "*" || *a == e)))
-        {
+        } else if known_deviation(&classes, entry, err) {
             Status::KnownDeviation
         } else {
             Status::Outside
@@ -212,11 +223,11 @@ pub(super) fn absorbed_power_tables() -> Result<(Section, Vec<Placed>), CliError
     ));
     notes.extend(KNOWN_DEVIATIONS_ABSORBED_POWER.rows().iter().map(|r| {
         format!(
-            "Known deviation (models {}, vehicles {}, terrains {}, {} axis, band to {} Hz): {}",
-            r["models"], r["vehicles"], r["terrains"], r["axes"], r["bands"], r["reason"]
+            "Known deviation (models {}, vehicles {}, terrains {}, {} axis, band to {} Hz; errors {} to {} %): {}",
+            r["models"], r["vehicles"], r["terrains"], r["axes"], r["bands"], r["min_pct"], r["max_pct"], r["reason"]
         )
     }));
-    notes.push("Eq 4.59 as printed (per-bin rms amplitudes, sub-millimetre) gives medians of 31 / 27 / 59 / 54 %: friction's equivalent damping then dominates. The harmonic reading's fixed amplitude is a finding about the published numbers (the tracked models on the rough terrains match within 10 %), not a derivation of eq 4.59.".into());
+    notes.push("Eq 4.59 as printed (per-bin rms amplitudes, sub-millimetre) gives medians of 31 / 27 / 59 / 54 %: friction's equivalent damping then dominates. The harmonic reading's fixed amplitude is a finding about the published numbers (the tracked models on the rough terrains match within 10 % below 10 Hz), not a derivation of eq 4.59.".into());
     let section = Section {
         id: ABSORBED_POWER_ID,
         title: "Tables 5.2-5.5: absorbed power at the driver's seat, 15 km/h".into(),
@@ -375,7 +386,7 @@ struct LimitCase {
 }
 
 /// The roughness scales of the curve against roughness: 0.02 to 0.78, geometric (16 points,
-/// 13 % apart, 6 % in rms elevation); scale 1 is the main table's row.
+/// 28 % apart, 13 % in rms elevation); scale 1 is the main table's row.
 fn roughness_scales() -> Vec<f64> {
     (0..16).map(|k| 0.02 * 50f64.powf(k as f64 / 16.0)).collect()
 }
