@@ -12,7 +12,7 @@ use trackride::terrain::{Profile, Terrain};
 use trackride::transient::excitation::Excitation;
 use trackride::transient::integrate::Method;
 use trackride::transient::study::{LEAD_IN_M, crossing_duration};
-use trackride::transient::{TransientError, TransientOptions, TransientResult, simulate_observed};
+use trackride::transient::{TransientError, TransientOptions, TransientResult, channel_names, simulate_observed};
 
 /// `--obstacle`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -136,6 +136,10 @@ pub fn run(args: &Args) -> CliResult {
         laws,
         ..TransientOptions::default()
     };
+    let known = channel_names(&model, options.record);
+    if let Some(name) = args.channels.iter().find(|n| !known.contains(n)) {
+        return Err(bad(format!("--channels: unknown channel `{name}`; channels are: {}", known.join(", "))));
+    }
     let excitation = Excitation::drive(terrain, speed, &model.contact_points(), LEAD_IN_M);
     let bar = indicatif::ProgressBar::hidden();
     bar.set_length(1000);

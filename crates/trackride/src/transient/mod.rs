@@ -264,16 +264,7 @@ pub fn simulate_observed(
     let count = (options.duration_s / options.output_interval_s + 1e-9).floor() as usize + 1;
     let outputs: Vec<f64> = (0..count).map(|k| k as f64 * options.output_interval_s).collect();
     let stops = excitation.time_stops(nonlinear.contact_points(), options.duration_s);
-    let probes: Vec<Probe> = match options.record {
-        Record::All => probes(model),
-        Record::Accelerations => probes(model)
-            .into_iter()
-            .filter(|p| {
-                ["y_h_acc_m_s2", "phi_h_acc_rad_s2", "driver_vertical_acc_m_s2", "driver_longitudinal_acc_m_s2"]
-                    .contains(&p.name.as_str())
-            })
-            .collect(),
-    };
+    let probes = recorded_probes(model, options.record);
     let mut recorder =
         Recorder { time: Vec::with_capacity(count), values: vec![Vec::with_capacity(count); probes.len()] };
     let mut forces = ElementForces::default();
@@ -381,6 +372,27 @@ struct Probe {
 
 fn probe(name: impl Into<String>, unit: &'static str, read: impl Fn(&Sample) -> f64 + 'static) -> Probe {
     Probe { name: name.into(), unit, read: Box::new(read) }
+}
+
+/// The probes a run records.
+fn recorded_probes(model: &RideModel, record: Record) -> Vec<Probe> {
+    let all = probes(model);
+    match record {
+        Record::All => all,
+        Record::Accelerations => all
+            .into_iter()
+            .filter(|p| {
+                ["y_h_acc_m_s2", "phi_h_acc_rad_s2", "driver_vertical_acc_m_s2", "driver_longitudinal_acc_m_s2"]
+                    .contains(&p.name.as_str())
+            })
+            .collect(),
+    }
+}
+
+/// Names of the channels a run of `model` with `record` writes, in order (known before the run,
+/// so that a request for an unknown channel fails before integrating).
+pub fn channel_names(model: &RideModel, record: Record) -> Vec<String> {
+    recorded_probes(model, record).into_iter().map(|p| p.name).collect()
 }
 
 /// The recorded channels of `model`, in order.
