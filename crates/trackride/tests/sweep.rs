@@ -116,7 +116,7 @@ fn thesis_sensitivity_trends_hold() {
 /// Thesis §5.5.1 (Tables 5.14/5.15, withheld here; its text): lighter damping improves the ride of
 /// both the A1 and the A2 down to an optimum near C11/C21 = 12.5/2.5 kN s/m (A1) and 22.5/3.25
 /// (A2); the lightest dampers deteriorate it, above all the fore-aft absorbed power (measured
-/// 1.3-10x the nominal dampers' fore-aft power; held: more than 1.2x). §5.5.2:
+/// 1.3-13x the nominal dampers' fore-aft power; held: more than 1.2x). §5.5.2:
 /// softer torsion bars improve the ride at every speed (A2). Checked on both terrains at every
 /// speed of the study files.
 #[test]
