@@ -77,3 +77,46 @@ impl Terrain {
 
 pub mod spectrum;
 pub mod synthesis;
+
+/// A row of a two-column CSV: the two numbers and the row's 1-based line.
+pub(crate) type CsvRow = ((f64, f64), usize);
+
+/// The rows of a two-column numeric CSV text (profiles, tabulated spectra): blank lines and `#`
+/// comment lines are skipped, and so is one non-numeric two-cell line before the first row (a
+/// header). Each row comes with its 1-based line; a row is kept if `accept` holds for it. The
+/// first line that is neither: `Err((line, text))`.
+pub(crate) fn two_columns(text: &str, accept: impl Fn(f64, f64) -> bool) -> Result<Vec<CsvRow>, (usize, String)> {
+    let mut rows = Vec::new();
+    for (i, raw) in text.lines().enumerate() {
+        let line = raw.trim();
+        if line.is_empty() || line.starts_with('#') {
+            continue;
+        }
+        let cells: Vec<&str> = line.split(',').map(str::trim).collect();
+        let parsed: Option<Vec<f64>> = cells.iter().map(|c| c.parse::<f64>().ok()).collect();
+        match parsed {
+            Some(v) if v.len() == 2 && accept(v[0], v[1]) => rows.push(((v[0], v[1]), i + 1)),
+            None if rows.is_empty() && cells.len() == 2 => continue, // header
+            _ => return Err((i + 1, line.to_string())),
+        }
+    }
+    Ok(rows)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Header, comments and blank lines are skipped with their line numbers kept; a second
+    /// header, a one-column line or a rejected row is the error, with its line.
+    #[test]
+    fn two_column_rows_keep_their_lines() {
+        let text = "# comment\ndistance_m,height_m\n\n0,0\n1.5, 0.25\n";
+        assert_eq!(two_columns(text, |_, _| true), Ok(vec![((0.0, 0.0), 4), ((1.5, 0.25), 5)]));
+        assert_eq!(two_columns("0,0\nx,y\n", |_, _| true), Err((2, "x,y".into())));
+        assert_eq!(two_columns("0,0\n1\n", |_, _| true), Err((2, "1".into())));
+        assert_eq!(two_columns("0,0\n1,inf\n", |a, b| a.is_finite() && b.is_finite()), Err((2, "1,inf".into())));
+        let err = Profile::from_csv_str("0,0\n1,inf\n", "p.csv").map(|_| ()).map_err(|e| e.to_string());
+        assert_eq!(err, Err("p.csv:2: expected two finite numbers `distance_m,height_m`, got `1,inf`".into()));
+    }
+}

@@ -67,26 +67,14 @@ impl Profile {
     /// Parses CSV text: two columns `distance_m,height_m`; an optional header line and `#`
     /// comment lines are skipped.
     pub fn from_csv_str(text: &str, file: &str) -> Result<Self, ProfileError> {
-        let mut points = Vec::new();
-        for (i, raw) in text.lines().enumerate() {
-            let line = raw.trim();
-            if line.is_empty() || line.starts_with('#') {
-                continue;
+        let rows = super::two_columns(text, |d, h| d.is_finite() && h.is_finite()).map_err(|(line, text)| {
+            ProfileError::Invalid {
+                file: file.into(),
+                line,
+                reason: format!("expected two finite numbers `distance_m,height_m`, got `{text}`"),
             }
-            let cells: Vec<&str> = line.split(',').map(str::trim).collect();
-            let parsed: Option<Vec<f64>> = cells.iter().map(|c| c.parse::<f64>().ok()).collect();
-            match parsed {
-                Some(v) if v.len() == 2 && v.iter().all(|x| x.is_finite()) => points.push((v[0], v[1])),
-                None if points.is_empty() && cells.len() == 2 => continue, // header
-                _ => {
-                    return Err(ProfileError::Invalid {
-                        file: file.into(),
-                        line: i + 1,
-                        reason: format!("expected two finite numbers `distance_m,height_m`, got `{line}`"),
-                    });
-                }
-            }
-        }
+        })?;
+        let points: Vec<(f64, f64)> = rows.into_iter().map(|(point, _)| point).collect();
         Self::new(&points, file)
     }
 

@@ -509,30 +509,12 @@ impl TerrainSpectrum {
     /// Parses CSV text: two columns `spatial_frequency_cpm,psd_m3` (cycles/m, m³); an optional
     /// header line and `#` comment lines are skipped. Log-log interpolated, zero outside.
     pub fn from_csv_str(text: &str, file: &str) -> Result<Self, SpectrumError> {
-        let mut points = Vec::new();
-        let mut lines = Vec::new();
-        for (i, raw) in text.lines().enumerate() {
-            let line = raw.trim();
-            if line.is_empty() || line.starts_with('#') {
-                continue;
-            }
-            let cells: Vec<&str> = line.split(',').map(str::trim).collect();
-            let parsed: Option<Vec<f64>> = cells.iter().map(|c| c.parse::<f64>().ok()).collect();
-            match parsed {
-                Some(v) if v.len() == 2 => {
-                    points.push((v[0], v[1]));
-                    lines.push(i + 1);
-                }
-                None if points.is_empty() && cells.len() == 2 => continue, // header
-                _ => {
-                    return Err(SpectrumError::Invalid {
-                        file: file.into(),
-                        line: i + 1,
-                        reason: format!("expected two numbers `spatial_frequency_cpm,psd_m3`, got `{line}`"),
-                    });
-                }
-            }
-        }
+        let rows = super::two_columns(text, |_, _| true).map_err(|(line, text)| SpectrumError::Invalid {
+            file: file.into(),
+            line,
+            reason: format!("expected two numbers `spatial_frequency_cpm,psd_m3`, got `{text}`"),
+        })?;
+        let (points, lines): (Vec<(f64, f64)>, Vec<usize>) = rows.into_iter().unzip();
         Ok(TerrainSpectrum::Tabulated(TabulatedSpectrum::with_lines(&points, &lines, file)?))
     }
 
