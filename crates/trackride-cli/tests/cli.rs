@@ -2,33 +2,11 @@
 //! codes and error messages on bad input.
 #![allow(clippy::unwrap_used, clippy::expect_used, missing_docs)]
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod common;
 
-fn trackride(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_trackride")).args(args).output().expect("run trackride")
-}
-
-fn stdout(out: &Output) -> String {
-    String::from_utf8_lossy(&out.stdout).into_owned()
-}
-
-fn stderr(out: &Output) -> String {
-    String::from_utf8_lossy(&out.stderr).into_owned()
-}
-
-fn ok(args: &[&str]) -> String {
-    let out = trackride(args);
-    assert!(out.status.success(), "trackride {args:?} failed: {}", stderr(&out));
-    stdout(&out)
-}
-
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("trackride-cli-test-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
+use common::{SMALL_SWEEP, ok, scratch, stderr, trackride};
+use std::path::Path;
+use std::process::Command;
 
 fn readme() -> String {
     std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("../../README.md")).unwrap()
@@ -469,25 +447,7 @@ fn ride_reports_requested_bands() {
 #[test]
 fn sweep_shards_merge_to_the_whole() {
     let dir = scratch("sweep");
-    let common = [
-        "sweep",
-        "--vehicle",
-        "m113a2",
-        "--model",
-        "II",
-        "--vary",
-        "shock_absorbers[1].c1_ns_per_m=30000:60000:2",
-        "--vary",
-        "track.inter_wheel_stiffness_n_per_m=40000:90000:2",
-        "--terrains",
-        "pasture,plowed-field",
-        "--speeds",
-        "5:20:5",
-        "--metrics",
-        "total_w,pitch_hz",
-        "--linearization",
-        "linear",
-    ];
+    let common = SMALL_SWEEP;
     let whole = dir.join("whole.csv");
     let mut args: Vec<&str> = common.to_vec();
     let whole_s = whole.to_str().unwrap().to_string();

@@ -2,19 +2,10 @@
 //! (no browser): well-formed enough, complete, self-contained, and real images.
 #![allow(clippy::unwrap_used, clippy::expect_used, missing_docs)]
 
-use std::path::{Path, PathBuf};
-use std::process::Command;
+mod common;
 
-fn trackride(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_trackride")).args(args).output().expect("run trackride")
-}
-
-fn temp_dir(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("trackride-report-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
+use common::{scratch, trackride};
+use std::path::Path;
 
 fn count(haystack: &str, needle: &str) -> usize {
     haystack.matches(needle).count()
@@ -63,7 +54,7 @@ fn png_size(path: &Path) -> (u32, u32) {
 
 #[test]
 fn reproduce_writes_a_self_contained_html_report() {
-    let dir = temp_dir("html");
+    let dir = scratch("html");
     let out = trackride(&["reproduce", "--out", dir.to_str().unwrap()]);
     assert!(out.status.success(), "reproduce failed: {}", String::from_utf8_lossy(&out.stderr));
     let html = std::fs::read_to_string(dir.join("index.html")).unwrap();
@@ -173,7 +164,7 @@ fn reproduce_writes_a_self_contained_html_report() {
 
 #[test]
 fn plot_writes_png_of_800_by_500_and_svg() {
-    let dir = temp_dir("plot");
+    let dir = scratch("plot");
     let png = dir.join("modes.png");
     let out = trackride(&["modes", "--vehicle", "m113a1", "--model", "IV", "--plot", png.to_str().unwrap()]);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));

@@ -3,52 +3,19 @@
 //! is refused with a message saying how to build it, and nothing is written.
 #![allow(clippy::unwrap_used, clippy::expect_used, missing_docs)]
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod common;
 
-fn trackride(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_trackride")).args(args).output().expect("run trackride")
-}
-
-fn stderr(out: &Output) -> String {
-    String::from_utf8_lossy(&out.stderr).into_owned()
-}
-
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("trackride-cli-formats-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
+use common::{SMALL_SWEEP, scratch, stderr, trackride};
+use std::path::Path;
+use std::process::Output;
 
 fn s(p: &Path) -> String {
     p.to_str().unwrap().to_string()
 }
 
-/// A small sweep: 2 × 2 parameter values, 2 terrains, 4 speeds (32 cases).
+/// [`SMALL_SWEEP`] to `out`, optionally one shard of it.
 fn sweep_args(out: &str, shard: Option<&str>) -> Vec<String> {
-    let mut args: Vec<String> = [
-        "sweep",
-        "--vehicle",
-        "m113a2",
-        "--model",
-        "II",
-        "--vary",
-        "shock_absorbers[1].c1_ns_per_m=30000:60000:2",
-        "--vary",
-        "track.inter_wheel_stiffness_n_per_m=40000:90000:2",
-        "--terrains",
-        "pasture,plowed-field",
-        "--speeds",
-        "5:20:5",
-        "--metrics",
-        "total_w,pitch_hz",
-        "--linearization",
-        "linear",
-    ]
-    .iter()
-    .map(|a| a.to_string())
-    .collect();
+    let mut args: Vec<String> = SMALL_SWEEP.iter().map(|a| a.to_string()).collect();
     if let Some(shard) = shard {
         args.extend(["--shard".to_string(), shard.to_string()]);
     }
