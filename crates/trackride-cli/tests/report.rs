@@ -1,11 +1,25 @@
-//! The HTML report of `trackride reproduce` and the `--plot` files, checked by parsing them
-//! (no browser): well-formed enough, complete, self-contained, and real images.
+//! The HTML report of `trackride reproduce` and the `--plot` files: the report parsed (well-formed
+//! enough, complete, self-contained) and rendered in headless Chromium (every table and figure laid
+//! out with a size, no console messages); the plots are real images.
 #![allow(clippy::unwrap_used, clippy::expect_used, missing_docs)]
 
 mod common;
 
 use common::{scratch, trackride};
-use std::path::Path;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::sync::OnceLock;
+
+/// The report, written once by `trackride reproduce` and shared by the tests of this file.
+fn report_dir() -> &'static Path {
+    static DIR: OnceLock<PathBuf> = OnceLock::new();
+    DIR.get_or_init(|| {
+        let dir = scratch("html");
+        let out = trackride(&["reproduce", "--out", dir.to_str().unwrap()]);
+        assert!(out.status.success(), "reproduce failed: {}", String::from_utf8_lossy(&out.stderr));
+        dir
+    })
+}
 
 fn count(haystack: &str, needle: &str) -> usize {
     haystack.matches(needle).count()
@@ -44,6 +58,87 @@ fn elements<'a>(html: &'a str, name: &str) -> Vec<&'a str> {
     out
 }
 
+/// The Chromium executable: `$CHROMIUM`, else the first of the usual names on `PATH`.
+fn chromium() -> Option<PathBuf> {
+    if let Some(path) = std::env::var_os("CHROMIUM") {
+        return Some(PathBuf::from(path));
+    }
+    let path = std::env::var_os("PATH")?;
+    let names = ["chromium", "chromium-browser", "google-chrome", "google-chrome-stable"];
+    std::env::split_paths(&path).flat_map(|d| names.map(|n| d.join(n))).find(|p| p.is_file())
+}
+
+/// Loads `page` in headless Chromium and returns (the DOM after loading, the console messages).
+fn load_in_chromium(browser: &Path, page: &Path, profile: &Path) -> (String, Vec<String>) {
+    let out = Command::new(browser)
+        .args(["--headless", "--no-sandbox", "--disable-gpu", "--no-first-run", "--window-size=1280,900"])
+        .args(["--enable-logging=stderr", "--v=0", "--dump-dom"])
+        .arg(format!("--user-data-dir={}", profile.display()))
+        .arg(format!("file://{}", page.display()))
+        .output()
+        .expect("run chromium");
+    assert!(out.status.success(), "chromium failed: {}", String::from_utf8_lossy(&out.stderr));
+    let log = String::from_utf8_lossy(&out.stderr);
+    let console = log.lines().filter(|l| l.contains(":CONSOLE")).map(str::to_string).collect();
+    (String::from_utf8_lossy(&out.stdout).into_owned(), console)
+}
+
+/// Appended to a copy of the page: after layout, writes one line per table, figure and SVG —
+/// its tag, id and rendered width × height in CSS pixels — into a `<pre>` that `--dump-dom` shows.
+const LAYOUT_PROBE: &str = r#"<pre id="layout-probe"></pre><script>
+const lines = [];
+for (const e of document.querySelectorAll("table, figure, svg")) {
+  const r = e.getBoundingClientRect();
+  const id = e.id || (e.closest("[id]") || {}).id || "";
+  lines.push(e.tagName.toLowerCase() + " " + id + " " + Math.round(r.width) + "x" + Math.round(r.height));
+}
+document.getElementById("layout-probe").textContent = "BEGIN\n" + lines.join("\n") + "\nEND";
+</script></body>"#;
+
+#[test]
+fn the_report_renders_in_headless_chromium_without_console_messages() {
+    let Some(browser) = chromium() else {
+        if std::env::var_os("TRACKRIDE_SKIP_BROWSER").is_some() {
+            eprintln!("TRACKRIDE_SKIP_BROWSER set and no Chromium: browser check skipped");
+            return;
+        }
+        panic!("no Chromium found (install Debian's `chromium`, set CHROMIUM=path, or TRACKRIDE_SKIP_BROWSER=1)");
+    };
+    let dir = report_dir();
+    let profile = scratch("chromium-profile");
+    let index = dir.join("index.html");
+    let html = std::fs::read_to_string(&index).unwrap();
+
+    // The page itself, as written: it loads and logs nothing.
+    let (dom, console) = load_in_chromium(&browser, &index, &profile);
+    assert!(console.is_empty(), "console messages: {console:#?}");
+    for tag in ["<table", "<figure", "<svg"] {
+        assert_eq!(count(&dom, tag), count(&html, tag), "Chromium's DOM and the file differ in `{tag}`");
+    }
+
+    // A copy with the layout probe: every table, figure and SVG is laid out with a real size.
+    let probe_page = dir.join("layout-probe.html");
+    assert_eq!(count(&html, "</body>"), 1);
+    std::fs::write(&probe_page, html.replace("</body>", LAYOUT_PROBE)).unwrap();
+    let (dom, console) = load_in_chromium(&browser, &probe_page, &profile);
+    let _ = std::fs::remove_file(&probe_page);
+    assert!(console.is_empty(), "console messages: {console:#?}");
+    let begin = dom.find("BEGIN\n").expect("the probe ran") + "BEGIN\n".len();
+    let end = dom[begin..].find("\nEND").expect("the probe finished") + begin;
+    let laid_out: Vec<&str> = dom[begin..end].lines().collect();
+    assert_eq!(laid_out.len(), count(&html, "<table") + count(&html, "<figure") + count(&html, "<svg"));
+    for line in &laid_out {
+        let size = line.rsplit(' ').next().unwrap();
+        let (w, h) = size.split_once('x').unwrap();
+        let (w, h): (u32, u32) = (w.parse().unwrap(), h.parse().unwrap());
+        assert!(w >= 100 && h >= 20, "rendered too small or not at all: {line}");
+        if line.starts_with("svg") {
+            assert!(w >= 300 && h >= 200, "a figure rendered smaller than readable: {line}");
+        }
+    }
+    let _ = std::fs::remove_dir_all(&profile);
+}
+
 fn png_size(path: &Path) -> (u32, u32) {
     let bytes = std::fs::read(path).unwrap();
     assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n", "PNG signature");
@@ -54,9 +149,7 @@ fn png_size(path: &Path) -> (u32, u32) {
 
 #[test]
 fn reproduce_writes_a_self_contained_html_report() {
-    let dir = scratch("html");
-    let out = trackride(&["reproduce", "--out", dir.to_str().unwrap()]);
-    assert!(out.status.success(), "reproduce failed: {}", String::from_utf8_lossy(&out.stderr));
+    let dir = report_dir();
     let html = std::fs::read_to_string(dir.join("index.html")).unwrap();
 
     assert!(html.starts_with("<!DOCTYPE html>"));
@@ -159,7 +252,6 @@ fn reproduce_writes_a_self_contained_html_report() {
     }
     assert_eq!(count(&html, "<figcaption>"), svgs.len(), "a figure without caption");
     assert_eq!(count(&report, "](figures/"), svgs.len(), "report.md and index.html differ in figures");
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]
