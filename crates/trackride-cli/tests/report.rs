@@ -170,7 +170,7 @@ fn reproduce_writes_a_self_contained_html_report() {
     }
 
     // Every table's section is there (the CSV files name them), each with a non-empty table.
-    let mut ids: Vec<String> = std::fs::read_dir(&dir)
+    let mut ids: Vec<String> = std::fs::read_dir(dir)
         .unwrap()
         .filter_map(|e| e.ok()?.file_name().to_str()?.strip_suffix(".csv").map(str::to_string))
         .collect();
