@@ -43,8 +43,15 @@ pub struct Profile {
 }
 
 impl Profile {
-    /// A profile from points (distance m, height m); distances must increase strictly.
+    /// A profile from points (distance m, height m); distances must increase strictly. An error
+    /// names the offending point by its 1-based position (as `line`).
     pub fn new(points: &[(f64, f64)], file: &str) -> Result<Self, ProfileError> {
+        let positions: Vec<usize> = (1..=points.len()).collect();
+        Self::with_lines(points, &positions, file)
+    }
+
+    /// As [`Profile::new`], with the file line of each point for the error messages.
+    fn with_lines(points: &[(f64, f64)], lines: &[usize], file: &str) -> Result<Self, ProfileError> {
         if points.len() < 2 {
             return Err(ProfileError::TooShort { file: file.into(), count: points.len() });
         }
@@ -53,7 +60,7 @@ impl Profile {
             if w[1].0 <= w[0].0 {
                 return Err(ProfileError::Invalid {
                     file: file.into(),
-                    line: i + 2,
+                    line: lines[i + 1],
                     reason: format!("distances must increase: {} after {}", w[1].0, w[0].0),
                 });
             }
@@ -74,8 +81,8 @@ impl Profile {
                 reason: format!("expected two finite numbers `distance_m,height_m`, got `{text}`"),
             }
         })?;
-        let points: Vec<(f64, f64)> = rows.into_iter().map(|(point, _)| point).collect();
-        Self::new(&points, file)
+        let (points, lines): (Vec<(f64, f64)>, Vec<usize>) = rows.into_iter().unzip();
+        Self::with_lines(&points, &lines, file)
     }
 
     /// Reads a CSV profile file.
@@ -103,5 +110,28 @@ impl Profile {
     /// The vertex distances, m.
     pub fn distances(&self) -> &[f64] {
         &self.distances
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn line_of(text: &str) -> Option<usize> {
+        match Profile::from_csv_str(text, "p.csv") {
+            Err(ProfileError::Invalid { line, .. }) => Some(line),
+            _ => None,
+        }
+    }
+
+    /// A distance that does not increase is reported at its own file line, with or without a
+    /// header and comments; points built in code are named by position.
+    #[test]
+    fn decreasing_distance_names_its_line() {
+        assert_eq!(line_of("0,0\n2,0\n1,0\n"), Some(3));
+        assert_eq!(line_of("distance_m,height_m\n0,0\n2,0\n1,0\n"), Some(4));
+        assert_eq!(line_of("# c\ndistance_m,height_m\n\n0,0\n2,0\n2,0\n"), Some(6));
+        let err = Profile::new(&[(0.0, 0.0), (1.0, 0.0), (0.5, 0.0)], "code").map_err(|e| e.to_string());
+        assert_eq!(err, Err("code:3: distances must increase: 0.5 after 1".into()));
     }
 }
