@@ -4,13 +4,15 @@
 //! to compare with the frequency-domain result for the same vehicle, model, terrain and speed.
 //!
 //! The time domain uses the element set the frequency-domain linearization models: piecewise
-//! dampers, regularized Coulomb friction over the linearization's band, bilateral contact, no
+//! dampers, regularized Coulomb friction over the linearization's band (the shock absorbers' and
+//! the linkages' each only where the linearization includes it), bilateral contact, no
 //! bump stops and no free track segments (they are not in the random-response model). The
 //! profile is synthesized over the spatial band that maps to 0.1–`max_hz` at the speed, so the
 //! input has nothing outside the frequency-domain bins.
 
 use super::absorbed_power::{AbsorbedPowerFilter, Axis, coefficient};
 use super::quality::{QualityError, ride_quality};
+use crate::frequency::linearize::LinearizationOptions;
 use crate::model::RideModel;
 use crate::model::forces::{Contact, DamperLaw, ForceLaws, FrictionLaw};
 use crate::random::RandomOptions;
@@ -22,6 +24,7 @@ use crate::transient::excitation::Excitation;
 use crate::transient::integrate::Method;
 use crate::transient::{Record, TransientOptions, simulate};
 use serde::Serialize;
+use std::borrow::Cow;
 
 /// Options of a Monte Carlo check.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -112,6 +115,28 @@ impl MonteCarlo {
     }
 }
 
+/// `model` with the friction forces the linearization leaves out set to zero (the shock
+/// absorbers' without `damper_friction`, the linkages' without `linkage_friction`), so the time
+/// domain integrates the vehicle the frequency domain linearizes; the friction law itself is one
+/// for both.
+fn with_frictions<'a>(
+    model: &'a RideModel,
+    elements: &LinearizationOptions,
+) -> Result<Cow<'a, RideModel>, QualityError> {
+    if elements.damper_friction && elements.linkage_friction {
+        return Ok(Cow::Borrowed(model));
+    }
+    let mut vehicle = model.vehicle.clone();
+    if !elements.damper_friction {
+        vehicle.shock_absorbers.iter_mut().for_each(|sa| sa.friction_n = 0.0);
+    }
+    if !elements.linkage_friction {
+        vehicle.stations.iter_mut().for_each(|s| s.linkage_friction_n = 0.0);
+    }
+    let without = RideModel::new(&vehicle, model.kind).map_err(|e| QualityError::Transient(e.to_string()))?;
+    Ok(Cow::Owned(without))
+}
+
 /// The time-domain side of the check: synthesize, integrate, estimate (see the module doc).
 pub fn time_domain_power(
     model: &RideModel,
@@ -154,6 +179,7 @@ pub fn time_domain_power(
         laws,
         record: Record::Accelerations,
     };
+    let model = &with_frictions(model, &random.elements)?;
     let run = simulate(model, &excitation, &transient).map_err(|e| QualityError::Transient(e.to_string()))?;
     let pick = |name: &str| run.channel(name).map(|c| c.values.clone()).unwrap_or_default();
     let (av, ah) = (pick("driver_vertical_acc_m_s2"), pick("driver_longitudinal_acc_m_s2"));
@@ -192,4 +218,45 @@ pub fn time_domain_power(
         relative_standard_error,
         simulated_s: duration_s,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::ModelKind;
+    use crate::model::element::ElementKind;
+    use crate::vehicle::Vehicle;
+
+    /// Total linkage friction force of the model's elements, N.
+    fn linkage_friction(model: &RideModel) -> f64 {
+        model
+            .elements
+            .iter()
+            .map(|e| match e.kind {
+                ElementKind::LinkageFriction { force } => force,
+                _ => 0.0,
+            })
+            .sum()
+    }
+
+    fn damper_friction(model: &RideModel) -> f64 {
+        model.vehicle.shock_absorbers.iter().map(|sa| sa.friction_n).sum()
+    }
+
+    /// Each friction the linearization switches off is zeroed in the time-domain model, the
+    /// other kept as it was.
+    #[test]
+    fn time_domain_keeps_only_the_linearized_frictions() -> Result<(), Box<dyn std::error::Error>> {
+        let model = RideModel::new(&Vehicle::load("m113a1")?, ModelKind::IV)?;
+        assert!(damper_friction(&model) > 0.0 && linkage_friction(&model) > 0.0);
+        let both = LinearizationOptions::default();
+        assert!(matches!(with_frictions(&model, &both)?, Cow::Borrowed(_)));
+        let no_damper = with_frictions(&model, &LinearizationOptions { damper_friction: false, ..both })?;
+        assert_eq!(damper_friction(&no_damper), 0.0);
+        assert_eq!(linkage_friction(&no_damper), linkage_friction(&model));
+        let no_linkage = with_frictions(&model, &LinearizationOptions { linkage_friction: false, ..both })?;
+        assert_eq!(linkage_friction(&no_linkage), 0.0);
+        assert_eq!(damper_friction(&no_linkage), damper_friction(&model));
+        Ok(())
+    }
 }
