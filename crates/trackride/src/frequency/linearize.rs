@@ -21,7 +21,7 @@
 //! iteration stops when every coefficient changes by less than `tolerance` (relative) or after
 //! `max_iterations`, which is then reported as not converged.
 
-use super::{C64, SMALL, coordinate_response, output, solve_small};
+use super::{C64, SMALL, SmallSystem, coordinate_response, output};
 use crate::linalg::Matrix;
 use crate::model::element::ElementKind;
 use crate::model::{LinearDamping, RideModel};
@@ -254,31 +254,26 @@ impl Linearizer {
     /// pattern `u` at `frequency_hz`: as [`coordinate_response`] of [`Linearizer::assemble`], but
     /// built and solved on the stack (the inner loop of every linearization).
     fn response(&self, coeffs: &[f64], frequency_hz: f64, u: &[C64]) -> Option<Vec<C64>> {
-        let n = self.mass.nrows();
-        if n > SMALL {
-            return coordinate_response(&self.assemble(coeffs), frequency_hz, u);
+        match self.mass.nrows() {
+            0..=8 => self.response_in::<8>(coeffs, frequency_hz, u),
+            9..=SMALL => self.response_in::<SMALL>(coeffs, frequency_hz, u),
+            _ => coordinate_response(&self.assemble(coeffs), frequency_hz, u),
         }
+    }
+
+    /// [`Linearizer::response`] in a [`SmallSystem`] of capacity N.
+    fn response_in<const N: usize>(&self, coeffs: &[f64], frequency_hz: f64, u: &[C64]) -> Option<Vec<C64>> {
         let w = std::f64::consts::TAU * frequency_hz;
-        let mut a = [[C64::new(0.0, 0.0); SMALL]; SMALL];
-        let mut b = [C64::new(0.0, 0.0); SMALL];
-        for (i, (row, bi)) in a.iter_mut().zip(b.iter_mut()).enumerate().take(n) {
-            for (j, x) in row.iter_mut().enumerate().take(n) {
-                x.re = self.stiffness[(i, j)] - w * w * self.mass[(i, j)];
-            }
-            *bi = u.iter().enumerate().map(|(k, uk)| uk * self.input[(i, k)]).sum();
-        }
+        let mut system = SmallSystem::<N>::new(self.mass.nrows());
+        system.set_base(&self.stiffness, &self.mass, &self.input, w, u);
         for (e, &x) in self.elements.iter().zip(coeffs) {
-            let stiffness = matches!(e.law, Equivalent::Stop { .. });
+            let target = if matches!(e.law, Equivalent::Stop { .. }) { &mut system.re } else { &mut system.im };
+            let factor = if matches!(e.law, Equivalent::Stop { .. }) { x } else { w * x };
             for &(i, j, rr) in &e.pairs {
-                if stiffness {
-                    a[i][j].re += x * rr;
-                } else {
-                    a[i][j].im += w * x * rr;
-                }
+                target[i][j] += factor * rr;
             }
         }
-        solve_small(&mut a, &mut b, n)?;
-        Some(b[..n].to_vec())
+        system.solve()
     }
 
     /// New coefficients from the response (per metre of input) `q` at angular frequency `w`.
@@ -432,6 +427,19 @@ impl Linearizer {
     /// (bins of width `step_hz`), for the input PSD `input_psd` (m²/Hz, at the first wheel) and
     /// the input pattern `pattern(f)` (the wheelbase delays); iterated to a fixed point.
     pub fn statistical(
+        &self,
+        frequencies: &[f64],
+        step_hz: f64,
+        input_psd: &[f64],
+        pattern: &(dyn Fn(f64) -> Vec<C64> + Sync),
+    ) -> StatisticalLinearization {
+        // One hand-over to the thread pool for the whole iteration, rather than one per
+        // iteration's parallel loop (each costs a wake-up of the pool's threads).
+        rayon::scope(|_| self.statistical_in_pool(frequencies, step_hz, input_psd, pattern))
+    }
+
+    /// [`Linearizer::statistical`], run on a thread of the pool.
+    fn statistical_in_pool(
         &self,
         frequencies: &[f64],
         step_hz: f64,

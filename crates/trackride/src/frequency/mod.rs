@@ -4,7 +4,7 @@
 pub mod linearize;
 
 pub use crate::linalg::C64;
-use crate::linalg::{self, CMatrix};
+use crate::linalg::{self, CMatrix, Matrix};
 use crate::model::LinearModel;
 
 /// Dynamic stiffness K − ω²M + jωC at `frequency_hz`.
@@ -67,62 +67,119 @@ pub fn input_vector(pattern: InputPattern, wheel_positions: &[f64], frequency_hz
 /// Response of the coordinates to the input pattern `u` at `frequency_hz`: H·u, i.e. the
 /// solution of (K − ω²M + jωC) q = K_f u. `None` at an undamped resonance.
 pub fn coordinate_response(model: &LinearModel, frequency_hz: f64, u: &[C64]) -> Option<Vec<C64>> {
-    let n = model.mass.nrows();
-    if n > SMALL {
-        let h = response_matrix(model, frequency_hz)?;
-        return Some((0..h.nrows()).map(|i| (0..h.ncols()).map(|j| h[(i, j)] * u[j]).sum()).collect());
-    }
-    let w = std::f64::consts::TAU * frequency_hz;
-    let mut a = [[C64::new(0.0, 0.0); SMALL]; SMALL];
-    let mut b = [C64::new(0.0, 0.0); SMALL];
-    for (i, (row, bi)) in a.iter_mut().zip(b.iter_mut()).enumerate().take(n) {
-        for (j, x) in row.iter_mut().enumerate().take(n) {
-            *x = C64::new(model.stiffness[(i, j)] - w * w * model.mass[(i, j)], w * model.damping[(i, j)]);
+    match model.mass.nrows() {
+        0..=8 => coordinate_response_in::<8>(model, frequency_hz, u),
+        9..=SMALL => coordinate_response_in::<SMALL>(model, frequency_hz, u),
+        _ => {
+            let h = response_matrix(model, frequency_hz)?;
+            Some((0..h.nrows()).map(|i| (0..h.ncols()).map(|j| h[(i, j)] * u[j]).sum()).collect())
         }
-        *bi = u.iter().enumerate().map(|(k, uk)| uk * model.input[(i, k)]).sum();
     }
-    solve_small(&mut a, &mut b, n)?;
-    Some(b[..n].to_vec())
 }
 
-/// Largest system solved on the stack by [`coordinate_response`].
+/// [`coordinate_response`] solved on the stack in a [`SmallSystem`] of capacity N.
+fn coordinate_response_in<const N: usize>(model: &LinearModel, frequency_hz: f64, u: &[C64]) -> Option<Vec<C64>> {
+    let w = std::f64::consts::TAU * frequency_hz;
+    let mut system = SmallSystem::<N>::new(model.mass.nrows());
+    system.set_base(&model.stiffness, &model.mass, &model.input, w, u);
+    for i in 0..system.n {
+        for j in 0..system.n {
+            system.im[i][j] = w * model.damping[(i, j)];
+        }
+    }
+    system.solve()
+}
+
+/// Largest system solved on the stack.
 pub(crate) const SMALL: usize = 16;
 
-/// Gaussian elimination with partial pivoting of the n×n leading block of `a` x = `b`, in place
-/// (x in `b`); `None` if singular.
-pub(crate) fn solve_small(a: &mut [[C64; SMALL]; SMALL], b: &mut [C64; SMALL], n: usize) -> Option<()> {
-    // Squared moduli throughout: no square roots in the pivot search.
-    let scale2 = (0..n).flat_map(|i| (0..n).map(move |j| (i, j))).fold(0.0_f64, |m, (i, j)| m.max(a[i][j].norm_sqr()));
-    for col in 0..n {
-        let pivot = (col..n).max_by(|&p, &q| a[p][col].norm_sqr().total_cmp(&a[q][col].norm_sqr()))?;
-        let p2 = a[pivot][col].norm_sqr();
-        if p2 <= 1e-28 * scale2 || !p2.is_finite() {
-            return None;
-        }
-        a.swap(col, pivot);
-        b.swap(col, pivot);
-        let inv = C64::new(1.0, 0.0) / a[col][col];
-        for row in col + 1..n {
-            let factor = a[row][col] * inv;
-            if factor.norm_sqr() == 0.0 {
-                continue;
+/// A complex linear system A x = b of order n ≤ N on the stack, real and imaginary parts held
+/// apart (the elimination's inner loop is then plain real arithmetic over contiguous rows).
+#[derive(Debug, Clone)]
+pub(crate) struct SmallSystem<const N: usize> {
+    /// Order of the system.
+    pub n: usize,
+    /// Re A (leading n×n block).
+    pub re: [[f64; N]; N],
+    /// Im A.
+    pub im: [[f64; N]; N],
+    /// Re b.
+    pub b_re: [f64; N],
+    /// Im b.
+    pub b_im: [f64; N],
+}
+
+impl<const N: usize> SmallSystem<N> {
+    /// A zero system of order `n` (n ≤ N).
+    pub fn new(n: usize) -> Self {
+        debug_assert!(n <= N);
+        SmallSystem { n, re: [[0.0; N]; N], im: [[0.0; N]; N], b_re: [0.0; N], b_im: [0.0; N] }
+    }
+
+    /// Re A = K − ω²M and b = K_f u (the parts that do not depend on the damping).
+    pub fn set_base(&mut self, stiffness: &Matrix, mass: &Matrix, input: &Matrix, w: f64, u: &[C64]) {
+        for i in 0..self.n {
+            for j in 0..self.n {
+                self.re[i][j] = stiffness[(i, j)] - w * w * mass[(i, j)];
             }
-            let (top, bottom) = a.split_at_mut(row);
-            for (x, p) in bottom[0][col..n].iter_mut().zip(&top[col][col..n]) {
-                *x -= factor * p;
-            }
-            let t = b[col];
-            b[row] -= factor * t;
+            let b: C64 = u.iter().enumerate().map(|(k, uk)| uk * input[(i, k)]).sum();
+            (self.b_re[i], self.b_im[i]) = (b.re, b.im);
         }
     }
-    for row in (0..n).rev() {
-        let mut x = b[row];
-        for k in row + 1..n {
-            x -= a[row][k] * b[k];
+
+    /// Gaussian elimination with partial pivoting (squared moduli in the pivot search: no
+    /// square roots); the solution x, or `None` if A is singular to working precision.
+    pub fn solve(mut self) -> Option<Vec<C64>> {
+        let n = self.n;
+        let modulus2 = |s: &Self, i: usize, j: usize| s.re[i][j] * s.re[i][j] + s.im[i][j] * s.im[i][j];
+        let mut scale2 = 0.0_f64;
+        for i in 0..n {
+            for j in 0..n {
+                scale2 = scale2.max(modulus2(&self, i, j));
+            }
         }
-        b[row] = x / a[row][row];
+        for col in 0..n {
+            let (mut pivot, mut best) = (col, modulus2(&self, col, col));
+            for row in col + 1..n {
+                let m = modulus2(&self, row, col);
+                if m > best {
+                    (pivot, best) = (row, m);
+                }
+            }
+            if !(best > 1e-28 * scale2 && best.is_finite()) {
+                return None;
+            }
+            if pivot != col {
+                self.re.swap(col, pivot);
+                self.im.swap(col, pivot);
+                self.b_re.swap(col, pivot);
+                self.b_im.swap(col, pivot);
+            }
+            // 1 / pivot.
+            let (inv_re, inv_im) = (self.re[col][col] / best, -self.im[col][col] / best);
+            let (top_re, top_im) = (self.re[col], self.im[col]);
+            let (top_b_re, top_b_im) = (self.b_re[col], self.b_im[col]);
+            for row in col + 1..n {
+                let (a_re, a_im) = (self.re[row][col], self.im[row][col]);
+                let (f_re, f_im) = (a_re * inv_re - a_im * inv_im, a_re * inv_im + a_im * inv_re);
+                for j in col..n {
+                    self.re[row][j] -= f_re * top_re[j] - f_im * top_im[j];
+                    self.im[row][j] -= f_re * top_im[j] + f_im * top_re[j];
+                }
+                self.b_re[row] -= f_re * top_b_re - f_im * top_b_im;
+                self.b_im[row] -= f_re * top_b_im + f_im * top_b_re;
+            }
+        }
+        let mut x = vec![C64::new(0.0, 0.0); n];
+        for row in (0..n).rev() {
+            let mut v = C64::new(self.b_re[row], self.b_im[row]);
+            for (k, xk) in x.iter().enumerate().skip(row + 1) {
+                v -= C64::new(self.re[row][k], self.im[row][k]) * xk;
+            }
+            x[row] = v / C64::new(self.re[row][row], self.im[row][row]);
+        }
+        Some(x)
     }
-    Some(())
 }
 
 /// The output `row · q` of a coordinate response.
