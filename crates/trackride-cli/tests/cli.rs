@@ -177,7 +177,7 @@ fn readme_commands_and_example_run() {
         assert!(out.status.success(), "README command `{command}` failed: {}", stderr(&out));
         ran += 1;
     }
-    assert_eq!(ran, 30, "README command list changed");
+    assert_eq!(ran, 32, "README command list changed");
 }
 
 #[test]

@@ -289,6 +289,36 @@ fn plot_writes_png_of_800_by_500_and_svg() {
 }
 
 #[test]
+fn terrain_and_ride_limit_plots() {
+    let dir = scratch("plot-limit");
+    let png = dir.join("pave.png");
+    let out = trackride(&["terrain", "show", "belgian-pave", "--plot", png.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(String::from_utf8_lossy(&out.stdout).contains("psd_m3"), "table output unchanged");
+    assert_eq!(png_size(&png), (800, 500));
+
+    let limit = |scales: &str, file: &str| {
+        let path = dir.join(file);
+        let base = ["ride-limit", "--vehicle", "m113a1", "--model", "II", "--terrain", "pasture"];
+        let mut args = base.to_vec();
+        args.extend(["--roughness-scales", scales, "--plot", path.to_str().unwrap()]);
+        let out = trackride(&args);
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        std::fs::read_to_string(&path).unwrap()
+    };
+    // One roughness: power against speed, the limit and the crossing marked.
+    let svg = limit("1", "one.svg");
+    for text in ["speed (km/h)", "total absorbed power (W)", "limit 6 W", "ride-limited"] {
+        assert!(svg.contains(text), "one-roughness plot lacks `{text}`");
+    }
+    assert!(svg.contains("<circle"), "no crossing marker");
+    // Several: the ride-limited speed against rms elevation.
+    let svg = limit("0.25,0.5,1", "curve.svg");
+    assert!(svg.contains("rms elevation") && svg.contains("ride-limited speed (km/h)") && svg.contains("<polyline"));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
 fn plot_refuses_an_unknown_extension_before_computing() {
     let out = trackride(&["modes", "--vehicle", "m113a1", "--model", "I", "--plot", "modes.pdf"]);
     assert_eq!(out.status.code(), Some(2));

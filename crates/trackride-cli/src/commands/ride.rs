@@ -342,6 +342,22 @@ pub fn ride_chart(what: &str, results: &[RideQuality], over_speed: bool) -> Char
     )
 }
 
+/// The roughness PSD of `spectrum` (named `name`), log-log: a curve over the range of
+/// `frequencies` (a decade around a single one) and markers at `frequencies` themselves.
+fn spectrum_chart(name: &str, spectrum: &TerrainSpectrum, frequencies: &[f64]) -> Chart {
+    let lo = frequencies.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = frequencies.iter().copied().fold(0.0_f64, f64::max);
+    let (lo, hi) = if hi > lo { (lo, hi) } else { (lo / 3.0, lo * 3.0) };
+    let curve = trackride::frequency::log_grid(lo, hi, 200).into_iter().map(|w| (w, spectrum.psd(w))).collect();
+    let marks = frequencies.iter().map(|&w| (w, spectrum.psd(w))).collect();
+    Chart::new(
+        format!("Roughness spectrum: {name}"),
+        Axis::log("spatial frequency Ω (cycles/m)"),
+        Axis::log("roughness PSD Φ(Ω) (m³)"),
+        vec![Series::line(name, curve, 0), Series::line("tabulated", marks, 1).styled(Style::Markers)],
+    )
+}
+
 /// `terrain` actions.
 #[derive(clap::Subcommand)]
 pub enum TerrainAction {
@@ -356,6 +372,10 @@ pub enum TerrainAction {
         /// Spatial frequencies, cycles/m (start:stop:step or a list).
         #[arg(long, default_value = "0.05,0.1,0.2,0.5,1,2,5", value_parser = parse_grid)]
         frequencies: Grid,
+        /// Also plot the spectrum, log-log over the range of the frequencies (FILE.png or
+        /// FILE.svg), with the tabulated points marked.
+        #[arg(long)]
+        plot: Option<std::path::PathBuf>,
     },
 }
 
@@ -371,10 +391,16 @@ pub fn run_terrain(action: &TerrainAction) -> CliResult {
             print(&t.to_text())
         }
         TerrainAction::Synth(args) => crate::commands::study::run_synth(args),
-        TerrainAction::Show { terrain: name, frequencies } => {
+        TerrainAction::Show { terrain: name, frequencies, plot } => {
+            if let Some(path) = plot {
+                crate::plot::file_kind(path)?;
+            }
             let s = terrain(name, 1.0)?;
             if let Some(f) = frequencies.0.iter().find(|f| !(f.is_finite() && **f > 0.0)) {
                 return Err(bad(format!("spatial frequencies must be positive, got {f} cycles/m")));
+            }
+            if let Some(path) = plot {
+                spectrum_chart(name, &s, &frequencies.0).write(path)?;
             }
             let mut t = TextTable::new(&["spatial_frequency_cycles_per_m", "psd_m3"]);
             for f in &frequencies.0 {

@@ -4,13 +4,14 @@
 use crate::commands::{Grid, ModelArgs, json, load_vehicle, parse_grid, progress};
 use crate::fail::{CliError, CliResult};
 use crate::output::{Format, TextTable, print, sig, write_atomic};
+use crate::plot::{Axis, Chart, Series, Style};
 use crate::sweep_file::{Cell, FileFormat, Identity, Kind, Row, SweepTable, column_kinds};
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 use trackride::frequency::linearize::LinearizationOptions;
 use trackride::model::RideModel;
 use trackride::random::RandomOptions;
-use trackride::ride::limit::{DEFAULT_LIMIT_W, PowerLimit, ride_limit_curve};
+use trackride::ride::limit::{DEFAULT_LIMIT_W, PowerLimit, RoughnessPoint, ride_limit_curve};
 use trackride::ride::monte_carlo::{MonteCarlo, MonteCarloOptions, time_domain_power};
 use trackride::ride::quality::ride_quality;
 use trackride::study::sweep::{Design, Metric, Sweep, Variation};
@@ -314,10 +315,17 @@ pub struct LimitArgs {
     /// Output format.
     #[arg(long, value_enum, default_value = "table")]
     pub format: Format,
+    /// Also plot (FILE.png or FILE.svg): with one roughness scale, total absorbed power
+    /// against speed with the limit; with several, the ride-limited speed against rms elevation.
+    #[arg(long)]
+    pub plot: Option<PathBuf>,
 }
 
 /// Runs `ride-limit`.
 pub fn run_limit(args: &LimitArgs) -> CliResult {
+    if let Some(path) = &args.plot {
+        crate::plot::file_kind(path)?;
+    }
     let vehicle = load_vehicle(&args.target.vehicle, &args.target.sets)?;
     let model = RideModel::new(&vehicle, args.target.model)?;
     let spectrum = terrain(&args.terrain, 1.0)?;
@@ -345,6 +353,9 @@ pub fn run_limit(args: &LimitArgs) -> CliResult {
         &args.roughness_scales.0,
     )
     .map_err(|e| bad(e.to_string()))?;
+    if let Some(path) = &args.plot {
+        limit_chart(&curve, args, &vehicle.name).write(path)?;
+    }
     match args.format {
         Format::Json => print(&json(
             &serde_json::json!({"vehicle": vehicle.name, "model": args.target.model.as_str(), "terrain": args.terrain, "limit_w": args.limit_w, "band_hz": args.band, "curve": curve}),
@@ -369,6 +380,47 @@ pub fn run_limit(args: &LimitArgs) -> CliResult {
             print(&if args.format == Format::Csv { t.to_csv() } else { t.to_text() })
         }
     }
+}
+
+/// The `ride-limit` plot: for one roughness, the swept total absorbed power against speed, the
+/// limit (dashed) and the crossing; for several, the ride-limited speed against rms elevation
+/// (roughnesses without a crossing inside the sweep left out: over the limit already at its
+/// lowest speed, or below it at every speed).
+fn limit_chart(curve: &[RoughnessPoint], args: &LimitArgs, vehicle: &str) -> Chart {
+    let model = args.target.model.as_str();
+    let band = format!("{}-{} Hz", args.band.0, args.band.1);
+    if let [point] = curve {
+        let sweep = &point.limit.sweep;
+        let speeds = || sweep.iter().map(|p| p.0);
+        let (lo, hi) = (speeds().fold(f64::INFINITY, f64::min), speeds().fold(0.0_f64, f64::max));
+        let mut series = vec![
+            Series::line(format!("total absorbed power, {band}"), sweep.clone(), 0),
+            Series::line(format!("limit {} W", args.limit_w), vec![(lo, args.limit_w), (hi, args.limit_w)], 1)
+                .styled(Style::Dashed),
+        ];
+        if let Some(v) = point.limit.speed_kmh {
+            series.push(
+                Series::line(format!("ride-limited {v:.1} km/h"), vec![(v, args.limit_w)], 2).styled(Style::Markers),
+            );
+        }
+        return Chart::new(
+            format!("{vehicle}, Model {model}, {}: absorbed power against speed", args.terrain),
+            Axis::linear_from_zero("speed (km/h)"),
+            Axis::linear_from_zero("total absorbed power (W)"),
+            series,
+        );
+    }
+    let points = curve
+        .iter()
+        .filter(|p| !p.limit.above_at_lowest)
+        .filter_map(|p| Some((100.0 * p.rms_elevation_m, p.limit.speed_kmh?)))
+        .collect();
+    Chart::new(
+        format!("{vehicle}, Model {model}, scaled {}: ride-limited speed ({} W, {band})", args.terrain, args.limit_w),
+        Axis::linear("rms elevation, 0.05-5 cycles/m (cm)"),
+        Axis::linear_from_zero("ride-limited speed (km/h)"),
+        vec![Series::line("ride-limited speed", points, 0)],
+    )
 }
 
 /// Options of `trackride monte-carlo`.
