@@ -289,7 +289,7 @@ fn plot_writes_png_of_800_by_500_and_svg() {
 }
 
 #[test]
-fn terrain_and_ride_limit_plots() {
+fn terrain_ride_limit_and_monte_carlo_plots() {
     let dir = scratch("plot-limit");
     let png = dir.join("pave.png");
     let out = trackride(&["terrain", "show", "belgian-pave", "--plot", png.to_str().unwrap()]);
@@ -315,6 +315,15 @@ fn terrain_and_ride_limit_plots() {
     // Several: the ride-limited speed against rms elevation.
     let svg = limit("0.25,0.5,1", "curve.svg");
     assert!(svg.contains("rms elevation") && svg.contains("ride-limited speed (km/h)") && svg.contains("<polyline"));
+
+    // The Monte Carlo check: four density curves (time and frequency domain, two axes).
+    let path = dir.join("mc.svg");
+    let args = ["monte-carlo", "--vehicle", "m113a1", "--model", "II", "--terrain", "pasture", "--length", "200"];
+    let out = trackride(&[&args[..], &["--plot", path.to_str().unwrap()]].concat());
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let svg = std::fs::read_to_string(&path).unwrap();
+    assert!(svg.contains("absorbed power density (W/Hz)") && svg.contains("fore-aft, statistical"));
+    assert!(count(&svg, "<polyline") >= 4, "expected the four density curves");
     let _ = std::fs::remove_dir_all(&dir);
 }
 

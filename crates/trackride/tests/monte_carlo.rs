@@ -4,10 +4,49 @@
 
 use trackride::model::{ModelKind, RideModel};
 use trackride::random::{RandomLinearization, RandomOptions};
-use trackride::ride::monte_carlo::{MonteCarloOptions, time_domain_power};
-use trackride::ride::quality::ride_quality;
+use trackride::ride::monte_carlo::{MonteCarloOptions, PowerDensity, time_domain_power};
+use trackride::ride::quality::{RideQuality, ride_quality};
 use trackride::terrain::spectrum::TerrainSpectrum;
 use trackride::vehicle::Vehicle;
+
+/// Where the power is: the vertical and fore-aft power in each octave band from 0.125 to 16 Hz,
+/// time domain (Welch density) against frequency domain (bins), for the bands that carry at
+/// least 2 % of the axis's total. Measured: vertical 1-2 Hz −8.2 %, 2-4 Hz −17.3 %, 4-8 Hz
+/// −1.0 %, 8-16 Hz +6.1 %; fore-aft 0.5-1 Hz +3.6 %, 1-2 Hz −4.6 %, 2-4 Hz −7.1 % (frequency
+/// domain against time domain). The statistical linearization has one coefficient per element
+/// for the whole band, fitted to the total rms velocity, so it gets the total right (−1.9 %)
+/// but not the share of every band: it is 17 % low between the hull modes and the wheel hop,
+/// 6 % high above 8 Hz. Held within 20 %.
+fn octave_bands_agree(density: &PowerDensity, fd: &RideQuality) {
+    let df = density.frequencies_hz[1] - density.frequencies_hz[0];
+    let band = |f: &[f64], v: &[f64], lo: f64, hi: f64, width: f64| -> f64 {
+        f.iter().zip(v).filter(|(f, _)| **f >= lo && **f < hi).map(|(_, p)| p * width).sum()
+    };
+    for (name, td, fdv) in [
+        ("vertical", &density.vertical_w_per_hz, &fd.vertical_contributions_w),
+        ("fore-aft", &density.horizontal_w_per_hz, &fd.horizontal_contributions_w),
+    ] {
+        let total: f64 = fdv.iter().sum();
+        let mut checked = 0;
+        for k in 0..7 {
+            let (lo, hi) = (0.125 * 2f64.powi(k), 0.25 * 2f64.powi(k));
+            // Both over the same frequency interval: the bins centred in [lo, hi) cover
+            // [lo, hi) shifted down by half a bin.
+            let half_bin = 0.5 * (fd.frequencies_hz[1] - fd.frequencies_hz[0]);
+            let t = band(&density.frequencies_hz, td, lo - half_bin, hi - half_bin, df);
+            let f = band(&fd.frequencies_hz, fdv, lo, hi, 1.0);
+            eprintln!(
+                "{name} {lo}-{hi} Hz: time domain {t:.4} W, frequency domain {f:.4} W ({:+.1} %)",
+                100.0 * (f - t) / t
+            );
+            if f > 0.02 * total {
+                assert!(((f - t) / t).abs() < 0.20, "{name} {lo}-{hi} Hz: {f} W against {t} W");
+                checked += 1;
+            }
+        }
+        assert!(checked >= 3, "{name}: only {checked} bands carry 2 % of the power");
+    }
+}
 
 #[test]
 fn frequency_domain_against_direct_integration() {
@@ -43,6 +82,7 @@ fn frequency_domain_against_direct_integration() {
         if lin == RandomLinearization::Statistical {
             // Measured -1.9 %; held within twice the estimate's standard error plus 1 %.
             assert!(err.abs() < 2.0 * td.relative_standard_error + 0.01, "statistical {:+.1} %", 100.0 * err);
+            octave_bands_agree(&td.density, &fd);
         }
     }
     assert!(best < 0.10, "best linearization reading is {:.1} % off", 100.0 * best);

@@ -12,8 +12,8 @@ use trackride::frequency::linearize::LinearizationOptions;
 use trackride::model::RideModel;
 use trackride::random::RandomOptions;
 use trackride::ride::limit::{DEFAULT_LIMIT_W, PowerLimit, RoughnessPoint, ride_limit_curve};
-use trackride::ride::monte_carlo::{MonteCarlo, MonteCarloOptions, time_domain_power};
-use trackride::ride::quality::ride_quality;
+use trackride::ride::monte_carlo::{MonteCarlo, MonteCarloOptions, TimeDomainPower, time_domain_power};
+use trackride::ride::quality::{RideQuality, ride_quality};
 use trackride::study::sweep::{Design, Metric, Sweep, Variation};
 use trackride::terrain::synthesis::{SynthesisOptions, synthesize};
 
@@ -444,11 +444,18 @@ pub struct MonteCarloArgs {
     /// Output format.
     #[arg(long, value_enum, default_value = "table")]
     pub format: Format,
+    /// Also plot (FILE.png or FILE.svg) the absorbed-power density at the driver's seat against
+    /// frequency: the time domain's (Welch) beside the statistical frequency domain's.
+    #[arg(long)]
+    pub plot: Option<PathBuf>,
 }
 
 /// Runs `monte-carlo`: the frequency-domain absorbed power for both linearization readings
 /// against the nonlinear time domain over a synthesized terrain.
 pub fn run_monte_carlo(args: &MonteCarloArgs) -> CliResult {
+    if let Some(path) = &args.plot {
+        crate::plot::file_kind(path)?;
+    }
     let vehicle = load_vehicle(&args.target.vehicle, &args.target.sets)?;
     let model = RideModel::new(&vehicle, args.target.model)?;
     let spectrum = terrain(&args.terrain, 1.0)?;
@@ -464,6 +471,9 @@ pub fn run_monte_carlo(args: &MonteCarloArgs) -> CliResult {
     for choice in [LinearizationChoice::Statistical, LinearizationChoice::Harmonic, LinearizationChoice::Thesis] {
         let o = random_options(choice, None)?;
         let fd = ride_quality(&model, &spectrum, args.speed_kmh, &o, &[(0.1, base.max_hz)]).map_err(failure)?;
+        if let (Some(path), LinearizationChoice::Statistical) = (&args.plot, choice) {
+            density_chart(&fd, &td, args, &vehicle.name, o.step_hz).write(path)?;
+        }
         let r = MonteCarlo::combine(&fd, &td);
         rows.push((format!("{choice:?}").to_lowercase(), r));
     }
@@ -495,6 +505,31 @@ pub fn run_monte_carlo(args: &MonteCarloArgs) -> CliResult {
             print(&if args.format == Format::Csv { t.to_csv() } else { t.to_text() })
         }
     }
+}
+
+/// The `monte-carlo` plot: absorbed-power density against frequency, vertical and fore-aft,
+/// from the time domain's Welch spectra (solid) and, drawn over them, the frequency domain's
+/// bins (dashed, in other colours).
+fn density_chart(fd: &RideQuality, td: &TimeDomainPower, args: &MonteCarloArgs, vehicle: &str, bin_hz: f64) -> Chart {
+    let d = &td.density;
+    let welch = |v: &[f64]| d.frequencies_hz.iter().copied().zip(v.iter().copied()).collect();
+    let bins = |v: &[f64]| fd.frequencies_hz.iter().zip(v).map(|(f, w)| (*f, w / bin_hz)).collect();
+    Chart::new(
+        format!(
+            "{vehicle}, Model {}, {} at {} km/h: where the power is",
+            args.target.model.as_str(),
+            args.terrain,
+            args.speed_kmh
+        ),
+        Axis::linear("frequency (Hz)"),
+        Axis::log("absorbed power density (W/Hz)"),
+        vec![
+            Series::line("vertical, time domain", welch(&d.vertical_w_per_hz), 0),
+            Series::line("fore-aft, time domain", welch(&d.horizontal_w_per_hz), 1),
+            Series::line("vertical, statistical", bins(&fd.vertical_contributions_w), 2).styled(Style::Dashed),
+            Series::line("fore-aft, statistical", bins(&fd.horizontal_contributions_w), 3).styled(Style::Dashed),
+        ],
+    )
 }
 
 /// Options of `trackride terrain synth`.

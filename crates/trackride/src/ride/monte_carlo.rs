@@ -82,6 +82,21 @@ pub struct TimeDomainPower {
     pub relative_standard_error: f64,
     /// Simulated time, s.
     pub simulated_s: f64,
+    /// Absorbed-power density from the Welch spectra, over 0.1–max Hz: which frequencies carry
+    /// the power (compare [`super::quality::RideQuality::vertical_contributions_w`] divided by
+    /// the bin width).
+    pub density: PowerDensity,
+}
+
+/// Absorbed power per unit frequency, K(f)·S_a(f), at the driver's seat.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PowerDensity {
+    /// Frequencies, Hz.
+    pub frequencies_hz: Vec<f64>,
+    /// Vertical, W/Hz.
+    pub vertical_w_per_hz: Vec<f64>,
+    /// Fore-aft, W/Hz.
+    pub horizontal_w_per_hz: Vec<f64>,
 }
 
 /// Runs the Monte Carlo check at `speed_kmh`: the frequency-domain result with `random` and
@@ -199,24 +214,33 @@ pub fn time_domain_power(
     let m = blocks.iter().sum::<f64>() / blocks.len().max(1) as f64;
     let var = blocks.iter().map(|b| (b - m).powi(2)).sum::<f64>() / (blocks.len().max(2) - 1) as f64;
     let relative_standard_error = (var / blocks.len().max(1) as f64).sqrt() / m;
-    let welch = |axis: Axis, a: &[f64]| -> Result<f64, QualityError> {
+    // Absorbed-power density K(f)·S_a(f) on the Welch lines inside 0.1–max Hz: (frequencies,
+    // density), and the line spacing.
+    let welch = |axis: Axis, a: &[f64]| -> Result<(Vec<(f64, f64)>, f64), QualityError> {
         let psd =
             welch_psd(&a[skip.min(a.len())..], fs, 1 << 14).map_err(|e| QualityError::Transient(e.to_string()))?;
-        Ok(psd
+        let lines = psd
             .frequencies
             .iter()
             .zip(&psd.density)
             .filter(|(f, _)| **f >= 0.1 - 0.5 * psd.resolution && **f <= random.max_hz + 0.5 * psd.resolution)
-            .map(|(f, s)| coefficient(axis, *f) * s * psd.resolution)
-            .sum())
+            .map(|(f, s)| (*f, coefficient(axis, *f) * s))
+            .collect();
+        Ok((lines, psd.resolution))
     };
-    let welch_total_w = welch(Axis::Vertical, &av)? + welch(Axis::Horizontal, &ah)?;
+    let ((vertical, df), (horizontal, _)) = (welch(Axis::Vertical, &av)?, welch(Axis::Horizontal, &ah)?);
+    let welch_total_w = vertical.iter().chain(&horizontal).map(|(_, d)| d * df).sum();
     Ok(TimeDomainPower {
         vertical_w: tv,
         horizontal_w: th,
         welch_total_w,
         relative_standard_error,
         simulated_s: duration_s,
+        density: PowerDensity {
+            frequencies_hz: vertical.iter().map(|p| p.0).collect(),
+            vertical_w_per_hz: vertical.iter().map(|p| p.1).collect(),
+            horizontal_w_per_hz: horizontal.iter().map(|p| p.1).collect(),
+        },
     })
 }
 
