@@ -561,25 +561,11 @@ fn shards_of_different_amplitudes_do_not_merge() {
     let shard = |k: usize, amplitude: &str| {
         let out = dir.join(format!("part{k}.csv"));
         let shard = format!("{k}/2");
-        ok(&[
-            "sweep",
-            "--vehicle",
-            "m113a2",
-            "--model",
-            "II",
-            "--vary",
-            "shock_absorbers[1].c1_ns_per_m=30000:60000:2",
-            "--metrics",
-            "total_w",
-            "--linearization",
-            "harmonic",
-            "--amplitude-m",
-            amplitude,
-            "--shard",
-            &shard,
-            "--out",
-            out.to_str().unwrap(),
-        ]);
+        // The small sweep's vehicle, model and variation, one metric, harmonic linearization.
+        let mut args = SMALL_SWEEP[..7].to_vec();
+        args.extend(["--metrics", "total_w", "--linearization", "harmonic", "--amplitude-m", amplitude]);
+        args.extend(["--shard", &shard, "--out", out.to_str().unwrap()]);
+        ok(&args);
         out
     };
     let (a, b) = (shard(1, "0.005"), shard(2, "0.05"));
