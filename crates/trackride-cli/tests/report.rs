@@ -69,14 +69,31 @@ fn chromium() -> Option<PathBuf> {
 }
 
 /// Loads `page` in headless Chromium and returns (the DOM after loading, the console messages).
+/// A browser that has not finished within two minutes is killed and the test fails.
 fn load_in_chromium(browser: &Path, page: &Path, profile: &Path) -> (String, Vec<String>) {
-    let out = Command::new(browser)
+    let (dom, log) = (profile.join("dom.html"), profile.join("stderr.txt"));
+    let mut child = Command::new(browser)
         .args(["--headless", "--no-sandbox", "--disable-gpu", "--no-first-run", "--window-size=1280,900"])
         .args(["--enable-logging=stderr", "--v=0", "--dump-dom"])
         .arg(format!("--user-data-dir={}", profile.display()))
         .arg(format!("file://{}", page.display()))
-        .output()
+        .stdout(std::fs::File::create(&dom).unwrap())
+        .stderr(std::fs::File::create(&log).unwrap())
+        .spawn()
         .expect("run chromium");
+    let start = std::time::Instant::now();
+    let status = loop {
+        if let Some(status) = child.try_wait().unwrap() {
+            break status;
+        }
+        if start.elapsed() > std::time::Duration::from_secs(120) {
+            let _ = child.kill();
+            panic!("chromium did not finish loading {} within 120 s", page.display());
+        }
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    };
+    let out =
+        std::process::Output { status, stdout: std::fs::read(&dom).unwrap(), stderr: std::fs::read(&log).unwrap() };
     assert!(out.status.success(), "chromium failed: {}", String::from_utf8_lossy(&out.stderr));
     let log = String::from_utf8_lossy(&out.stderr);
     let console = log.lines().filter(|l| l.contains(":CONSOLE")).map(str::to_string).collect();
@@ -85,7 +102,9 @@ fn load_in_chromium(browser: &Path, page: &Path, profile: &Path) -> (String, Vec
 
 /// Appended to a copy of the page: after layout, writes one line per table, figure and SVG —
 /// its tag, id and rendered width × height in CSS pixels — into a `<pre>` that `--dump-dom` shows.
+/// It also logs one console line, so the test knows console messages are captured at all.
 const LAYOUT_PROBE: &str = r#"<pre id="layout-probe"></pre><script>
+console.log("trackride-console-check");
 const lines = [];
 for (const e of document.querySelectorAll("table, figure, svg")) {
   const r = e.getBoundingClientRect();
@@ -122,7 +141,10 @@ fn the_report_renders_in_headless_chromium_without_console_messages() {
     std::fs::write(&probe_page, html.replace("</body>", LAYOUT_PROBE)).unwrap();
     let (dom, console) = load_in_chromium(&browser, &probe_page, &profile);
     let _ = std::fs::remove_file(&probe_page);
-    assert!(console.is_empty(), "console messages: {console:#?}");
+    let (check, others): (Vec<String>, Vec<String>) =
+        console.into_iter().partition(|l| l.contains("trackride-console-check"));
+    assert_eq!(check.len(), 1, "this Chromium does not log console messages to stderr: the check above proves nothing");
+    assert!(others.is_empty(), "console messages: {others:#?}");
     let begin = dom.find("BEGIN\n").expect("the probe ran") + "BEGIN\n".len();
     let end = dom[begin..].find("\nEND").expect("the probe finished") + begin;
     let laid_out: Vec<&str> = dom[begin..end].lines().collect();
@@ -315,6 +337,14 @@ fn terrain_ride_limit_and_monte_carlo_plots() {
     // Several: the ride-limited speed against rms elevation.
     let svg = limit("0.25,0.5,1", "curve.svg");
     assert!(svg.contains("rms elevation") && svg.contains("ride-limited speed (km/h)") && svg.contains("<polyline"));
+    // No crossing at any roughness: the table is printed, the plot refused with a reason.
+    let empty = dir.join("empty.svg");
+    let base = ["ride-limit", "--vehicle", "m113a1", "--model", "II", "--terrain", "pasture", "--speeds", "5:20:5"];
+    let out = trackride(&[&base[..], &["--roughness-scales", "0.01,0.02", "--plot", empty.to_str().unwrap()]].concat());
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stdout).contains("below the limit at every speed"));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("no roughness scale has a ride-limited speed"));
+    assert!(!empty.exists());
 
     // The Monte Carlo check: four density curves (time and frequency domain, two axes).
     let path = dir.join("mc.svg");

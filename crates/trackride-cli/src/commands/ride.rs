@@ -343,7 +343,7 @@ pub fn ride_chart(what: &str, results: &[RideQuality], over_speed: bool) -> Char
 }
 
 /// The roughness PSD of `spectrum` (named `name`), log-log: a curve over the range of
-/// `frequencies` (a decade around a single one) and markers at `frequencies` themselves.
+/// `frequencies` (a factor 3 either side of a single one) and markers at `frequencies` themselves.
 fn spectrum_chart(name: &str, spectrum: &TerrainSpectrum, frequencies: &[f64]) -> Chart {
     let lo = frequencies.iter().copied().fold(f64::INFINITY, f64::min);
     let hi = frequencies.iter().copied().fold(0.0_f64, f64::max);
@@ -354,7 +354,7 @@ fn spectrum_chart(name: &str, spectrum: &TerrainSpectrum, frequencies: &[f64]) -
         format!("Roughness spectrum: {name}"),
         Axis::log("spatial frequency Ω (cycles/m)"),
         Axis::log("roughness PSD Φ(Ω) (m³)"),
-        vec![Series::line(name, curve, 0), Series::line("tabulated", marks, 1).styled(Style::Markers)],
+        vec![Series::line(name, curve, 0), Series::line("listed frequencies", marks, 1).styled(Style::Markers)],
     )
 }
 
@@ -373,7 +373,7 @@ pub enum TerrainAction {
         #[arg(long, default_value = "0.05,0.1,0.2,0.5,1,2,5", value_parser = parse_grid)]
         frequencies: Grid,
         /// Also plot the spectrum, log-log over the range of the frequencies (FILE.png or
-        /// FILE.svg), with the tabulated points marked.
+        /// FILE.svg), with the listed frequencies marked.
         #[arg(long)]
         plot: Option<std::path::PathBuf>,
     },

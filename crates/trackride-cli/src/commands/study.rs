@@ -353,10 +353,7 @@ pub fn run_limit(args: &LimitArgs) -> CliResult {
         &args.roughness_scales.0,
     )
     .map_err(|e| bad(e.to_string()))?;
-    if let Some(path) = &args.plot {
-        limit_chart(&curve, args, &vehicle.name).write(path)?;
-    }
-    match args.format {
+    let printed = match args.format {
         Format::Json => print(&json(
             &serde_json::json!({"vehicle": vehicle.name, "model": args.target.model.as_str(), "terrain": args.terrain, "limit_w": args.limit_w, "band_hz": args.band, "curve": curve}),
         )?),
@@ -379,6 +376,12 @@ pub fn run_limit(args: &LimitArgs) -> CliResult {
             }
             print(&if args.format == Format::Csv { t.to_csv() } else { t.to_text() })
         }
+    };
+    printed?;
+    // The plot after the table: a roughness range without any crossing still prints its table.
+    match &args.plot {
+        Some(path) => limit_chart(&curve, args, &vehicle.name)?.write(path),
+        None => Ok(()),
     }
 }
 
@@ -386,9 +389,12 @@ pub fn run_limit(args: &LimitArgs) -> CliResult {
 /// limit (dashed) and the crossing; for several, the ride-limited speed against rms elevation
 /// (roughnesses without a crossing inside the sweep left out: over the limit already at its
 /// lowest speed, or below it at every speed).
-fn limit_chart(curve: &[RoughnessPoint], args: &LimitArgs, vehicle: &str) -> Chart {
+fn limit_chart(curve: &[RoughnessPoint], args: &LimitArgs, vehicle: &str) -> Result<Chart, CliError> {
     let model = args.target.model.as_str();
     let band = format!("{}-{} Hz", args.band.0, args.band.1);
+    let terrain = |p: &RoughnessPoint| {
+        if p.scale == 1.0 { args.terrain.clone() } else { format!("{} × {}", args.terrain, p.scale) }
+    };
     if let [point] = curve {
         let sweep = &point.limit.sweep;
         let speeds = || sweep.iter().map(|p| p.0);
@@ -403,24 +409,31 @@ fn limit_chart(curve: &[RoughnessPoint], args: &LimitArgs, vehicle: &str) -> Cha
                 Series::line(format!("ride-limited {v:.1} km/h"), vec![(v, args.limit_w)], 2).styled(Style::Markers),
             );
         }
-        return Chart::new(
-            format!("{vehicle}, Model {model}, {}: absorbed power against speed", args.terrain),
+        return Ok(Chart::new(
+            format!("{vehicle}, Model {model}, {}: absorbed power against speed", terrain(point)),
             Axis::linear_from_zero("speed (km/h)"),
             Axis::linear_from_zero("total absorbed power (W)"),
             series,
-        );
+        ));
     }
-    let points = curve
+    let mut points: Vec<(f64, f64)> = curve
         .iter()
         .filter(|p| !p.limit.above_at_lowest)
         .filter_map(|p| Some((100.0 * p.rms_elevation_m, p.limit.speed_kmh?)))
         .collect();
-    Chart::new(
+    if points.is_empty() {
+        return Err(bad(
+            "--plot: no roughness scale has a ride-limited speed inside the speed sweep (see the table); widen --speeds or change --roughness-scales",
+        ));
+    }
+    points.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let line = Series::line("ride-limited speed", points.clone(), 0);
+    Ok(Chart::new(
         format!("{vehicle}, Model {model}, scaled {}: ride-limited speed ({} W, {band})", args.terrain, args.limit_w),
         Axis::linear("rms elevation, 0.05-5 cycles/m (cm)"),
         Axis::linear_from_zero("ride-limited speed (km/h)"),
-        vec![Series::line("ride-limited speed", points, 0)],
-    )
+        vec![line, Series::line("computed points", points, 0).styled(Style::Markers)],
+    ))
 }
 
 /// Options of `trackride monte-carlo`.

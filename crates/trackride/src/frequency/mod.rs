@@ -112,7 +112,7 @@ pub(crate) struct SmallSystem<const N: usize> {
 impl<const N: usize> SmallSystem<N> {
     /// A zero system of order `n` (n ≤ N).
     pub fn new(n: usize) -> Self {
-        debug_assert!(n <= N);
+        assert!(n <= N, "a system of order {n} in a SmallSystem of capacity {N}");
         SmallSystem { n, re: [[0.0; N]; N], im: [[0.0; N]; N], b_re: [0.0; N], b_im: [0.0; N] }
     }
 
@@ -128,14 +128,19 @@ impl<const N: usize> SmallSystem<N> {
     }
 
     /// Gaussian elimination with partial pivoting (squared moduli in the pivot search: no
-    /// square roots); the solution x, or `None` if A is singular to working precision.
+    /// square roots); the solution x, or `None` if A is singular to working precision or holds
+    /// a non-finite entry.
     pub fn solve(mut self) -> Option<Vec<C64>> {
         let n = self.n;
         let modulus2 = |s: &Self, i: usize, j: usize| s.re[i][j] * s.re[i][j] + s.im[i][j] * s.im[i][j];
         let mut scale2 = 0.0_f64;
         for i in 0..n {
             for j in 0..n {
-                scale2 = scale2.max(modulus2(&self, i, j));
+                let m = modulus2(&self, i, j);
+                if !m.is_finite() {
+                    return None;
+                }
+                scale2 = scale2.max(m);
             }
         }
         for col in 0..n {

@@ -14,6 +14,7 @@ use super::absorbed_power::{AbsorbedPowerFilter, Axis, coefficient};
 use super::quality::{QualityError, ride_quality};
 use crate::frequency::linearize::LinearizationOptions;
 use crate::model::RideModel;
+use crate::model::element::ElementKind;
 use crate::model::forces::{Contact, DamperLaw, ForceLaws, FrictionLaw};
 use crate::random::RandomOptions;
 use crate::signal::welch_psd;
@@ -133,23 +134,23 @@ impl MonteCarlo {
 /// `model` with the friction forces the linearization leaves out set to zero (the shock
 /// absorbers' without `damper_friction`, the linkages' without `linkage_friction`), so the time
 /// domain integrates the vehicle the frequency domain linearizes; the friction law itself is one
-/// for both.
-fn with_frictions<'a>(
-    model: &'a RideModel,
-    elements: &LinearizationOptions,
-) -> Result<Cow<'a, RideModel>, QualityError> {
+/// for both. A copy of `model`, changed in those forces only.
+fn with_frictions<'a>(model: &'a RideModel, elements: &LinearizationOptions) -> Cow<'a, RideModel> {
     if elements.damper_friction && elements.linkage_friction {
-        return Ok(Cow::Borrowed(model));
+        return Cow::Borrowed(model);
     }
-    let mut vehicle = model.vehicle.clone();
+    let mut copy = model.clone();
     if !elements.damper_friction {
-        vehicle.shock_absorbers.iter_mut().for_each(|sa| sa.friction_n = 0.0);
+        copy.vehicle.shock_absorbers.iter_mut().for_each(|sa| sa.friction_n = 0.0);
     }
     if !elements.linkage_friction {
-        vehicle.stations.iter_mut().for_each(|s| s.linkage_friction_n = 0.0);
+        for e in &mut copy.elements {
+            if let ElementKind::LinkageFriction { force } = &mut e.kind {
+                *force = 0.0;
+            }
+        }
     }
-    let without = RideModel::new(&vehicle, model.kind).map_err(|e| QualityError::Transient(e.to_string()))?;
-    Ok(Cow::Owned(without))
+    Cow::Owned(copy)
 }
 
 /// The time-domain side of the check: synthesize, integrate, estimate (see the module doc).
@@ -194,7 +195,7 @@ pub fn time_domain_power(
         laws,
         record: Record::Accelerations,
     };
-    let model = &with_frictions(model, &random.elements)?;
+    let model = &with_frictions(model, &random.elements);
     let run = simulate(model, &excitation, &transient).map_err(|e| QualityError::Transient(e.to_string()))?;
     let pick = |name: &str| run.channel(name).map(|c| c.values.clone()).unwrap_or_default();
     let (av, ah) = (pick("driver_vertical_acc_m_s2"), pick("driver_longitudinal_acc_m_s2"));
@@ -248,39 +249,40 @@ pub fn time_domain_power(
 mod tests {
     use super::*;
     use crate::model::ModelKind;
-    use crate::model::element::ElementKind;
     use crate::vehicle::Vehicle;
 
-    /// Total linkage friction force of the model's elements, N.
-    fn linkage_friction(model: &RideModel) -> f64 {
-        model
-            .elements
-            .iter()
-            .map(|e| match e.kind {
-                ElementKind::LinkageFriction { force } => force,
-                _ => 0.0,
-            })
-            .sum()
-    }
-
-    fn damper_friction(model: &RideModel) -> f64 {
-        model.vehicle.shock_absorbers.iter().map(|sa| sa.friction_n).sum()
+    /// The friction magnitudes of the force laws the time domain compiles: (shock absorbers',
+    /// linkages'), N (what `simulate` integrates).
+    fn friction_forces(model: &RideModel) -> (f64, f64) {
+        use crate::model::forces::{ElementForces, ForceLaws, NonlinearModel};
+        // The ideal law: full magnitude at any velocity.
+        let laws = ForceLaws { friction: FrictionLaw::Ideal, ..ForceLaws::thesis() };
+        let nonlinear = NonlinearModel::new(model, laws);
+        let n = model.dof();
+        let qd: Vec<f64> = (1..=n).map(|k| k as f64).collect();
+        let (mut acc, mut record) = (vec![0.0; n], ElementForces::default());
+        let heights = vec![0.0; nonlinear.contact_points().len()];
+        nonlinear.accelerations(&vec![0.0; n], &qd, &heights, &mut acc, Some(&mut record));
+        let linkage = model.elements.iter().zip(&record.force);
+        let linkage = linkage.filter(|(e, _)| matches!(e.kind, ElementKind::LinkageFriction { .. }));
+        (record.damper_friction.iter().map(|f| f.abs()).sum(), linkage.map(|(_, f)| f.abs()).sum())
     }
 
     /// Each friction the linearization switches off is zeroed in the time-domain model, the
-    /// other kept as it was.
+    /// other kept as it was; the rest of the model is untouched.
     #[test]
     fn time_domain_keeps_only_the_linearized_frictions() -> Result<(), Box<dyn std::error::Error>> {
         let model = RideModel::new(&Vehicle::load("m113a1")?, ModelKind::IV)?;
-        assert!(damper_friction(&model) > 0.0 && linkage_friction(&model) > 0.0);
+        let (damper, linkage) = friction_forces(&model);
+        assert!(damper > 0.0 && linkage > 0.0);
         let both = LinearizationOptions::default();
-        assert!(matches!(with_frictions(&model, &both)?, Cow::Borrowed(_)));
-        let no_damper = with_frictions(&model, &LinearizationOptions { damper_friction: false, ..both })?;
-        assert_eq!(damper_friction(&no_damper), 0.0);
-        assert_eq!(linkage_friction(&no_damper), linkage_friction(&model));
-        let no_linkage = with_frictions(&model, &LinearizationOptions { linkage_friction: false, ..both })?;
-        assert_eq!(linkage_friction(&no_linkage), 0.0);
-        assert_eq!(damper_friction(&no_linkage), damper_friction(&model));
+        assert!(matches!(with_frictions(&model, &both), Cow::Borrowed(_)));
+        let no_damper = with_frictions(&model, &LinearizationOptions { damper_friction: false, ..both });
+        assert_eq!(friction_forces(&no_damper), (0.0, linkage));
+        let no_linkage = with_frictions(&model, &LinearizationOptions { linkage_friction: false, ..both });
+        assert_eq!(friction_forces(&no_linkage), (damper, 0.0));
+        assert_eq!(no_linkage.elements.len(), model.elements.len());
+        assert_eq!(no_linkage.hull_mass, model.hull_mass);
         Ok(())
     }
 }
