@@ -292,6 +292,43 @@ fn harmonic_reports_transmissibility() {
     assert!(stderr(&r).contains("Models III and IV"), "{}", stderr(&r));
 }
 
+/// `harmonic --comfort` rates the driver's vertical vibration: with the linear model the
+/// driver's amplitude is the linear transmissibility times the input (checked against `frf`),
+/// and Dieckmann's K below 5 Hz is d f² (d in mm).
+#[test]
+fn harmonic_comfort_rates_the_driver() {
+    let args = ["harmonic", "--vehicle", "m113a1", "--model", "I", "--freqs", "2,5", "--linear", "--comfort"];
+    let doc: serde_json::Value =
+        serde_json::from_str(&ok(&[&args[..], &["--amplitude", "0.01", "--format", "json"]].concat())).unwrap();
+    assert_eq!(doc["outputs"].as_array().unwrap().last().unwrap(), "driver-vertical");
+    let comfort = doc["driver_vertical_comfort"].as_array().unwrap();
+    let frf = ok(&[
+        "frf",
+        "--vehicle",
+        "m113a1",
+        "--model",
+        "I",
+        "--outputs",
+        "driver-vertical",
+        "--grid",
+        "2,5",
+        "--format",
+        "json",
+    ]);
+    let frf: serde_json::Value = serde_json::from_str(&frf).unwrap();
+    let magnitude = frf["outputs"][0]["magnitude"].as_array().unwrap();
+    for (c, m) in comfort.iter().zip(magnitude) {
+        let d = c["peak_displacement_m"].as_f64().unwrap();
+        let expected = 0.01 * m.as_f64().unwrap();
+        assert!((d - expected).abs() < 1e-6 * expected, "driver amplitude {d} against the linear {expected}");
+    }
+    let (d, k) = (comfort[0]["peak_displacement_m"].as_f64().unwrap(), comfort[0]["dieckmann_k"].as_f64().unwrap());
+    assert!((k - 1000.0 * d * 4.0).abs() < 1e-9 * k);
+    assert!(comfort.iter().all(|c| c["k_step"].as_str().is_some_and(|s| s.len() == 1)));
+    let table = ok(&args);
+    assert!(table.contains("janeway_ratio") && table.contains("k_step"), "{table}");
+}
+
 #[test]
 fn frequency_commands_and_overrides() {
     // Table 4.6, A1, 5000 N s/m: low bounce peak 6.624 at 1.7 Hz.

@@ -5,7 +5,7 @@
 use std::f64::consts::TAU;
 use trackride::ride::criteria::{
     DieckmannZone, JANEWAY_LIMIT, KFactorStep, dieckmann_k, janeway_limit_acceleration, janeway_limit_displacement,
-    janeway_value, k_factor_from_acceleration, k_factor_from_displacement, k_factor_from_velocity,
+    janeway_value, k_factor_from_acceleration, k_factor_from_displacement, k_factor_from_velocity, sinusoidal_comfort,
 };
 
 const INCH: f64 = 0.0254;
@@ -116,5 +116,22 @@ mod ride {
             let ratio = pair[1] / pair[0];
             assert!((ratio / 10f64.powf(0.4) - 1.0).abs() < 0.04, "{pair:?}");
         }
+    }
+
+    /// The bundle of the sinusoidal criteria: 1 mm at 10 Hz gives Dieckmann 5·1·10 = 50, the
+    /// k-factor 0.71·(1/√2)·10²/√2 = 35.5 (step H, 25–63); Janeway's limit displacement gives a
+    /// ratio of exactly 1; each criterion is absent outside its range.
+    #[test]
+    fn sinusoidal_comfort_bundle() {
+        let c = sinusoidal_comfort(0.001, 10.0);
+        assert!((c.dieckmann_k.unwrap() - 50.0).abs() < 1e-9);
+        assert!((c.k_factor - 35.5).abs() < 1e-9, "{}", c.k_factor);
+        assert_eq!(c.k_step, 'H');
+        for f in [2.0, 10.0, 40.0] {
+            let ratio = sinusoidal_comfort(janeway_limit_displacement(f).unwrap(), f).janeway_ratio.unwrap();
+            assert!((ratio - 1.0).abs() < 1e-12, "{f} Hz: {ratio}");
+        }
+        assert_eq!(sinusoidal_comfort(0.001, 0.5).janeway_ratio, None);
+        assert_eq!(sinusoidal_comfort(0.001, 300.0).dieckmann_k, None);
     }
 }

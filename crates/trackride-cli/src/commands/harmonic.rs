@@ -8,6 +8,7 @@ use crate::output::{Format, TextTable, print, sig};
 use crate::plot::{Axis, Chart, Series};
 use trackride::model::forces::Contact;
 use trackride::model::{OutputKind, RideModel};
+use trackride::ride::criteria::{SinusoidalComfort, sinusoidal_comfort};
 use trackride::transient::harmonic::{HarmonicOptions, steady_state_with_progress};
 
 /// Options of `trackride harmonic`.
@@ -34,6 +35,12 @@ pub struct Args {
     /// Nonlinearities (default contact: bilateral, the thesis's assumption).
     #[command(flatten)]
     pub laws: LawArgs,
+    /// Also rate the driver's vertical vibration at each frequency by the sinusoidal criteria of
+    /// thesis §5.2 (from its fundamental amplitude): Dieckmann's K (0–200 Hz), Janeway's value
+    /// over his recommended limit (1–60 Hz; above 1 exceeds it) and the VDI 2057 k-factor with
+    /// its Table 5.1 step.
+    #[arg(long)]
+    pub comfort: bool,
     /// Output format.
     #[arg(long, value_enum, default_value = "table")]
     pub format: Format,
@@ -48,8 +55,12 @@ pub fn run(args: &Args) -> CliResult {
     let model = RideModel::new(&vehicle, args.target.model)?;
     let kinds: Vec<OutputKind> =
         args.outputs.iter().map(|s| s.parse::<OutputKind>()).collect::<Result<_, _>>().map_err(CliError::BadInput)?;
-    let rows: Vec<Vec<f64>> =
+    let mut rows: Vec<Vec<f64>> =
         kinds.iter().map(|k| model.output_row(*k)).collect::<Result<_, _>>().map_err(CliError::BadInput)?;
+    if args.comfort {
+        // The driver's vertical displacement, integrated alongside (last row).
+        rows.push(model.output_row(OutputKind::DriverVertical).map_err(CliError::BadInput)?);
+    }
     let laws = args.laws.laws(Contact::Bilateral).map_err(CliError::BadInput)?;
     if let Some(path) = &args.plot {
         crate::plot::file_kind(path)?;
@@ -65,6 +76,11 @@ pub fn run(args: &Args) -> CliResult {
     let points = steady_state_with_progress(&model, &rows, &args.freqs.0, &options, &|| bar.inc(1))
         .map_err(|e| CliError::BadInput(e.to_string()))?;
     bar.finish_and_clear();
+    let comfort: Vec<SinusoidalComfort> = if args.comfort {
+        points.iter().map(|p| sinusoidal_comfort(p.amplitude[kinds.len()], p.frequency_hz)).collect()
+    } else {
+        Vec::new()
+    };
     if let Some(path) = &args.plot {
         let series = kinds
             .iter()
@@ -88,9 +104,19 @@ pub fn run(args: &Args) -> CliResult {
                 "vehicle": vehicle.name,
                 "model": args.target.model.as_str(),
                 "amplitude_m": args.amplitude,
-                "outputs": kinds.iter().map(|k| k.to_string()).collect::<Vec<_>>(),
+                // The amplitudes of "points" follow these outputs (driver-vertical last with --comfort).
+                "outputs": kinds
+                    .iter()
+                    .map(|k| k.to_string())
+                    .chain(args.comfort.then(|| OutputKind::DriverVertical.to_string()))
+                    .collect::<Vec<_>>(),
                 "points": points,
             });
+            let mut doc = doc;
+            if args.comfort {
+                doc["driver_vertical_comfort"] =
+                    serde_json::to_value(&comfort).map_err(|e| CliError::Failure(e.to_string()))?;
+            }
             print(&json(&doc)?)
         }
         Format::Table | Format::Csv => {
@@ -99,13 +125,26 @@ pub fn run(args: &Args) -> CliResult {
                 header.push(format!("{k}_amplitude_{}", k.unit()));
                 header.push(format!("{k}_ratio"));
             }
+            if args.comfort {
+                for h in ["driver_amplitude_m", "dieckmann_k", "janeway_ratio", "k_factor", "k_step"] {
+                    header.push(h.into());
+                }
+            }
             header.push("settled".into());
             let mut t = TextTable { header, rows: Vec::new() };
-            for p in &points {
+            for (i, p) in points.iter().enumerate() {
                 let mut row = vec![sig(p.frequency_hz, 4)];
-                for a in &p.amplitude {
+                for a in &p.amplitude[..kinds.len()] {
                     row.push(sig(*a, 5));
                     row.push(sig(a / args.amplitude, 5));
+                }
+                if let Some(c) = comfort.get(i) {
+                    let optional = |v: Option<f64>| v.map_or("-".to_string(), |v| sig(v, 4));
+                    row.push(sig(c.peak_displacement_m, 4));
+                    row.push(optional(c.dieckmann_k));
+                    row.push(optional(c.janeway_ratio));
+                    row.push(sig(c.k_factor, 4));
+                    row.push(c.k_step.to_string());
                 }
                 row.push(p.settled.to_string());
                 t.push(row);

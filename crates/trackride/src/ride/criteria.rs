@@ -181,3 +181,37 @@ impl KFactorStep {
         }
     }
 }
+
+/// The sinusoidal criteria of §5.2 for one vertical vibration at the seat: each is `None`
+/// outside the frequency range its definition covers.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct SinusoidalComfort {
+    /// Frequency, Hz.
+    pub frequency_hz: f64,
+    /// Peak (amplitude) of the displacement, m.
+    pub peak_displacement_m: f64,
+    /// Dieckmann's K (eq 5.1), 0–200 Hz.
+    pub dieckmann_k: Option<f64>,
+    /// Janeway's value over his recommended limit (eq 5.2 / [`JANEWAY_LIMIT`]), 1–60 Hz: above 1
+    /// the vibration exceeds the recommendation.
+    pub janeway_ratio: Option<f64>,
+    /// VDI 2057 k-factor (eq 5.5, from the rms displacement A/√2).
+    pub k_factor: f64,
+    /// Its step of Table 5.1, `A` (not noticeable) to `J`.
+    pub k_step: char,
+}
+
+/// [`SinusoidalComfort`] of a sinusoidal vertical displacement of amplitude
+/// `peak_displacement_m` (m) at `frequency_hz` (Hz).
+pub fn sinusoidal_comfort(peak_displacement_m: f64, frequency_hz: f64) -> SinusoidalComfort {
+    let k_factor = k_factor_from_displacement(peak_displacement_m / std::f64::consts::SQRT_2, frequency_hz);
+    let step = KFactorStep::of(k_factor);
+    SinusoidalComfort {
+        frequency_hz,
+        peak_displacement_m,
+        dieckmann_k: dieckmann_k(peak_displacement_m, frequency_hz),
+        janeway_ratio: janeway_value(peak_displacement_m, frequency_hz).map(|j| j / JANEWAY_LIMIT),
+        k_factor,
+        k_step: format!("{step:?}").chars().next().unwrap_or('?'),
+    }
+}
