@@ -210,6 +210,28 @@ fn transient_writes_channels_and_summary() {
     let tire = channels.iter().find(|c| c["name"] == "tire_force_1_n").unwrap();
     // The static load of one A1 front wheel is about a tenth of the weight plus the wheel.
     assert!(tire["peak"].as_f64().unwrap() > 8000.0);
+    // The driver's seat: for each axis peak ≥ a_w, crest factor = peak / a_w, and the VDV is at
+    // least a_w T^¼ (Cauchy–Schwarz: Σa⁴Δt ≥ (Σa²Δt)²/T).
+    let seat = &summary["driver_seat"];
+    let duration = seat["duration_s"].as_f64().unwrap();
+    for axis in ["vertical", "fore_aft"] {
+        let number = |key: &str| seat[axis][key].as_f64().unwrap_or_else(|| panic!("{axis}.{key}: {seat}"));
+        let (aw, peak, crest, vdv) =
+            (number("weighted_rms_m_s2"), number("weighted_peak_m_s2"), number("crest_factor"), number("vdv_m_s1_75"));
+        assert!(aw > 0.0 && peak >= aw && (crest - peak / aw).abs() < 1e-9 * crest, "{axis}: {seat}");
+        assert!(vdv >= aw * duration.powf(0.25) * (1.0 - 1e-12), "{axis}: VDV {vdv} below a_w T^1/4");
+        assert!(number("absorbed_power_w") > 0.0);
+    }
+    assert!(text.contains("driver's seat vertical (Wk)"), "{text}");
+    // Sampled too coarsely for the weightings: the run still succeeds and says why not.
+    let coarse = dir.join("coarse");
+    let args = ["transient", "--vehicle", "m113a1", "--model", "I", "--obstacle", "semicircle", "--height", "0.1"];
+    let more = ["--speed-kmh", "15", "--output-interval", "0.01", "--out", coarse.to_str().unwrap()];
+    let text = ok(&[&args[..], &more[..]].concat());
+    assert!(text.contains("not evaluated") && text.contains("Nyquist"), "{text}");
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(coarse.join("summary.json")).unwrap()).unwrap();
+    assert!(summary["driver_seat"]["unavailable"].is_string());
     // A profile file drives the same command; a block needs its length.
     let profile = dir.join("bump.csv");
     std::fs::write(&profile, "distance_m,height_m\n0,0\n1,0.05\n2,0\n").unwrap();

@@ -186,6 +186,37 @@ mod ride {
         assert!((vector_sum(SEATED_HEALTH_FACTORS, [1.0, 0.0, 0.0]) - 1.4).abs() < 1e-12);
     }
 
+    /// The seat evaluation of records that start at rest: sines of 1.2 m/s² vertical at 4 Hz and
+    /// 0.8 m/s² fore-aft at 1.5 Hz over 40 s (whole periods). Against closed forms: a_w = |W|A/√2,
+    /// VDV = |W|A(3T/8)^¼, crest factor √2, absorbed power K(f)A²/2. The start-up of the filters
+    /// from rest (the 0.4 Hz high-pass, τ = 0.56 s) is inside the record. Measured: rms −0.11 /
+    /// −0.16 %, VDV −0.08 / −0.07 %, power −0.36 / −0.53 % (vertical / fore-aft), tolerance 1 %;
+    /// crest factor +2.7 / +10.3 %: the abrupt start overshoots and sets the peak, most for W_d
+    /// near its high-pass; tolerance 4 / 12 %.
+    #[test]
+    fn seat_evaluation_of_sines() {
+        use trackride::ride::absorbed_power::{Axis, coefficient};
+        use trackride::ride::record::evaluate_seat;
+        let (fs, t) = (1000.0, 40.0);
+        let (v, h) = (sine(1.2, 4.0, fs, t), sine(0.8, 1.5, fs, t));
+        let e = evaluate_seat(&v, &h, fs).unwrap();
+        assert!((e.duration_s - t).abs() < 1e-9);
+        let close = |got: f64, want: f64, tol: f64, what: &str| {
+            assert!((got / want - 1.0).abs() < tol, "{what}: {got} against {want}");
+        };
+        for (axis, w, a, f, x, crest_tol) in [
+            (&e.vertical, Weighting::Wk, 1.2, 4.0, Axis::Vertical, 0.04),
+            (&e.fore_aft, Weighting::Wd, 0.8, 1.5, Axis::Horizontal, 0.12),
+        ] {
+            let aw = w.magnitude(f) * a;
+            close(axis.weighted_rms_m_s2, aw / 2f64.sqrt(), 0.01, "weighted rms");
+            close(axis.vdv_m_s1_75, aw * (3.0 * t / 8.0).powf(0.25), 0.01, "VDV");
+            close(axis.crest_factor.unwrap(), 2f64.sqrt(), crest_tol, "crest factor");
+            close(axis.absorbed_power_w, coefficient(x, f) * a * a / 2.0, 0.01, "absorbed power");
+        }
+        assert!(evaluate_seat(&v, &h, 150.0).is_err(), "a rate the weighting cannot take");
+    }
+
     #[test]
     fn bad_inputs_are_reported() {
         assert_eq!(WeightingFilter::new(Weighting::Wk, -1.0).unwrap_err(), RideError::SampleRate { value: -1.0 });

@@ -8,6 +8,7 @@ use crate::plot::{Axis, Chart, Series};
 use std::path::PathBuf;
 use trackride::model::RideModel;
 use trackride::model::forces::Contact;
+use trackride::ride::record::{AxisEvaluation, SeatEvaluation, evaluate_seat};
 use trackride::terrain::{Profile, Terrain};
 use trackride::transient::excitation::Excitation;
 use trackride::transient::integrate::Method;
@@ -165,6 +166,7 @@ pub fn run(args: &Args) -> CliResult {
     if args.format != Some(Format::Json) {
         write_atomic(&args.out.join("transient.csv"), &channels_csv(&result, &args.channels)?)?;
     }
+    let seat = seat_evaluation(&result, args.output_interval);
     let summary = serde_json::json!({
         "vehicle": vehicle.name,
         "model": args.target.model.as_str(),
@@ -172,6 +174,7 @@ pub fn run(args: &Args) -> CliResult {
         "options": options,
         "integrator_stats": result.stats,
         "channels": result.summary(),
+        "driver_seat": match &seat { Ok(e) => serde_json::json!(e), Err(reason) => serde_json::json!({"unavailable": reason}) },
     });
     if args.format != Some(Format::Csv) {
         write_atomic(&args.out.join("summary.json"), &json(&summary)?)?;
@@ -180,7 +183,40 @@ pub fn run(args: &Args) -> CliResult {
         let title = format!("{} Model {}, {} km/h", vehicle.name, args.target.model, args.speed_kmh);
         acceleration_chart(&title, &result).write(path)?;
     }
-    print(&key_table(&result).to_text())
+    print(&format!("{}{}", key_table(&result).to_text(), seat_text(&seat)))
+}
+
+/// ISO 2631-1 and absorbed power at the driver's seat from the recorded accelerations, or why
+/// not (a sampling rate the weighting filters cannot take).
+fn seat_evaluation(result: &TransientResult, interval_s: f64) -> Result<SeatEvaluation, String> {
+    let values = |name: &str| result.channel(name).map(|c| c.values.clone()).ok_or(format!("no channel {name}"));
+    let (v, h) = (values("driver_vertical_acc_m_s2")?, values("driver_longitudinal_acc_m_s2")?);
+    evaluate_seat(&v, &h, 1.0 / interval_s).map_err(|e| format!("{e} (sampling at 1/--output-interval)"))
+}
+
+/// The seat evaluation as lines under the key table.
+fn seat_text(seat: &Result<SeatEvaluation, String>) -> String {
+    match seat {
+        Err(reason) => format!("driver's seat (ISO 2631-1): not evaluated: {reason}\n"),
+        Ok(e) => {
+            let line = |name: &str, w: &str, a: &AxisEvaluation| {
+                format!(
+                    "driver's seat {name} ({w}): a_w {} m/s2, peak {} m/s2, crest factor {}, VDV {} m/s^1.75, absorbed power {} W\n",
+                    sig(a.weighted_rms_m_s2, 4),
+                    sig(a.weighted_peak_m_s2, 4),
+                    a.crest_factor.map_or("-".into(), |c| sig(c, 3)),
+                    sig(a.vdv_m_s1_75, 4),
+                    sig(a.absorbed_power_w, 4),
+                )
+            };
+            format!(
+                "{}{}(over the {} s record; above a crest factor of 9 ISO 2631-1 rates by the VDV)\n",
+                line("vertical", "Wk", &e.vertical),
+                line("fore-aft", "Wd", &e.fore_aft),
+                sig(e.duration_s, 4)
+            )
+        }
+    }
 }
 
 /// The driver's vertical acceleration and the hull c.g. bounce acceleration against time.

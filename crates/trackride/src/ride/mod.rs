@@ -35,6 +35,7 @@ pub mod iso2631;
 pub mod limit;
 pub mod monte_carlo;
 pub mod quality;
+pub mod record;
 
 use std::ops::RangeInclusive;
 use thiserror::Error;

@@ -1,0 +1,67 @@
+//! Evaluation of seat acceleration records from the time domain (a transient over an obstacle,
+//! a run over a synthesized terrain): the ISO 2631-1 quantities of the basic method and of the
+//! additional methods for shocks (§6.3: the crest factor decides; above 9 the r.m.s. understates
+//! and the fourth-power vibration dose value is the measure), and the average absorbed power by
+//! the time-domain filter of eqs 5.6–5.10.
+//!
+//! The records start with the vehicle at rest in equilibrium, so the filters start from rest and
+//! nothing is discarded; the r.m.s. and the average power are over the whole record and scale
+//! with its length for a single shock, the VDV and the peaks do not.
+
+use super::RideError;
+use super::absorbed_power::{AbsorbedPowerFilter, Axis};
+use super::iso2631::{Weighting, WeightingFilter, crest_factor, rms, vibration_dose_value};
+use serde::Serialize;
+
+/// ISO 2631-1 evaluation and absorbed power of one axis of a seat acceleration record.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct AxisEvaluation {
+    /// Frequency-weighted r.m.s. acceleration a_w over the record, m/s².
+    pub weighted_rms_m_s2: f64,
+    /// Largest |a_w|, m/s².
+    pub weighted_peak_m_s2: f64,
+    /// Crest factor max|a_w| / a_w (`None` for a record without motion).
+    pub crest_factor: Option<f64>,
+    /// Fourth-power vibration dose value, m/s^1.75.
+    pub vdv_m_s1_75: f64,
+    /// Average absorbed power over the record, W.
+    pub absorbed_power_w: f64,
+}
+
+/// The driver's seat: vertical (W_k) and fore-aft (W_d).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct SeatEvaluation {
+    /// Length of the records, s.
+    pub duration_s: f64,
+    /// Vertical axis (W_k, vertical absorbed power).
+    pub vertical: AxisEvaluation,
+    /// Fore-aft axis (W_d, fore-aft absorbed power).
+    pub fore_aft: AxisEvaluation,
+}
+
+/// Evaluates one axis of an acceleration record (m/s²) sampled at `sample_rate_hz` (≥ 1 kHz
+/// advised; the weighting needs more than 200 Hz).
+pub fn evaluate_axis(
+    weighting: Weighting,
+    axis: Axis,
+    acceleration: &[f64],
+    sample_rate_hz: f64,
+) -> Result<AxisEvaluation, RideError> {
+    let weighted = WeightingFilter::new(weighting, sample_rate_hz)?.apply(acceleration);
+    Ok(AxisEvaluation {
+        weighted_rms_m_s2: rms(&weighted),
+        weighted_peak_m_s2: weighted.iter().fold(0.0_f64, |m, a| m.max(a.abs())),
+        crest_factor: crest_factor(&weighted),
+        vdv_m_s1_75: vibration_dose_value(&weighted, sample_rate_hz)?,
+        absorbed_power_w: AbsorbedPowerFilter::new(axis, sample_rate_hz)?.average_power(acceleration, 0.0)?,
+    })
+}
+
+/// Evaluates the seat's vertical and fore-aft acceleration records (m/s², same length and rate).
+pub fn evaluate_seat(vertical: &[f64], fore_aft: &[f64], sample_rate_hz: f64) -> Result<SeatEvaluation, RideError> {
+    Ok(SeatEvaluation {
+        duration_s: vertical.len() as f64 / sample_rate_hz,
+        vertical: evaluate_axis(Weighting::Wk, Axis::Vertical, vertical, sample_rate_hz)?,
+        fore_aft: evaluate_axis(Weighting::Wd, Axis::Horizontal, fore_aft, sample_rate_hz)?,
+    })
+}
