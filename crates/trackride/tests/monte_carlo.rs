@@ -83,6 +83,16 @@ fn frequency_domain_against_direct_integration() {
             // Measured -1.9 %; held within twice the estimate's standard error plus 1 %.
             assert!(err.abs() < 2.0 * td.relative_standard_error + 0.01, "statistical {:+.1} %", 100.0 * err);
             octave_bands_agree(&td.density, &fd);
+            let (wk, wd) = (fd.iso_vertical_wk_m_s2, fd.iso_horizontal_wd_m_s2);
+            let (twk, twd) = (td.weighted_rms_vertical_m_s2, td.weighted_rms_horizontal_m_s2);
+            eprintln!(
+                "ISO 2631-1 a_w: W_k {wk:.4} (frequency) vs {twk:.4} m/s² (time) {:+.2} %, W_d {wd:.4} vs {twd:.4} m/s² {:+.2} %",
+                100.0 * (wk / twk - 1.0),
+                100.0 * (wd / twd - 1.0)
+            );
+            // Measured +0.58 % (W_k) and −0.52 % (W_d). a_w goes as the square root of a mean
+            // square, so its scatter is about half the power's (2.0 %): held within 3 %.
+            assert!((wk / twk - 1.0).abs() < 0.03 && (wd / twd - 1.0).abs() < 0.03, "a_w {wk}/{twk}, {wd}/{twd}");
         }
     }
     assert!(best < 0.10, "best linearization reading is {:.1} % off", 100.0 * best);

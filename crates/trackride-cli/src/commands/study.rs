@@ -503,6 +503,8 @@ pub fn run_monte_carlo(args: &MonteCarloArgs) -> CliResult {
                 "time_domain_welch_w",
                 "standard_error_pct",
                 "simulated_s",
+                "wk_frequency_m_s2",
+                "wk_time_m_s2",
             ]);
             for (k, r) in &rows {
                 t.push(vec![
@@ -513,6 +515,8 @@ pub fn run_monte_carlo(args: &MonteCarloArgs) -> CliResult {
                     sig(r.time_domain_welch_w, 4),
                     format!("{:.1}", 100.0 * r.relative_standard_error),
                     format!("{:.0}", r.simulated_s),
+                    sig(r.frequency_domain_wk_m_s2, 4),
+                    sig(r.time_domain_wk_m_s2, 4),
                 ]);
             }
             print(&if args.format == Format::Csv { t.to_csv() } else { t.to_text() })

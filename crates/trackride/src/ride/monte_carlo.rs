@@ -11,6 +11,7 @@
 //! input has nothing outside the frequency-domain bins.
 
 use super::absorbed_power::{AbsorbedPowerFilter, Axis, coefficient};
+use super::iso2631::{Weighting, weighted_rms};
 use super::quality::{QualityError, ride_quality};
 use crate::frequency::linearize::LinearizationOptions;
 use crate::model::RideModel;
@@ -68,6 +69,14 @@ pub struct MonteCarlo {
     pub relative_standard_error: f64,
     /// Simulated time, s.
     pub simulated_s: f64,
+    /// Frequency-domain ISO 2631-1 W_k-weighted r.m.s. vertical acceleration, m/s².
+    pub frequency_domain_wk_m_s2: f64,
+    /// Time-domain W_k-weighted r.m.s. vertical acceleration (after the discarded start), m/s².
+    pub time_domain_wk_m_s2: f64,
+    /// Frequency-domain W_d-weighted r.m.s. fore-aft acceleration, m/s².
+    pub frequency_domain_wd_m_s2: f64,
+    /// Time-domain W_d-weighted r.m.s. fore-aft acceleration, m/s².
+    pub time_domain_wd_m_s2: f64,
 }
 
 /// Absorbed power estimated from a nonlinear time-domain run over a synthesized profile.
@@ -83,6 +92,10 @@ pub struct TimeDomainPower {
     pub relative_standard_error: f64,
     /// Simulated time, s.
     pub simulated_s: f64,
+    /// ISO 2631-1 W_k-weighted r.m.s. vertical acceleration after the discarded start, m/s².
+    pub weighted_rms_vertical_m_s2: f64,
+    /// W_d-weighted r.m.s. fore-aft acceleration after the discarded start, m/s².
+    pub weighted_rms_horizontal_m_s2: f64,
     /// Absorbed-power density from the Welch spectra, over 0.1–max Hz: which frequencies carry
     /// the power (compare [`super::quality::RideQuality::vertical_contributions_w`] divided by
     /// the bin width).
@@ -127,6 +140,10 @@ impl MonteCarlo {
             time_domain_welch_w: td.welch_total_w,
             relative_standard_error: td.relative_standard_error,
             simulated_s: td.simulated_s,
+            frequency_domain_wk_m_s2: fd.iso_vertical_wk_m_s2,
+            time_domain_wk_m_s2: td.weighted_rms_vertical_m_s2,
+            frequency_domain_wd_m_s2: fd.iso_horizontal_wd_m_s2,
+            time_domain_wd_m_s2: td.weighted_rms_horizontal_m_s2,
         }
     }
 }
@@ -237,6 +254,8 @@ pub fn time_domain_power(
         welch_total_w,
         relative_standard_error,
         simulated_s: duration_s,
+        weighted_rms_vertical_m_s2: weighted_rms(Weighting::Wk, &av, fs, options.discard_s)?,
+        weighted_rms_horizontal_m_s2: weighted_rms(Weighting::Wd, &ah, fs, options.discard_s)?,
         density: PowerDensity {
             frequencies_hz: vertical.iter().map(|p| p.0).collect(),
             vertical_w_per_hz: vertical.iter().map(|p| p.1).collect(),
