@@ -351,6 +351,31 @@ fn harmonic_comfort_rates_the_driver() {
     assert!(table.contains("janeway_ratio") && table.contains("k_step"), "{table}");
 }
 
+/// The sweep's obstacle metrics are the `transient` command's run with the thesis's laws: the
+/// same peak and the same VDV as `transient --contact bilateral` reports for the driver.
+#[test]
+fn sweep_obstacle_metrics_match_the_transient_command() {
+    let dir = scratch("sweep_vdv");
+    let csv = dir.join("vdv.csv");
+    let sweep = ["sweep", "--vehicle", "m113a1", "--model", "IV", "--vary", "hull.mass_kg=8351:8351:1"];
+    let more = ["--terrains", "pasture", "--speeds", "15", "--metrics", "peak_driver_acc,driver_vdv"];
+    ok(&[&sweep[..], &more[..], &["--out", csv.to_str().unwrap()]].concat());
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let row: Vec<f64> = text.lines().nth(2).unwrap().split(',').skip(5).take(2).map(|v| v.parse().unwrap()).collect();
+    let run = dir.join("run");
+    let transient = ["transient", "--vehicle", "m113a1", "--model", "IV", "--obstacle", "semicircle"];
+    let more = ["--height", "0.2032", "--speed-kmh", "15", "--contact", "bilateral", "--out", run.to_str().unwrap()];
+    ok(&[&transient[..], &more[..]].concat());
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(run.join("summary.json")).unwrap()).unwrap();
+    let channels = summary["channels"].as_array().unwrap();
+    let peak = channels.iter().find(|c| c["name"] == "driver_vertical_acc_m_s2").unwrap()["peak"].as_f64().unwrap();
+    let vdv = summary["driver_seat"]["vertical"]["vdv_m_s1_75"].as_f64().unwrap();
+    // The CSV holds 10 significant digits.
+    assert!((row[0] / peak - 1.0).abs() < 1e-8, "peak {} against {peak}", row[0]);
+    assert!((row[1] / vdv - 1.0).abs() < 1e-8, "VDV {} against {vdv}", row[1]);
+}
+
 #[test]
 fn frequency_commands_and_overrides() {
     // Table 4.6, A1, 5000 N s/m: low bounce peak 6.624 at 1.7 Hz.

@@ -13,7 +13,10 @@ use crate::modal::{self, ModeLabel};
 use crate::model::forces::ForceLaws;
 use crate::model::{LinearDamping, ModelKind, RideModel};
 use crate::random::RandomOptions;
+use crate::ride::absorbed_power::Axis;
+use crate::ride::iso2631::Weighting;
 use crate::ride::quality::ride_quality;
+use crate::ride::record::evaluate_axis;
 use crate::terrain::Terrain;
 use crate::terrain::spectrum::TerrainSpectrum;
 use crate::terrain::synthesis::SplitMix64;
@@ -89,6 +92,9 @@ pub enum Metric {
     BounceHz,
     /// Peak driver vertical acceleration over the 20.32 cm semicircle at the case's speed, m/s².
     PeakDriverAcc,
+    /// ISO 2631-1 vibration dose value (W_k) of the driver's vertical acceleration over the same
+    /// crossing, m/s^1.75 (the standard's measure for shocks).
+    DriverVdv,
     /// Low-frequency (≤ 6 Hz) peak of the locally linearized in-phase hull bounce transmissibility
     /// (the thesis's §4.6.3 measure), on the thesis's 0.1 Hz grid.
     BouncePeak,
@@ -109,11 +115,25 @@ impl Metric {
             Metric::PitchHz => "pitch_hz",
             Metric::BounceHz => "bounce_hz",
             Metric::PeakDriverAcc => "peak_driver_acc_m_s2",
+            Metric::DriverVdv => "driver_vdv_m_s1_75",
             Metric::BouncePeak => "bounce_peak_low",
             Metric::PitchPeak => "pitch_peak_low",
             Metric::BouncePeakHigh => "bounce_peak_high",
         }
     }
+}
+
+/// The thesis's transient over the 20.32 cm semicircle at `speed_kmh`: the driver's peak
+/// vertical acceleration (m/s²) and the VDV of its W_k-weighted history (m/s^1.75).
+fn semicircle_crossing(model: &RideModel, speed_kmh: f64) -> Result<(f64, f64), String> {
+    let options = TransientOptions { laws: ForceLaws::thesis(), ..TransientOptions::default() };
+    let terrain = Terrain::Semicircle { height_m: 0.2032 };
+    let (run, r) = cross_obstacle(model, &terrain, speed_kmh / 3.6, &options).map_err(|e| e.to_string())?;
+    let vertical = run.channel("driver_vertical_acc_m_s2").ok_or("no driver vertical acceleration recorded")?;
+    let vdv = evaluate_axis(Weighting::Wk, Axis::Vertical, &vertical.values, 1.0 / options.output_interval_s)
+        .map_err(|e| e.to_string())?
+        .vdv_m_s1_75;
+    Ok((r.driver_vertical.peak, vdv))
 }
 
 impl FromStr for Metric {
@@ -127,12 +147,14 @@ impl FromStr for Metric {
             Metric::PitchHz,
             Metric::BounceHz,
             Metric::PeakDriverAcc,
+            Metric::DriverVdv,
             Metric::BouncePeak,
             Metric::PitchPeak,
             Metric::BouncePeakHigh,
         ];
         let alias = match s {
             "peak_driver_acc" => "peak_driver_acc_m_s2",
+            "driver_vdv" => "driver_vdv_m_s1_75",
             "iso_vertical" => "iso_vertical_wk_m_s2",
             other => other,
         };
@@ -318,6 +340,8 @@ impl Sweep {
             self.metrics.iter().any(|m| matches!(m, Metric::BouncePeak | Metric::PitchPeak | Metric::BouncePeakHigh));
         let peaks = if needs_peaks { Some(transmissibility_peaks(&model)?) } else { None };
         let peak = |k: usize| peaks.as_ref().map_or(f64::NAN, |p: &[f64; 3]| p[k]);
+        let needs_crossing = self.metrics.iter().any(|m| matches!(m, Metric::PeakDriverAcc | Metric::DriverVdv));
+        let crossing = if needs_crossing { Some(semicircle_crossing(&model, case.speed_kmh)?) } else { None };
         let frequency = |label: ModeLabel| {
             modes.as_ref().and_then(|ms| ms.iter().find(|m| m.label == label)).map_or(f64::NAN, |m| m.undamped_hz)
         };
@@ -331,17 +355,8 @@ impl Sweep {
                     Metric::IsoVertical => quality.as_ref().map_or(f64::NAN, |q| q.iso_vertical_wk_m_s2),
                     Metric::PitchHz => frequency(ModeLabel::Pitch),
                     Metric::BounceHz => frequency(ModeLabel::Bounce),
-                    Metric::PeakDriverAcc => {
-                        let options = TransientOptions { laws: ForceLaws::thesis(), ..TransientOptions::default() };
-                        let (_, r) = cross_obstacle(
-                            &model,
-                            &Terrain::Semicircle { height_m: 0.2032 },
-                            case.speed_kmh / 3.6,
-                            &options,
-                        )
-                        .map_err(|e| e.to_string())?;
-                        r.driver_vertical.peak
-                    }
+                    Metric::PeakDriverAcc => crossing.map_or(f64::NAN, |c| c.0),
+                    Metric::DriverVdv => crossing.map_or(f64::NAN, |c| c.1),
                     Metric::BouncePeak => peak(0),
                     Metric::PitchPeak => peak(1),
                     Metric::BouncePeakHigh => peak(2),
