@@ -227,6 +227,13 @@ fn reproduce_writes_a_self_contained_html_report() {
     let csv = std::fs::read_to_string(dir.join("absorbed_power_vs_speed.csv")).unwrap();
     assert!(csv.starts_with("model,vehicle,terrain,speed_kmh,vertical_w,horizontal_w,total_w\n"), "{csv}");
     assert!(csv.contains("\nIV,m113a1half,mvee-random,40.0,"), "last case missing");
+    // The transients carry the driver's ISO 2631-1 VDV and crest factor; the VDV is positive.
+    let csv = std::fs::read_to_string(dir.join("transients.csv")).unwrap();
+    assert!(csv.lines().next().unwrap().ends_with(",driver_vertical_vdv_m_s1_75,driver_vertical_wk_crest_factor"));
+    for line in csv.lines().skip(1) {
+        let vdv: f64 = line.split(',').rev().nth(1).unwrap().parse().unwrap();
+        assert!(vdv > 0.0, "{line}");
+    }
     let csv = std::fs::read_to_string(dir.join("ride_limited_speed.csv")).unwrap();
     assert!(csv.starts_with("model,vehicle,terrain,roughness_scale,rms_elevation_cm,ride_limited_speed_kmh,"), "{csv}");
 

@@ -25,6 +25,9 @@ use trackride::model::forces::ForceLaws;
 use trackride::model::forces::{Contact, DamperLaw, FrictionLaw};
 use trackride::model::{LinearDamping, ModelKind, RideModel};
 use trackride::random::{HARMONIC_AMPLITUDE_M, RandomLinearization, RandomOptions};
+use trackride::ride::absorbed_power::Axis as SeatAxis;
+use trackride::ride::iso2631::Weighting;
+use trackride::ride::record::{AxisEvaluation, evaluate_axis};
 use trackride::study::Override;
 use trackride::transient::harmonic::{HarmonicOptions, steady_state};
 use trackride::transient::study::{ObstacleResponse, THESIS_BLOCK_LENGTH_M, cross_obstacle, thesis_obstacles};
@@ -547,6 +550,8 @@ struct Case {
     obstacle: String,
     speed_kmh: f64,
     response: ObstacleResponse,
+    /// ISO 2631-1 evaluation of the driver's vertical acceleration (W_k) over the record.
+    seat: AxisEvaluation,
     /// The recorded channels, kept only for the case the report plots ([`HISTORY_CASE`]).
     history: Option<TransientResult>,
 }
@@ -578,8 +583,14 @@ fn transient_cases() -> Result<Vec<Case>, CliError> {
             let (result, response) = cross_obstacle(&m, &terrain, speed_kmh / 3.6, &options)
                 .map_err(|e| CliError::Failure(format!("{vehicle} Model {model} {obstacle}: {e}")))?;
             bar.inc(1);
+            let failure = |e: String| CliError::Failure(format!("{vehicle} Model {model} {obstacle}: {e}"));
+            let driver =
+                result.channel("driver_vertical_acc_m_s2").ok_or_else(|| failure("no driver channel".into()))?;
+            let seat =
+                evaluate_axis(Weighting::Wk, SeatAxis::Vertical, &driver.values, 1.0 / options.output_interval_s)
+                    .map_err(|e| failure(e.to_string()))?;
             let keep = (vehicle, model, obstacle.as_str(), speed_kmh) == HISTORY_CASE;
-            Ok(Case { vehicle, model, obstacle, speed_kmh, response, history: keep.then_some(result) })
+            Ok(Case { vehicle, model, obstacle, speed_kmh, response, seat, history: keep.then_some(result) })
         })
         .collect::<Result<Vec<_>, CliError>>();
     bar.finish_and_clear();
@@ -613,6 +624,8 @@ fn transient_sections() -> Result<(Section, Section, Figure), CliError> {
         "driver_vertical_rms_m_s2",
         "driver_longitudinal_peak_m_s2",
         "driver_longitudinal_rms_m_s2",
+        "driver_vertical_vdv_m_s1_75",
+        "driver_vertical_wk_crest_factor",
     ]);
     for c in &cases {
         let r = &c.response;
@@ -621,11 +634,14 @@ fn transient_sections() -> Result<(Section, Section, Figure), CliError> {
             row.push(sig(pr.peak, 4));
             row.push(sig(pr.rms, 4));
         }
+        row.push(sig(c.seat.vdv_m_s1_75, 4));
+        row.push(c.seat.crest_factor.map_or("-".into(), |k| sig(k, 3)));
         table.push(row);
     }
     let notes = vec![
         "Peak (largest magnitude) and rms accelerations, from 1 m before the obstacle until 3 s after the last contact point has left it; adaptive Dormand-Prince (rtol 1e-6) with kink location.".into(),
         "All nonlinearities (piecewise dampers, regularized Coulomb friction with a 0.01 m/s band, bump stops, track segments), bilateral contact as in the thesis.".into(),
+        "Beyond the thesis: the ISO 2631-1 vibration dose value and crest factor of the driver's W_k-weighted vertical acceleration over the same record (a crest factor above 9 means the standard rates the shock by the VDV, not the rms).".into(),
         format!("The thesis gives the block heights but not their length; {THESIS_BLOCK_LENGTH_M} m is assumed. The thesis shows these cases as figures (4.5-4.14), not tables."),
     ];
     let transients = Section {
