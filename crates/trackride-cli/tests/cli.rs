@@ -210,8 +210,9 @@ fn transient_writes_channels_and_summary() {
     let tire = channels.iter().find(|c| c["name"] == "tire_force_1_n").unwrap();
     // The static load of one A1 front wheel is about a tenth of the weight plus the wheel.
     assert!(tire["peak"].as_f64().unwrap() > 8000.0);
-    // The driver's seat: for each axis peak ≥ a_w, crest factor = peak / a_w, and the VDV is at
-    // least a_w T^¼ (Cauchy–Schwarz: Σa⁴Δt ≥ (Σa²Δt)²/T).
+    // The driver's seat, wiring of the summary (the accuracy is checked on sines in the
+    // library's tests): the fields are present and consistent for each axis, peak ≥ a_w,
+    // crest factor = peak / a_w, VDV ≥ a_w T^¼.
     let seat = &summary["driver_seat"];
     let duration = seat["duration_s"].as_f64().unwrap();
     for axis in ["vertical", "fore_aft"] {

@@ -215,6 +215,11 @@ mod ride {
             close(axis.absorbed_power_w, coefficient(x, f) * a * a / 2.0, 0.01, "absorbed power");
         }
         assert!(evaluate_seat(&v, &h, 150.0).is_err(), "a rate the weighting cannot take");
+        // At rest (or within rounding of it): no crest factor, nothing absorbed.
+        let still = vec![1e-20; 2000];
+        let e = evaluate_seat(&still, &still, fs).unwrap();
+        assert_eq!((e.vertical.crest_factor, e.fore_aft.crest_factor), (None, None));
+        assert!(e.vertical.vdv_m_s1_75 < 1e-15 && e.vertical.absorbed_power_w < 1e-30);
     }
 
     #[test]

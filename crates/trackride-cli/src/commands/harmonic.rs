@@ -38,7 +38,8 @@ pub struct Args {
     /// Also rate the driver's vertical vibration at each frequency by the sinusoidal criteria of
     /// thesis §5.2 (from its fundamental amplitude): Dieckmann's K (0–200 Hz), Janeway's value
     /// over his recommended limit (1–60 Hz; above 1 exceeds it) and the VDI 2057 k-factor with
-    /// its Table 5.1 step.
+    /// its Table 5.1 step. The driver's displacement joins the outputs that must settle, so
+    /// `settled` and the simulated time may differ from a run without `--comfort`.
     #[arg(long)]
     pub comfort: bool,
     /// Output format.

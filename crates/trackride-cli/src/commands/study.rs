@@ -53,7 +53,8 @@ pub struct SweepArgs {
     #[arg(long, default_value = "15", value_parser = parse_grid)]
     pub speeds: Grid,
     /// Metrics (comma-separated): total_w, vertical_w, horizontal_w, iso_vertical_wk_m_s2,
-    /// pitch_hz, bounce_hz, peak_driver_acc.
+    /// pitch_hz, bounce_hz, peak_driver_acc, driver_vdv (over the 20.32 cm semicircle),
+    /// bounce_peak_low, pitch_peak_low, bounce_peak_high (linearized transmissibility).
     #[arg(long, value_delimiter = ',', default_value = "total_w,vertical_w")]
     pub metrics: Vec<Metric>,
     /// Random-response linearization of the ride metrics.

@@ -168,6 +168,21 @@ impl KFactorStep {
         STEPS[Self::BOUNDARIES.iter().take_while(|b| k >= **b).count()]
     }
 
+    /// The step's letter in Table 5.1.
+    pub fn letter(self) -> char {
+        match self {
+            KFactorStep::A => 'A',
+            KFactorStep::B => 'B',
+            KFactorStep::C => 'C',
+            KFactorStep::D => 'D',
+            KFactorStep::E => 'E',
+            KFactorStep::F => 'F',
+            KFactorStep::G => 'G',
+            KFactorStep::H => 'H',
+            KFactorStep::J => 'J',
+        }
+    }
+
     /// Table 5.1's description of the effect, where the converted text has one.
     pub fn description(self) -> Option<&'static str> {
         match self {
@@ -212,6 +227,6 @@ pub fn sinusoidal_comfort(peak_displacement_m: f64, frequency_hz: f64) -> Sinuso
         dieckmann_k: dieckmann_k(peak_displacement_m, frequency_hz),
         janeway_ratio: janeway_value(peak_displacement_m, frequency_hz).map(|j| j / JANEWAY_LIMIT),
         k_factor,
-        k_step: format!("{step:?}").chars().next().unwrap_or('?'),
+        k_step: step.letter(),
     }
 }

@@ -161,6 +161,7 @@ fn with_frictions<'a>(model: &'a RideModel, elements: &LinearizationOptions) -> 
         copy.vehicle.shock_absorbers.iter_mut().for_each(|sa| sa.friction_n = 0.0);
     }
     if !elements.linkage_friction {
+        copy.vehicle.stations.iter_mut().for_each(|s| s.linkage_friction_n = 0.0);
         for e in &mut copy.elements {
             if let ElementKind::LinkageFriction { force } = &mut e.kind {
                 *force = 0.0;

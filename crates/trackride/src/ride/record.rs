@@ -5,13 +5,17 @@
 //! the time-domain filter of eqs 5.6–5.10.
 //!
 //! The records start with the vehicle at rest in equilibrium, so the filters start from rest and
-//! nothing is discarded; the r.m.s. and the average power are over the whole record and scale
-//! with its length for a single shock, the VDV and the peaks do not.
+//! nothing is discarded; the r.m.s. and the average power are over the whole record and shrink
+//! as the record of a single shock grows longer, the VDV and the peaks do not.
 
 use super::RideError;
 use super::absorbed_power::{AbsorbedPowerFilter, Axis};
 use super::iso2631::{Weighting, WeightingFilter, crest_factor, rms, vibration_dose_value};
 use serde::Serialize;
+
+/// A weighted r.m.s. below this is a record at rest (rounding noise of a vehicle in
+/// equilibrium), m/s²: a million times below the threshold of perception (~0.01 m/s²).
+pub const AT_REST_M_S2: f64 = 1e-8;
 
 /// ISO 2631-1 evaluation and absorbed power of one axis of a seat acceleration record.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -20,7 +24,8 @@ pub struct AxisEvaluation {
     pub weighted_rms_m_s2: f64,
     /// Largest |a_w|, m/s².
     pub weighted_peak_m_s2: f64,
-    /// Crest factor max|a_w| / a_w (`None` for a record without motion).
+    /// Crest factor max|a_w| / a_w (`None` for a record without motion: a_w below
+    /// [`AT_REST_M_S2`]).
     pub crest_factor: Option<f64>,
     /// Fourth-power vibration dose value, m/s^1.75.
     pub vdv_m_s1_75: f64,
@@ -31,7 +36,8 @@ pub struct AxisEvaluation {
 /// The driver's seat: vertical (W_k) and fore-aft (W_d).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct SeatEvaluation {
-    /// Length of the records, s.
+    /// Length of the records N·Δt (N samples at interval Δt: the T of the VDV's rectangle
+    /// rule), s.
     pub duration_s: f64,
     /// Vertical axis (W_k, vertical absorbed power).
     pub vertical: AxisEvaluation,
@@ -48,10 +54,11 @@ pub fn evaluate_axis(
     sample_rate_hz: f64,
 ) -> Result<AxisEvaluation, RideError> {
     let weighted = WeightingFilter::new(weighting, sample_rate_hz)?.apply(acceleration);
+    let a_w = rms(&weighted);
     Ok(AxisEvaluation {
-        weighted_rms_m_s2: rms(&weighted),
+        weighted_rms_m_s2: a_w,
         weighted_peak_m_s2: weighted.iter().fold(0.0_f64, |m, a| m.max(a.abs())),
-        crest_factor: crest_factor(&weighted),
+        crest_factor: if a_w < AT_REST_M_S2 { None } else { crest_factor(&weighted) },
         vdv_m_s1_75: vibration_dose_value(&weighted, sample_rate_hz)?,
         absorbed_power_w: AbsorbedPowerFilter::new(axis, sample_rate_hz)?.average_power(acceleration, 0.0)?,
     })

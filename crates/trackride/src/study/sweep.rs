@@ -13,10 +13,8 @@ use crate::modal::{self, ModeLabel};
 use crate::model::forces::ForceLaws;
 use crate::model::{LinearDamping, ModelKind, RideModel};
 use crate::random::RandomOptions;
-use crate::ride::absorbed_power::Axis;
-use crate::ride::iso2631::Weighting;
+use crate::ride::iso2631::{Weighting, WeightingFilter, vibration_dose_value};
 use crate::ride::quality::ride_quality;
-use crate::ride::record::evaluate_axis;
 use crate::terrain::Terrain;
 use crate::terrain::spectrum::TerrainSpectrum;
 use crate::terrain::synthesis::SplitMix64;
@@ -124,16 +122,19 @@ impl Metric {
 }
 
 /// The thesis's transient over the 20.32 cm semicircle at `speed_kmh`: the driver's peak
-/// vertical acceleration (m/s²) and the VDV of its W_k-weighted history (m/s^1.75).
-fn semicircle_crossing(model: &RideModel, speed_kmh: f64) -> Result<(f64, f64), String> {
+/// vertical acceleration (m/s²) and, if `with_vdv`, the VDV of its W_k-weighted history
+/// (m/s^1.75; NaN otherwise).
+fn semicircle_crossing(model: &RideModel, speed_kmh: f64, with_vdv: bool) -> Result<(f64, f64), String> {
     let options = TransientOptions { laws: ForceLaws::thesis(), ..TransientOptions::default() };
     let terrain = Terrain::Semicircle { height_m: 0.2032 };
     let (run, r) = cross_obstacle(model, &terrain, speed_kmh / 3.6, &options).map_err(|e| e.to_string())?;
+    if !with_vdv {
+        return Ok((r.driver_vertical.peak, f64::NAN));
+    }
     let vertical = run.channel("driver_vertical_acc_m_s2").ok_or("no driver vertical acceleration recorded")?;
-    let vdv = evaluate_axis(Weighting::Wk, Axis::Vertical, &vertical.values, 1.0 / options.output_interval_s)
-        .map_err(|e| e.to_string())?
-        .vdv_m_s1_75;
-    Ok((r.driver_vertical.peak, vdv))
+    let fs = 1.0 / options.output_interval_s;
+    let weighted = WeightingFilter::new(Weighting::Wk, fs).map_err(|e| e.to_string())?.apply(&vertical.values);
+    Ok((r.driver_vertical.peak, vibration_dose_value(&weighted, fs).map_err(|e| e.to_string())?))
 }
 
 impl FromStr for Metric {
@@ -341,7 +342,8 @@ impl Sweep {
         let peaks = if needs_peaks { Some(transmissibility_peaks(&model)?) } else { None };
         let peak = |k: usize| peaks.as_ref().map_or(f64::NAN, |p: &[f64; 3]| p[k]);
         let needs_crossing = self.metrics.iter().any(|m| matches!(m, Metric::PeakDriverAcc | Metric::DriverVdv));
-        let crossing = if needs_crossing { Some(semicircle_crossing(&model, case.speed_kmh)?) } else { None };
+        let with_vdv = self.metrics.contains(&Metric::DriverVdv);
+        let crossing = if needs_crossing { Some(semicircle_crossing(&model, case.speed_kmh, with_vdv)?) } else { None };
         let frequency = |label: ModeLabel| {
             modes.as_ref().and_then(|ms| ms.iter().find(|m| m.label == label)).map_or(f64::NAN, |m| m.undamped_hz)
         };
