@@ -92,12 +92,10 @@ fn load_in_chromium(browser: &Path, page: &Path, profile: &Path) -> (String, Vec
         }
         std::thread::sleep(std::time::Duration::from_millis(50));
     };
-    let out =
-        std::process::Output { status, stdout: std::fs::read(&dom).unwrap(), stderr: std::fs::read(&log).unwrap() };
-    assert!(out.status.success(), "chromium failed: {}", String::from_utf8_lossy(&out.stderr));
-    let log = String::from_utf8_lossy(&out.stderr);
+    let log = String::from_utf8_lossy(&std::fs::read(&log).unwrap()).into_owned();
+    assert!(status.success(), "chromium failed: {log}");
     let console = log.lines().filter(|l| l.contains(":CONSOLE")).map(str::to_string).collect();
-    (String::from_utf8_lossy(&out.stdout).into_owned(), console)
+    (String::from_utf8_lossy(&std::fs::read(&dom).unwrap()).into_owned(), console)
 }
 
 /// Appended to a copy of the page: after layout, writes one line per table, figure and SVG —

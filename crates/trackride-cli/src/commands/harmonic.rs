@@ -101,7 +101,7 @@ pub fn run(args: &Args) -> CliResult {
     }
     match args.format {
         Format::Json => {
-            let doc = serde_json::json!({
+            let mut doc = serde_json::json!({
                 "vehicle": vehicle.name,
                 "model": args.target.model.as_str(),
                 "amplitude_m": args.amplitude,
@@ -113,7 +113,6 @@ pub fn run(args: &Args) -> CliResult {
                     .collect::<Vec<_>>(),
                 "points": points,
             });
-            let mut doc = doc;
             if args.comfort {
                 doc["driver_vertical_comfort"] =
                     serde_json::to_value(&comfort).map_err(|e| CliError::Failure(e.to_string()))?;

@@ -189,9 +189,9 @@ pub fn run(args: &Args) -> CliResult {
 /// ISO 2631-1 and absorbed power at the driver's seat from the recorded accelerations, or why
 /// not (a sampling rate the weighting filters cannot take).
 fn seat_evaluation(result: &TransientResult, interval_s: f64) -> Result<SeatEvaluation, String> {
-    let values = |name: &str| result.channel(name).map(|c| c.values.clone()).ok_or(format!("no channel {name}"));
+    let values = |name: &str| result.channel(name).map(|c| c.values.as_slice()).ok_or(format!("no channel {name}"));
     let (v, h) = (values("driver_vertical_acc_m_s2")?, values("driver_longitudinal_acc_m_s2")?);
-    evaluate_seat(&v, &h, 1.0 / interval_s).map_err(|e| format!("{e} (sampling at 1/--output-interval)"))
+    evaluate_seat(v, h, 1.0 / interval_s).map_err(|e| format!("{e} (sampling at 1/--output-interval)"))
 }
 
 /// The seat evaluation as lines under the key table.

@@ -267,8 +267,9 @@ impl Linearizer {
         let mut system = SmallSystem::<N>::new(self.mass.nrows());
         system.set_base(&self.stiffness, &self.mass, &self.input, w, u);
         for (e, &x) in self.elements.iter().zip(coeffs) {
-            let target = if matches!(e.law, Equivalent::Stop { .. }) { &mut system.re } else { &mut system.im };
-            let factor = if matches!(e.law, Equivalent::Stop { .. }) { x } else { w * x };
+            // A bump stop adds stiffness (real part), every other element damping (jω c).
+            let (target, factor) =
+                if matches!(e.law, Equivalent::Stop { .. }) { (&mut system.re, x) } else { (&mut system.im, w * x) };
             for &(i, j, rr) in &e.pairs {
                 target[i][j] += factor * rr;
             }
