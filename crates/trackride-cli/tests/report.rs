@@ -68,6 +68,30 @@ fn chromium() -> Option<PathBuf> {
     std::env::split_paths(&path).flat_map(|d| names.map(|n| d.join(n))).find(|p| p.is_file())
 }
 
+/// The browser to run, or `None` after printing a line that says the check is skipped.
+///
+/// The line goes straight to the process's stderr (the test harness captures only `eprintln!`),
+/// so it shows in `cargo test` output. `TRACKRIDE_SKIP_BROWSER` skips even with a browser;
+/// `TRACKRIDE_REQUIRE_BROWSER` (set by `.ci/run`) makes a missing browser a failure.
+fn browser_or_visible_skip() -> Option<PathBuf> {
+    use std::io::Write;
+    let skip = |why: &str| {
+        let line = format!("\nNOTE: headless-browser check of the report SKIPPED: {why}\n");
+        let _ = std::io::stderr().write_all(line.as_bytes());
+        None
+    };
+    if std::env::var_os("TRACKRIDE_SKIP_BROWSER").is_some() {
+        return skip("TRACKRIDE_SKIP_BROWSER is set");
+    }
+    match chromium() {
+        Some(browser) => Some(browser),
+        None if std::env::var_os("TRACKRIDE_REQUIRE_BROWSER").is_some() => {
+            panic!("TRACKRIDE_REQUIRE_BROWSER is set but no Chromium was found (install Debian's `chromium` or set CHROMIUM=path)")
+        }
+        None => skip("no Chromium found (install Debian's `chromium` or set CHROMIUM=path to run it)"),
+    }
+}
+
 /// Loads `page` in headless Chromium and returns (the DOM after loading, the console messages).
 /// A browser that has not finished within two minutes is killed and the test fails.
 fn load_in_chromium(browser: &Path, page: &Path, profile: &Path) -> (String, Vec<String>) {
@@ -114,13 +138,7 @@ document.getElementById("layout-probe").textContent = "BEGIN\n" + lines.join("\n
 
 #[test]
 fn the_report_renders_in_headless_chromium_without_console_messages() {
-    let Some(browser) = chromium() else {
-        if std::env::var_os("TRACKRIDE_SKIP_BROWSER").is_some() {
-            eprintln!("TRACKRIDE_SKIP_BROWSER set and no Chromium: browser check skipped");
-            return;
-        }
-        panic!("no Chromium found (install Debian's `chromium`, set CHROMIUM=path, or TRACKRIDE_SKIP_BROWSER=1)");
-    };
+    let Some(browser) = browser_or_visible_skip() else { return };
     let dir = report_dir();
     let profile = scratch("chromium-profile");
     let index = dir.join("index.html");

@@ -988,3 +988,35 @@ fn trailing_arm_mass_matrix_is_the_exact_kinetic_energy() {
         }
     }
 }
+
+// ---------------------------------------------------------------------------------------------
+// Terrain contact points
+// ---------------------------------------------------------------------------------------------
+
+/// Every wheel reads the terrain under its centre; each free track segment reads it between its
+/// guide wheel and the outermost road wheel it spans (thesis eqs 4.23–4.26): the leading
+/// segment between the front guide wheel and road wheel 1, the trailing one between the last
+/// road wheel and the rear guide wheel.
+#[test]
+fn segment_contact_points_lie_between_their_guide_wheel_and_outer_road_wheel() {
+    let six = (0..6).map(|i| idealized_station(2.0 - 0.8 * i as f64, 2.5e5, 150.0, 1.0e6)).collect();
+    let mut vehicles = presets();
+    vehicles.push(vehicle("six", 20_000.0, 6.0e4, six, Some(track(2.0e6, 6.0e4, 2.7, -2.6))));
+    for v in vehicles {
+        let t = v.track.as_ref().expect("tracked vehicle");
+        for kind in [ModelKind::II, ModelKind::IV] {
+            let Ok(model) = RideModel::new(&v, kind) else { continue };
+            let n = model.station_count();
+            let points = model.contact_points();
+            assert_eq!(points.len(), n + 2, "{} Model {kind}", v.name);
+            let (first, last) = (points[0], points[n - 1]);
+            let (leading, trailing) = (points[n], points[n + 1]);
+            let name = &v.name;
+            let tag = format!("{name} Model {kind}: wheels {first}..{last}, leading {leading}, trailing {trailing}");
+            assert!(first < leading && leading < t.front_wheel.a_m, "{tag}");
+            assert!(t.rear_wheel.a_m < trailing && trailing < last, "{tag}");
+            assert!((leading - 0.5 * (first + t.front_wheel.a_m)).abs() < 1e-12, "{tag}");
+            assert!((trailing - 0.5 * (last + t.rear_wheel.a_m)).abs() < 1e-12, "{tag}");
+        }
+    }
+}

@@ -368,8 +368,12 @@ impl RideModel {
     pub fn contact_points(&self) -> Vec<f64> {
         let mut points: Vec<f64> = self.stations.iter().map(|s| s.suspension.wheel_position()).collect();
         if let (true, Some(track)) = (self.kind.tracked(), &self.vehicle.track) {
-            points.push(0.5 * (track.front_wheel.a_m + points[0]));
-            points.push(0.5 * (points[points.len() - 1] + track.rear_wheel.a_m));
+            // The leading segment spans the front guide wheel and the first road wheel, the
+            // trailing one the last road wheel and the rear guide wheel (eqs 4.23–4.24: the
+            // trailing contact follows the last wheel by τ_I).
+            let (first, last) = (points[0], points[points.len() - 1]);
+            points.push(0.5 * (track.front_wheel.a_m + first));
+            points.push(0.5 * (last + track.rear_wheel.a_m));
         }
         points
     }
