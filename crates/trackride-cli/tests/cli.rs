@@ -378,6 +378,34 @@ fn sweep_obstacle_metrics_match_the_transient_command() {
 }
 
 #[test]
+fn a_window_without_a_local_maximum_reports_no_peak() {
+    // Every station heavily damped: the curves fall monotonically through the high window, so
+    // there is no high peak (the old band maximum reported the 9 Hz edge value as one).
+    let args = [
+        "peaks",
+        "--vehicle",
+        "m113a2",
+        "--model",
+        "I",
+        "--damping",
+        "47387.5",
+        "--set",
+        "shock_absorbers[1].stations=[1,2,3,4,5]",
+    ];
+    let json_args: Vec<&str> = args.iter().copied().chain(["--format", "json"]).collect();
+    let doc: serde_json::Value = serde_json::from_str(&ok(&json_args)).unwrap();
+    for p in doc["peaks"].as_array().unwrap() {
+        let missing = p["transmissibility"].is_null();
+        assert_eq!(missing, p["frequency_hz"].is_null(), "{p}");
+        assert_eq!(missing, p["peak"] == "high", "{p}");
+    }
+    let table = ok(&args);
+    let high: Vec<&str> = table.lines().filter(|l| l.contains(" high ")).collect();
+    assert_eq!(high.len(), 2, "{table}");
+    assert!(high.iter().all(|l| l.split_whitespace().skip(2).all(|c| c == "-")), "{table}");
+}
+
+#[test]
 fn frequency_commands_and_overrides() {
     // Table 4.6, A1, 5000 N s/m: low bounce peak 6.624 at 1.7 Hz.
     let text = ok(&["peaks", "--vehicle", "m113a1", "--model", "I", "--damping", "5000", "--format", "json"]);

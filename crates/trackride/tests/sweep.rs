@@ -47,12 +47,12 @@ fn identical_with_one_and_two_threads_and_in_three_shards() {
     assert_eq!(merged, one);
     assert!(one.iter().all(|r| r.outcome.is_ok()));
     // The metrics respond to the parameters: more damping, different power.
-    let first = one[0].outcome.as_ref().unwrap()[0];
+    let first = one[0].outcome.as_ref().unwrap()[0].unwrap();
     let damped = one
         .iter()
         .find(|r| r.case.values[0] == 60000.0 && r.case.terrain == "pasture" && r.case.speed_kmh == 5.0)
         .unwrap();
-    assert_ne!(first, damped.outcome.as_ref().unwrap()[0]);
+    assert_ne!(first, damped.outcome.as_ref().unwrap()[0].unwrap());
 }
 
 #[test]
@@ -102,7 +102,7 @@ fn thesis_sensitivity_trends_hold() {
     };
     let tb = at_15_on_pasture(study("torsion_bar_a1.toml"));
     let (soft, nominal, stiff) = (&tb[0], &tb[1], &tb[2]);
-    let v = |r: &trackride::study::sweep::CaseResult, k: usize| r.outcome.as_ref().unwrap()[k];
+    let v = |r: &trackride::study::sweep::CaseResult, k: usize| r.outcome.as_ref().unwrap()[k].unwrap();
     assert_eq!(stiff.case.configuration, "12.0 kN m/rad");
     assert!(v(soft, 0) < v(nominal, 0) && v(nominal, 0) < v(stiff, 0), "bounce peaks");
     assert!(v(soft, 2) < v(nominal, 2) && v(nominal, 2) < v(stiff, 2), "absorbed power");
@@ -121,7 +121,7 @@ fn thesis_sensitivity_trends_hold() {
 /// speed of the study files.
 #[test]
 fn thesis_ride_sensitivity_findings_hold() {
-    let value = |r: &trackride::study::sweep::CaseResult, k: usize| r.outcome.as_ref().unwrap()[k];
+    let value = |r: &trackride::study::sweep::CaseResult, k: usize| r.outcome.as_ref().unwrap()[k].unwrap();
     for (file, optimum) in [("ride_damping_a1.toml", "12.5 / 2.5"), ("ride_damping_a2.toml", "22.5 / 3.25")] {
         let rows = study(file);
         let mut cases: Vec<(String, f64)> = rows.iter().map(|r| (r.case.terrain.clone(), r.case.speed_kmh)).collect();

@@ -280,11 +280,13 @@ pub fn run_peaks(args: &FrequencyArgs) -> CliResult {
     for (k, v) in c.outputs.iter().zip(&c.values) {
         let mags: Vec<f64> = v.iter().map(|z| z.norm()).collect();
         let (low, high) = frequency::low_high_peaks(&c.frequencies, &mags);
+        // A window without a local maximum is reported as "no peak" (`-`, JSON null), never as
+        // the curve's value at the window's edge.
         for (label, p) in [("low", low), ("high", high)] {
-            if let Some(p) = p {
-                t.push(vec![k.to_string(), label.into(), sig(p.value, 4), sig(p.frequency_hz, 3)]);
-                doc.push(serde_json::json!({"output": k.to_string(), "peak": label, "transmissibility": p.value, "frequency_hz": p.frequency_hz}));
-            }
+            let (value, hz) = (p.map(|p| p.value), p.map(|p| p.frequency_hz));
+            let cell = |x: Option<f64>, digits| x.map_or_else(|| "-".to_string(), |x| sig(x, digits));
+            t.push(vec![k.to_string(), label.into(), cell(value, 4), cell(hz, 3)]);
+            doc.push(serde_json::json!({"output": k.to_string(), "peak": label, "transmissibility": value, "frequency_hz": hz}));
         }
     }
     match args.format {

@@ -1024,8 +1024,9 @@ fn transmissibility_section(spec: &TransmissibilitySpec) -> Result<Section, CliE
         if !cache.contains_key(&key) {
             cache.insert(key.clone(), configuration_peaks(model.parse()?, vehicle, constant, pair, spec.linearized)?);
         }
-        let (value, freq) =
-            cache[&key].get(&(response.to_string(), peak.to_string())).copied().unwrap_or((f64::NAN, f64::NAN));
+        // A window without a local maximum has no peak: shown as `-`, never within tolerance.
+        let found = cache[&key].get(&(response.to_string(), peak.to_string())).copied();
+        let (value, freq) = found.unwrap_or((f64::NAN, f64::NAN));
         let published = parse(row["transmissibility"], &spec.reference)?;
         let published_hz = parse(row["frequency_hz"], &spec.reference)?;
         let err = (value - published) / published;
@@ -1048,10 +1049,10 @@ fn transmissibility_section(spec: &TransmissibilitySpec) -> Result<Section, CliE
             response.into(),
             peak.into(),
             published.to_string(),
-            sig(value, 4),
-            pct(err),
+            found.map_or("-".into(), |_| sig(value, 4)),
+            found.map_or("-".into(), |_| pct(err)),
             published_hz.to_string(),
-            sig(freq, 3),
+            found.map_or("-".into(), |_| sig(freq, 3)),
             format!("{} %", 100.0 * spec.tolerance),
             status.as_str().into(),
         ]);
@@ -1192,7 +1193,7 @@ fn study_section(file: &str, text: &str) -> Result<Section, CliError> {
         row.extend(r.case.values.iter().map(|v| sig(*v, 5)));
         row.extend([r.case.terrain.clone(), sig(r.case.speed_kmh, 3)]);
         match &r.outcome {
-            Ok(values) => row.extend(values.iter().map(|v| sig(*v, 4))),
+            Ok(values) => row.extend(values.iter().map(|v| v.map_or("-".into(), |v| sig(v, 4)))),
             Err(e) => row.extend(sweep.metrics.iter().map(|_| format!("failed: {e}"))),
         }
         table.push(row);
@@ -1200,7 +1201,7 @@ fn study_section(file: &str, text: &str) -> Result<Section, CliError> {
     let notes = vec![
         format!("{} Source: {}.", study.description, study.source),
         format!(
-            "Study file studies/{file}; rerun with `trackride sweep-study studies/{file} --out results.csv`. The thesis's tables of this study are withheld from the reference copy, so only trackride's values are shown."
+            "Study file studies/{file}; rerun with `trackride sweep-study studies/{file} --out results.csv`. The thesis's tables of this study are not part of this repository's reference data (docs/thesis-reading.md#tables-not-transcribed), so only trackride's values are shown."
         ),
         format!(
             "Peaks: low (<= 6 Hz) and high (>= 9 Hz) maxima of the locally linearized in-phase transmissibility (amplitude 0.0267 m); total_w: total absorbed power at the driver's seat, 0.1-{} Hz, with the study file's `linearization = \"{}\"`: {}.",

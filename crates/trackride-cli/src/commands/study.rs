@@ -170,7 +170,8 @@ fn run_and_write(sweep: &Sweep, spec: &str, (shard, shards): (usize, usize), out
         cells.extend([Cell::Text(r.case.terrain.clone()), Cell::Number(r.case.speed_kmh)]);
         match &r.outcome {
             Ok(values) => {
-                cells.extend(values.iter().map(|v| Cell::Number(*v)));
+                // A metric without a value (no peak in its window) is an empty cell.
+                cells.extend(values.iter().map(|v| v.map_or(Cell::Empty, Cell::Number)));
                 cells.push(Cell::Empty);
             }
             Err(e) => {

@@ -1,5 +1,5 @@
 //! Frequency response of the linear(ized) model (thesis §4.2.2): H(jω) = (K − ω²M + jωC)⁻¹ K_f
-//! (eq 4.8 with the inverse where it belongs, READING_NOTES).
+//! (eq 4.8 with the inverse where it belongs, docs/thesis-reading.md#frequency-response-inverse).
 
 pub mod linearize;
 
@@ -192,8 +192,8 @@ pub fn output(row: &[f64], response: &[C64]) -> C64 {
     row.iter().zip(response).map(|(r, h)| h * *r).sum()
 }
 
-/// The thesis's frequency grid: 0.1 to 20 Hz by 0.1 Hz (READING_NOTES: the published peaks
-/// depend on it).
+/// The thesis's frequency grid: 0.1 to 20 Hz by 0.1 Hz (docs/thesis-reading.md#frequency-grid: the
+/// published peaks depend on it).
 pub fn thesis_grid() -> Vec<f64> {
     linear_grid(0.1, 20.0, 0.1)
 }
@@ -213,12 +213,12 @@ pub fn log_grid(start: f64, stop: f64, count: usize) -> Vec<f64> {
     (0..count).map(|k| start * (ratio * k as f64).exp()).collect()
 }
 
-/// A peak of a response curve.
+/// A peak of a response curve: a local maximum.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct Peak {
-    /// Frequency of the largest value in the band, Hz.
+    /// Frequency of the local maximum, Hz.
     pub frequency_hz: f64,
-    /// The largest value.
+    /// The value there.
     pub value: f64,
 }
 
@@ -227,22 +227,57 @@ pub const LOW_BAND_TOP_HZ: f64 = 6.0;
 /// Lower edge of the thesis's "high" (road-wheel) peak band, Hz.
 pub const HIGH_BAND_BOTTOM_HZ: f64 = 9.0;
 
-/// Largest value of `values` over grid points with `lo ≤ f ≤ hi`.
+/// The largest local maximum of the curve `values(frequencies)` among the grid points with
+/// `lo ≤ f ≤ hi`, or `None` when the curve has no local maximum there.
+///
+/// A local maximum is a grid point above its lower neighbour and not below its upper one *on
+/// the whole curve*, so a window edge is a peak only where the curve really turns there, and
+/// the first and last grid points (whose outer neighbour is unknown) never are. A curve still
+/// falling (or rising) through the whole window has no peak in it: its edge value is not one.
 pub fn peak_in(frequencies: &[f64], values: &[f64], lo: f64, hi: f64) -> Option<Peak> {
-    frequencies.iter().zip(values).filter(|(f, _)| **f >= lo - 1e-9 && **f <= hi + 1e-9).fold(
-        None,
-        |best: Option<Peak>, (f, v)| match best {
-            Some(b) if b.value >= *v => Some(b),
-            _ => Some(Peak { frequency_hz: *f, value: *v }),
-        },
-    )
+    let n = frequencies.len().min(values.len());
+    (1..n.saturating_sub(1))
+        .filter(|&i| frequencies[i] >= lo - 1e-9 && frequencies[i] <= hi + 1e-9)
+        .filter(|&i| values[i] > values[i - 1] && values[i] >= values[i + 1])
+        .fold(None, |best: Option<Peak>, i| match best {
+            Some(b) if b.value >= values[i] => Some(b),
+            _ => Some(Peak { frequency_hz: frequencies[i], value: values[i] }),
+        })
 }
 
 /// The thesis's low (≤ 6 Hz) and high (≥ 9 Hz) peaks of a transmissibility curve (Tables
-/// 4.6–4.17).
+/// 4.6–4.17), each the largest local maximum in its window ([`peak_in`]), `None` where the
+/// window holds no local maximum.
 pub fn low_high_peaks(frequencies: &[f64], values: &[f64]) -> (Option<Peak>, Option<Peak>) {
     (
         peak_in(frequencies, values, f64::NEG_INFINITY, LOW_BAND_TOP_HZ),
         peak_in(frequencies, values, HIGH_BAND_BOTTOM_HZ, f64::INFINITY),
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_curve_falling_through_the_window_has_no_peak_there() {
+        // A hull resonance at 1.5 Hz, then a curve still falling at and beyond 9 Hz.
+        let f = thesis_grid();
+        let v: Vec<f64> = f.iter().map(|&x| 1.0 / (1.0 + (x - 1.5).powi(2))).collect();
+        let (low, high) = low_high_peaks(&f, &v);
+        assert!(low.is_some_and(|p| (p.frequency_hz - 1.5).abs() < 1e-9), "{low:?}");
+        assert_eq!(high, None, "the 9 Hz edge value is not a peak");
+    }
+
+    #[test]
+    fn the_largest_local_maximum_wins_and_an_edge_counts_only_where_the_curve_turns() {
+        let f = [8.8, 8.9, 9.0, 9.1, 9.2, 9.3, 9.4];
+        // Turns at 9.0 (the window edge) and again at 9.3 with a smaller value.
+        let v = [1.0, 2.0, 3.0, 1.0, 1.5, 2.5, 2.0];
+        assert_eq!(peak_in(&f, &v, 9.0, f64::INFINITY), Some(Peak { frequency_hz: 9.0, value: 3.0 }));
+        assert_eq!(peak_in(&f, &v, 9.1, f64::INFINITY), Some(Peak { frequency_hz: 9.3, value: 2.5 }));
+        // The last grid point is never a peak (its upper neighbour is unknown).
+        let rising = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0];
+        assert_eq!(peak_in(&f, &rising, 0.0, f64::INFINITY), None);
+    }
 }

@@ -218,8 +218,10 @@ pub struct Case {
 pub struct CaseResult {
     /// The case.
     pub case: Case,
-    /// Metric values, or the error that stopped the case.
-    pub outcome: Result<Vec<f64>, String>,
+    /// Metric values, in the order of `Sweep::metrics`, or the error that stopped the case.
+    /// A value is `None` where the metric does not exist for the case (a transmissibility
+    /// window without a local maximum: no peak); every `Some` value is finite.
+    pub outcome: Result<Vec<Option<f64>>, String>,
 }
 
 impl Sweep {
@@ -301,7 +303,7 @@ impl Sweep {
             .collect()
     }
 
-    fn evaluate(&self, case: &Case) -> Result<Vec<f64>, String> {
+    fn evaluate(&self, case: &Case) -> Result<Vec<Option<f64>>, String> {
         let fixed: Vec<Override> = self
             .configurations
             .iter()
@@ -340,37 +342,44 @@ impl Sweep {
         let needs_peaks =
             self.metrics.iter().any(|m| matches!(m, Metric::BouncePeak | Metric::PitchPeak | Metric::BouncePeakHigh));
         let peaks = if needs_peaks { Some(transmissibility_peaks(&model)?) } else { None };
-        let peak = |k: usize| peaks.as_ref().map_or(f64::NAN, |p: &[f64; 3]| p[k]);
+        let peak = |k: usize| peaks.as_ref().and_then(|p: &[Option<f64>; 3]| p[k]);
         let needs_crossing = self.metrics.iter().any(|m| matches!(m, Metric::PeakDriverAcc | Metric::DriverVdv));
         let with_vdv = self.metrics.contains(&Metric::DriverVdv);
         let crossing = if needs_crossing { Some(semicircle_crossing(&model, case.speed_kmh, with_vdv)?) } else { None };
         let frequency = |label: ModeLabel| {
-            modes.as_ref().and_then(|ms| ms.iter().find(|m| m.label == label)).map_or(f64::NAN, |m| m.undamped_hz)
+            modes.as_ref().and_then(|ms| ms.iter().find(|m| m.label == label)).map(|m| m.undamped_hz)
         };
-        self.metrics
+        let values: Vec<Option<f64>> = self
+            .metrics
             .iter()
-            .map(|m| {
-                Ok(match m {
-                    Metric::TotalW => quality.as_ref().map_or(f64::NAN, |q| q.total_w),
-                    Metric::VerticalW => quality.as_ref().map_or(f64::NAN, |q| q.vertical_w),
-                    Metric::HorizontalW => quality.as_ref().map_or(f64::NAN, |q| q.horizontal_w),
-                    Metric::IsoVertical => quality.as_ref().map_or(f64::NAN, |q| q.iso_vertical_wk_m_s2),
-                    Metric::PitchHz => frequency(ModeLabel::Pitch),
-                    Metric::BounceHz => frequency(ModeLabel::Bounce),
-                    Metric::PeakDriverAcc => crossing.map_or(f64::NAN, |c| c.0),
-                    Metric::DriverVdv => crossing.map_or(f64::NAN, |c| c.1),
-                    Metric::BouncePeak => peak(0),
-                    Metric::PitchPeak => peak(1),
-                    Metric::BouncePeakHigh => peak(2),
-                })
+            .map(|m| match m {
+                Metric::TotalW => quality.as_ref().map(|q| q.total_w),
+                Metric::VerticalW => quality.as_ref().map(|q| q.vertical_w),
+                Metric::HorizontalW => quality.as_ref().map(|q| q.horizontal_w),
+                Metric::IsoVertical => quality.as_ref().map(|q| q.iso_vertical_wk_m_s2),
+                Metric::PitchHz => frequency(ModeLabel::Pitch),
+                Metric::BounceHz => frequency(ModeLabel::Bounce),
+                Metric::PeakDriverAcc => crossing.map(|c| c.0),
+                Metric::DriverVdv => crossing.map(|c| c.1),
+                Metric::BouncePeak => peak(0),
+                Metric::PitchPeak => peak(1),
+                Metric::BouncePeakHigh => peak(2),
             })
-            .collect()
+            .collect();
+        // A value that is not finite is a failed computation, never a result.
+        for (m, v) in self.metrics.iter().zip(&values) {
+            if let Some(x) = v.filter(|x| !x.is_finite()) {
+                return Err(format!("metric {} is not finite ({x})", m.name()));
+            }
+        }
+        Ok(values)
     }
 }
 
 /// [low bounce, low pitch, high bounce] peaks of the locally linearized in-phase
-/// transmissibility (default linearization options) on the thesis's grid.
-fn transmissibility_peaks(model: &RideModel) -> Result<[f64; 3], String> {
+/// transmissibility (default linearization options) on the thesis's grid; `None` where the
+/// window holds no local maximum.
+fn transmissibility_peaks(model: &RideModel) -> Result<[Option<f64>; 3], String> {
     use crate::frequency::linearize::{LinearizationOptions, Linearizer};
     use crate::frequency::{self, InputPattern};
     use crate::model::OutputKind;
@@ -385,6 +394,6 @@ fn transmissibility_peaks(model: &RideModel) -> Result<[f64; 3], String> {
     let (bounce, pitch) = (curve(OutputKind::HullBounce)?, curve(OutputKind::PitchAtFirstStation)?);
     let (bl, bh) = frequency::low_high_peaks(&grid, &bounce);
     let (pl, _) = frequency::low_high_peaks(&grid, &pitch);
-    let value = |p: Option<frequency::Peak>| p.map_or(f64::NAN, |p| p.value);
+    let value = |p: Option<frequency::Peak>| p.map(|p| p.value);
     Ok([value(bl), value(pl), value(bh)])
 }
