@@ -45,11 +45,12 @@ mod ride {
         }
     }
 
-    /// READING_NOTES: "vertical peaks ≈ 2.40 W/(m/s²)² near 4.7 Hz, horizontal ≈ 6.9 near 1.5 Hz".
+    /// docs/thesis-reading.md#absorbed-power-numerator: vertical peak ≈ 2.40 W/(m/s²)² near
+    /// 4.7 Hz, horizontal ≈ 6.9 near 1.5 Hz.
     /// Measured: vertical 2.3991 at 4.665 Hz, horizontal 6.9148 at 1.472 Hz (1 mHz search);
     /// on the thesis's 0.1 Hz grid 2.3984 at 4.7 Hz and 6.9102 at 1.5 Hz.
     #[test]
-    fn coefficient_peaks_match_the_reading_notes() {
+    fn coefficient_peaks_match_the_thesis_reading() {
         let peak = |axis: Axis, step: f64| {
             (1..=(20.0 / step) as usize)
                 .map(|i| (i as f64 * step, coefficient(axis, i as f64 * step)))

@@ -108,7 +108,8 @@ fn tables_5_2_to_5_5_harmonic_reading() {
 
 /// The distribution of errors for the other readings, for the record (printed), and a pin of
 /// the linear reading: Model I's ≤ 10 Hz results on the three rough terrains lie 3.8–10.9 %
-/// above the thesis (READING_NOTES: an independent linear Model I is +1…+27 % high there).
+/// above the thesis (docs/thesis-reading.md#statistical-reading; an independent linear Model I
+/// was +1…+27 % high there).
 #[test]
 fn tables_5_2_to_5_5_other_readings() {
     let linear = RandomOptions {

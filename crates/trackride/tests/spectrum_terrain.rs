@@ -184,7 +184,7 @@ fn spatial_to_temporal_eqs_3_3_to_3_5() {
         assert_eq!(s.temporal_acceleration_psd(0.0, v), 0.0);
     }
     let pave = TerrainSpectrum::named("belgian-pave").unwrap();
-    // The printed band 2 (Ω01 … Ω02) spans 0.27–0.86 Hz at 15 km/h (READING_NOTES).
+    // The printed band 2 (Ω01 … Ω02) spans 0.27–0.86 Hz at 15 km/h (docs/thesis-reading.md#pave-bands).
     assert!((0.0656 * v - 0.273).abs() < 0.001 && (0.207 * v - 0.8625).abs() < 0.001);
     assert!(pave.temporal_psd(1.0, 0.0).is_nan());
     assert!(pave.temporal_psd(1.0, -3.0).is_nan());

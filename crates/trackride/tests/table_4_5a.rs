@@ -8,8 +8,9 @@ use trackride::modal::{self, ModeLabel};
 use trackride::model::{LinearDamping, ModelKind, RideModel};
 use trackride::vehicle::Vehicle;
 
-/// The one probable typo of Table 4.5a (READING_NOTES): Model III A1 bounce is printed 1.7570;
-/// every other bounce entry of Models III/IV matches to 0.03 %, and 1.7057 (digit swap) does too.
+/// The one probable typo of Table 4.5a (docs/thesis-reading.md#digit-swap): Model III A1 bounce
+/// is printed 1.7570; every other bounce entry of Models III/IV matches to 0.03 %, and 1.7057
+/// (digit swap) does too.
 const TYPO: (&str, &str, usize, f64) = ("III", "m113a1", 2, 1.7057);
 
 /// Tolerances, relative. Models I/II: 0.1 % (the bound; measured ≤ 0.02 %).

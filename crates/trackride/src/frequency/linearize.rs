@@ -120,8 +120,9 @@ pub struct LinearizationOptions {
 }
 
 impl Default for LinearizationOptions {
-    /// The reading that reproduces Tables 4.10/4.11/4.17 (READING_NOTES, verified by the tests):
-    /// y0 = 0.0267 m (fitted on Table 4.10 by the tests; READING_NOTES found 0.0265), break velocity honoured, v_f = 0.01 m/s, both frictions, bump stops off.
+    /// The reading that reproduces Tables 4.10/4.11/4.17 (docs/thesis-reading.md#linearization,
+    /// verified by the tests): y0 = 0.0267 m (fitted on Table 4.10 by the tests; an independent
+    /// fit found 0.0265), break velocity honoured, v_f = 0.01 m/s, both frictions, bump stops off.
     fn default() -> Self {
         LinearizationOptions {
             amplitude_m: 0.0267,

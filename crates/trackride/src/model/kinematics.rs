@@ -124,8 +124,8 @@ impl Suspension {
     /// Row of the relative velocity across the shock absorber.
     ///
     /// Idealized: v = ẏ_h − a_i φ̇_h − ẏ_w (eq 2.6). Trailing arm (eqs 2.24–2.25 with the first
-    /// term of v_A read as the hull's y_h, READING_NOTES; only then do the damper forces match the
-    /// generalized forces of eqs 2.16–2.18):
+    /// term of v_A read as the hull's y_h, docs/thesis-reading.md#damper-velocity; only then do
+    /// the damper forces match the generalized forces of eqs 2.16–2.18):
     /// v_B − v_A = λ (ẏ_h − ẏ_w − a_t φ̇_h) + [(a_t − a_s) sin β0 + (b_s − b_t) cos β0] φ̇_h,
     /// λ = S cos γ0 /(R cos θ0), γ0 = β0 + θ0 + ζ0 − π/2. `None` for an arm without geometry.
     pub fn damper_row(&self, n: usize, station: usize) -> Option<Vec<f64>> {

@@ -10,7 +10,8 @@
 //! where F_i are polynomials in ω². The constants convert the original English units:
 //! δ = 10.764 ft²/m², K₁ = 1.356 J/(ft·lbf), so δK₁ = 14.59 kg/slug and K₀ = 4.354 slug is the
 //! static mass: M₀ = G(0) = 63.55 kg (vertical; 63.54 kg horizontal with K₀ = 4.353).
-//! READING_NOTES calls G an "impedance"; it is the force per *acceleration*.
+//! It is not an impedance (force per velocity): it is the force per *acceleration*
+//! (docs/thesis-reading.md#absorbed-power).
 //!
 //! # The absorbed-power coefficient (eq 5.10, corrected)
 //! For a harmonic seat acceleration with rms phasor a, the velocity is v = a/(jω) and the
@@ -19,8 +20,9 @@
 //! K(f) = −Im G(jω)/ω = M₀ (F₁F₄ − F₂F₃)/(F₃² + ω²F₄²)   [W/(m/s²)²],
 //!
 //! which is eq 5.10 with the printed numerator F₁F₂ − F₂F₃ corrected to F₁F₄ − F₂F₃
-//! (READING_NOTES). Checked properties (tests `ride_absorbed_power.rs`): K(0) = 0 exactly
-//! (F₁F₄ = F₂F₃ = 0.105 at ω = 0, resp. 0.219); K > 0 on 0.1–20 Hz; the vertical peak is
+//! (docs/thesis-reading.md#absorbed-power-numerator). Checked properties (tests
+//! `ride_absorbed_power.rs`): K(0) = 0 exactly (F₁F₄ = F₂F₃ = 0.105 at ω = 0, resp. 0.219);
+//! K > 0 on 0.1–20 Hz; the vertical peak is
 //! 2.399 W/(m/s²)² at 4.665 Hz (2.398 at the 4.7 Hz point of a 0.1 Hz grid), the horizontal
 //! 6.915 at 1.472 Hz (6.910 at 1.5 Hz); and the sum rule ∫₀^∞ K df = M₀/4 (Kramers–Kronig for
 //! a causal G with G(∞) = 0), i.e. white acceleration noise of one-sided PSD S₀ is absorbed at

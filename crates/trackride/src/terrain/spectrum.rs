@@ -11,8 +11,9 @@
 //! Δ_p(Ω) "(m²/cycle/m)". It does not say "one-sided" in words. The one-sided reading is taken
 //! because it is the usual convention for terrain spectra in cycles/m (ISO 8608's Gd is
 //! one-sided), eq 3.4 (Δ(f) = Δ(Ω)/V, no factor 2 or 2π) is consistent with it, and it is the
-//! reading recorded in READING_NOTES ("the temporal PSD is Δ(Ω)/V, one-sided"). Were Table 3.2
-//! two-sided, the one-sided spectrum would be twice it: [`TerrainSpectrum::scaled`]`(2.0)`.
+//! reading recorded in docs/thesis-reading.md#terrain-spectra ("the temporal PSD is Δ(Ω)/V,
+//! one-sided"). Were Table 3.2 two-sided, the one-sided spectrum would be twice it:
+//! [`TerrainSpectrum::scaled`]`(2.0)`.
 //!
 //! # Thesis spectra
 //! Eq 3.1 is the power law Φ(Ω) = Φ(Ω0) (Ω/Ω0)^(−w) with roughness coefficient Φ(Ω0) (m³) and

@@ -309,7 +309,7 @@ fn speed_cases() -> Result<Vec<SpeedCase>, CliError> {
 }
 
 /// Absorbed power at the driver's seat against speed for all models, presets and terrains
-/// (the quantities of Tables 5.6–5.13, withheld from the reference copy), with one figure of
+/// (the quantities of Tables 5.6–5.13, not transcribed here), with one figure of
 /// the total per model × preset.
 pub(super) fn absorbed_power_vs_speed() -> Result<(Section, Vec<Placed>), CliError> {
     let cases = speed_cases()?;
@@ -334,7 +334,7 @@ pub(super) fn absorbed_power_vs_speed() -> Result<(Section, Vec<Placed>), CliErr
     }
     let notes = vec![
         "Absorbed power at the driver's seat over 0.1-10 Hz (vertical, fore-aft and their sum, eq 5.7) of every model and preset on the thesis's four terrains from 5 to 40 km/h: the quantities of the thesis's Tables 5.6-5.9 (Model III) and 5.10-5.13 (Model IV) and Figs 5.5-5.13.".into(),
-        "Those tables are withheld from the reference copy of the thesis, so only trackride's values are shown, without verdicts.".into(),
+        "The thesis's values of those tables are not part of this repository's reference data (docs/thesis-reading.md#tables-not-transcribed), so only trackride's values are shown, without verdicts.".into(),
         format!("Random response: {}.", reading(&band_options())),
     ];
     let section = Section {
