@@ -31,6 +31,11 @@ fn line_containing(text: &str, needle: &str) -> usize {
     nth_line_containing(text, needle, 1)
 }
 
+/// Length of the longest run of digits in `s` (a huge value printed in full has hundreds).
+fn longest_digit_run(s: &str) -> usize {
+    s.split(|c: char| !c.is_ascii_digit()).map(str::len).max().unwrap_or(0)
+}
+
 /// A bad file, loaded with `Vehicle::from_file`, and the error it gave.
 struct Bad {
     text: String,
@@ -283,7 +288,41 @@ fn station_without_suspension() {
 fn missing_trailing_arm_field() {
     let b = bad("missing_required_field.toml");
     // Points at the table lacking the field.
-    b.syntax(b.nth_line("[stations.trailing_arm]", 1), &["missing field `arm_length_m`"]);
+    b.syntax(
+        b.nth_line("[stations.trailing_arm]", 1),
+        &["table `stations[1].trailing_arm`: missing field `arm_length_m`"],
+    );
+}
+
+#[test]
+fn missing_trailing_arm_field_in_station_3() {
+    let b = bad("missing_field_in_station_3.toml");
+    // Names the table (1-based station) and points at its header.
+    b.syntax(
+        b.nth_line("[stations.trailing_arm]", 3),
+        &["table `stations[3].trailing_arm`: missing field `k_theta_nm_per_rad`"],
+    );
+    b.fixed_by("a_t_m = -0.8\n", "a_t_m = -0.8\nk_theta_nm_per_rad = 8000.0\n");
+}
+
+#[test]
+fn wrong_type_in_nested_damper_mount() {
+    let b = bad("damper_mount_wrong_type.toml");
+    b.syntax(
+        b.line("beta0_rad = \"0.7\""),
+        &["field `stations[2].trailing_arm.damper_mount.beta0_rad`: invalid type: string \"0.7\", expected f64"],
+    );
+    b.fixed_by("\"0.7\"", "0.7");
+}
+
+#[test]
+fn wrong_type_in_inline_table() {
+    let b = bad("inline_table_wrong_type.toml");
+    b.syntax(
+        b.line("clearance_rad = \"0.4 rad\""),
+        &["field `stations[3].trailing_arm.bump_stop.clearance_rad`: invalid type: string \"0.4 rad\", expected f64"],
+    );
+    b.fixed_by("\"0.4 rad\"", "0.4");
 }
 
 // ---------------------------------------------------------------- trailing arms
@@ -297,6 +336,19 @@ fn theta0_in_degrees() {
         &["must lie within ±80°", "got 23 rad", "angles are in radians"],
     );
     b.fixed_by("theta0_rad = 23.0", "theta0_rad = 0.401");
+}
+
+#[test]
+fn huge_value_is_echoed_compactly() {
+    let b = bad("theta0_huge.toml");
+    b.invalid(
+        "stations[2].trailing_arm.theta0_rad",
+        b.line("theta0_rad = 1e308"),
+        &["must lie within ±80° (±1.3963 rad), got 1e308 rad; angles are in radians"],
+    );
+    let shown = b.err.to_string();
+    assert!(longest_digit_run(&shown) < 20, "{shown}");
+    b.fixed_by("theta0_rad = 1e308", "theta0_rad = 0.4");
 }
 
 #[test]
@@ -392,7 +444,7 @@ fn shock_absorber_at_station_zero() {
 #[test]
 fn negative_shock_absorber_station() {
     let b = bad("shock_station_negative.toml");
-    b.syntax(b.line("stations = [-1, 3]"), &["-1"]);
+    b.syntax(b.line("stations = [-1, 3]"), &["field `shock_absorbers[1].stations[1]`: invalid value: integer `-1`"]);
 }
 
 #[test]
@@ -441,7 +493,10 @@ fn rear_guide_wheel_ahead_of_last_road_wheel() {
 #[test]
 fn unknown_guide_wheel_role() {
     let b = bad("guide_wheel_role_unknown.toml");
-    b.syntax(b.line("role = \"roller\""), &["unknown variant `roller`", "`sprocket` or `idler`"]);
+    b.syntax(
+        b.line("role = \"roller\""),
+        &["field `track.rear_wheel.role`: unknown variant `roller`", "`sprocket` or `idler`"],
+    );
 }
 
 // ---------------------------------------------------------------- schema and syntax
@@ -456,7 +511,10 @@ fn unknown_field_at_root() {
 #[test]
 fn unknown_field_in_station() {
     let b = bad("unknown_field_station.toml");
-    b.syntax(b.line("wheel_diamter_m"), &["unknown field `wheel_diamter_m`", "`wheel_diameter_m`"]);
+    b.syntax(
+        b.line("wheel_diamter_m"),
+        &["table `stations[2]`: unknown field `wheel_diamter_m`", "`wheel_diameter_m`"],
+    );
     b.fixed_by("wheel_diamter_m =", "wheel_diameter_m =");
 }
 
@@ -465,7 +523,10 @@ fn trailing_arm_field_in_idealized_suspension() {
     let b = bad("trailing_arm_field_in_idealized.toml");
     b.syntax(
         b.line("k_theta_nm_per_rad"),
-        &["unknown field `k_theta_nm_per_rad`", "belongs to a `trailing_arm` suspension"],
+        &[
+            "table `stations[2].idealized`: unknown field `k_theta_nm_per_rad`",
+            "belongs to a `trailing_arm` suspension",
+        ],
     );
 }
 
@@ -474,14 +535,17 @@ fn idealized_field_in_trailing_arm() {
     let b = bad("idealized_field_in_trailing_arm.toml");
     b.syntax(
         b.line("stiffness_n_per_m = 60000.0"),
-        &["unknown field `stiffness_n_per_m`", "belongs to an `idealized` suspension"],
+        &[
+            "table `stations[2].trailing_arm`: unknown field `stiffness_n_per_m`",
+            "belongs to an `idealized` suspension",
+        ],
     );
 }
 
 #[test]
 fn unknown_field_in_damper_mount() {
     let b = bad("damper_mount_a_m_typo.toml");
-    b.syntax(b.line("a_m = 0.6"), &["unknown field `a_m`", "`a_s_m`"]);
+    b.syntax(b.line("a_m = 0.6"), &["table `stations[1].trailing_arm.damper_mount`: unknown field `a_m`", "`a_s_m`"]);
     b.fixed_by("a_m = 0.6", "a_s_m = 0.6");
 }
 
@@ -501,7 +565,14 @@ fn syntax_error() {
 #[test]
 fn duplicate_key() {
     let b = bad("duplicate_key.toml");
-    b.syntax(b.line("mass_kg = 2100.0"), &["duplicate key"]);
+    b.syntax(b.line("mass_kg = 2100.0"), &["duplicate key `mass_kg` in table `hull`"]);
+}
+
+#[test]
+fn duplicate_key_in_station() {
+    let b = bad("duplicate_key_in_station.toml");
+    b.syntax(b.line("theta0_rad = 0.45"), &["duplicate key `theta0_rad` in table `stations[2].trailing_arm`"]);
+    b.fixed_by("theta0_rad = 0.45\n", "");
 }
 
 #[test]
@@ -514,7 +585,10 @@ fn empty_file() {
 #[test]
 fn string_where_a_number_is_expected() {
     let b = bad("wrong_type_string.toml");
-    b.syntax(b.line("tire_stiffness_n_per_m = \"400000.0\""), &["invalid type: string", "expected f64"]);
+    b.syntax(
+        b.line("tire_stiffness_n_per_m = \"400000.0\""),
+        &["field `stations[2].tire_stiffness_n_per_m`: invalid type: string \"400000.0\", expected f64"],
+    );
     b.fixed_by("\"400000.0\"", "400000.0");
 }
 
@@ -528,6 +602,97 @@ fn huge_integer_elsewhere_keeps_the_line() {
     let err = Vehicle::from_toml_str(&text, "huge.toml").unwrap_err();
     assert_eq!(err.field(), Some("stations[2].trailing_arm.theta0_rad"));
     assert_eq!(err.line(), Some(line_containing(&text, "theta0_rad = 23.0")), "{err:?}");
+}
+
+/// Parser and schema errors name the field (or the table of a missing, unknown or duplicate
+/// key) however the table is written: dotted keys, inline tables, arrays; and huge values are
+/// echoed compactly. Each case edits a valid description (`theta0_huge.toml` fixed).
+#[test]
+fn errors_name_the_field_in_dotted_keys_inline_tables_and_arrays() {
+    let valid = bad("theta0_huge.toml").text.replacen("theta0_rad = 1e308", "theta0_rad = 0.4", 1);
+    Vehicle::from_toml_str(&valid, "valid.toml").unwrap();
+    let station_3_arm = "[stations.trailing_arm]\na_t_m = -0.8\nb_t_m = 0.5\narm_length_m = 0.3\ntheta0_rad = 0.4\n";
+    let inline = "bump_stop = { clearance_rad = 0.4, stiffness_nm_per_rad = 150000.0 }";
+    let station_3_arm_all = format!("{station_3_arm}k_theta_nm_per_rad = 8000.0\n{inline}\n");
+    let station_3_dotted = format!(
+        "trailing_arm.a_t_m = -0.8\ntrailing_arm.b_t_m = 0.5\ntrailing_arm.arm_length_m = 0.3\n\
+         trailing_arm.theta0_rad = \"0.4\"\ntrailing_arm.k_theta_nm_per_rad = 8000.0\ntrailing_arm.{inline}\n"
+    );
+    // (replace, by, line of the error, expected text)
+    let cases: &[(&str, &str, &str, &str)] = &[
+        (
+            inline,
+            "bump_stop = { clearance_rad = 0.4 }",
+            "bump_stop = { clearance_rad = 0.4 }",
+            "table `stations[1].trailing_arm.bump_stop`: missing field `stiffness_nm_per_rad`",
+        ),
+        (
+            inline,
+            "bump_stop = { clearance_m = 0.4, stiffness_nm_per_rad = 150000.0 }",
+            "clearance_m",
+            "table `stations[1].trailing_arm.bump_stop`: unknown field `clearance_m`, expected `clearance_rad` or",
+        ),
+        (
+            inline,
+            "bump_stop = { clearance_rad = 0.4, clearance_rad = 0.5, stiffness_nm_per_rad = 150000.0 }",
+            "clearance_rad = 0.5",
+            "duplicate key `clearance_rad` in table `stations[1].trailing_arm.bump_stop`",
+        ),
+        (
+            station_3_arm,
+            "trailing_arm.a_t_m = -0.8\ntrailing_arm.b_t_m = 0.5\ntrailing_arm.arm_length_m = 0.3\ntrailing_arm.theta0_rad = \"0.4\"\n[stations.trailing_arm]\n",
+            "[stations.trailing_arm]\nk_theta",
+            "duplicate key `trailing_arm` in table `stations[3]`",
+        ),
+        (
+            &station_3_arm_all,
+            &station_3_dotted,
+            "trailing_arm.theta0_rad",
+            "field `stations[3].trailing_arm.theta0_rad`: invalid type: string \"0.4\", expected f64",
+        ),
+        ("[driver]\na_m = 0.5\n", "[driver]\na_m = 0.5\n[hull]\n", "[hull]\nb_m", "duplicate key `hull`"),
+        (
+            "stations = [1, 2]",
+            "stations = [1, 1e308]",
+            "stations = [1, 1e308]",
+            "field `shock_absorbers[1].stations[2]`: invalid type: floating point `1e308`, expected usize",
+        ),
+        (
+            "stations = [1, 2]",
+            "stations = [1, 2.0]",
+            "stations = [1, 2.0]",
+            "field `shock_absorbers[1].stations[2]`: invalid type: floating point `2.0`, expected usize",
+        ),
+        (
+            "a_t_m = 0.1",
+            "a_t_m = 1e308",
+            "a_t_m = 1e308",
+            "field `stations[2].trailing_arm.a_t_m`: stations must be listed from front to rear (wheel centres decreasing): the wheel of station 2 at 1e308 m is not behind that of station 1 at 0.7237 m",
+        ),
+    ];
+    for &(from, to, at, expected) in cases {
+        assert!(valid.contains(from), "`{from}` not in the description");
+        let text = valid.replacen(from, to, 1);
+        let err = Vehicle::from_toml_str(&text, "mem.toml").unwrap_err();
+        let shown = err.to_string();
+        // `at` may span two lines (to tell a header from its twin): the error is on the first.
+        let line = text[..text.find(at).unwrap_or_else(|| panic!("`{at}` not in the text"))].matches('\n').count() + 1;
+        assert!(shown.starts_with(&format!("mem.toml:{line}: ")), "`{to}`: {shown}");
+        assert!(shown.contains(expected), "`{to}`:\n{shown}\nlacks\n{expected}");
+        assert!(longest_digit_run(&shown) < 20, "{shown}");
+    }
+}
+
+/// The schema path does not depend on `toml_edit` (which rejects integers above i64::MAX).
+#[test]
+fn huge_integer_elsewhere_keeps_the_field_of_a_type_error() {
+    let b = bad("damper_mount_wrong_type.toml");
+    let text = b.text.replacen("mass_kg = 2000.0", "mass_kg = 18446744073709551615", 1);
+    let err = Vehicle::from_toml_str(&text, "huge.toml").unwrap_err();
+    let line = line_containing(&text, "beta0_rad = \"0.7\"");
+    assert_eq!(err.line(), Some(line), "{err}");
+    let shown = err.to_string();
+    assert!(shown.contains("field `stations[2].trailing_arm.damper_mount.beta0_rad`: invalid type"), "{shown}");
 }
 
 #[test]
@@ -772,6 +937,8 @@ fn mutated_presets_never_panic() {
                     let line_lost_to_huge_integer = text.contains("18446744073709551615");
                     if shown.trim().is_empty()
                         || !shown.contains("mutant.toml")
+                        // Floats are shown with 6 digits; integers (20 digits at most) as given.
+                        || longest_digit_run(&shown) > 20
                         || (e.line().is_none() && !line_lost_to_huge_integer)
                     {
                         failures.push(format!("{what}: poor error {e:?}"));

@@ -1,6 +1,7 @@
 //! Errors of reading and validating a vehicle description.
 
 use super::source_map;
+use serde::de::DeserializeOwned;
 use thiserror::Error;
 
 /// Why a vehicle description could not be used. Every variant names the file.
@@ -56,19 +57,50 @@ const TRAILING_ARM_ONLY: &[&str] =
     &["a_t_m", "b_t_m", "arm_length_m", "theta0_rad", "k_theta_nm_per_rad", "damper_mount", "idealized_bump_stop"];
 const IDEALIZED_ONLY: &[&str] = &["a_m", "stiffness_n_per_m"];
 
+/// Deserializes the text of a vehicle file, tracking the field path so that a schema error
+/// (wrong type, missing or unknown field) names its field.
+pub(crate) fn deserialize<T: DeserializeOwned>(text: &str, file: &str) -> Result<T, VehicleError> {
+    let de = toml::Deserializer::parse(text).map_err(|e| VehicleError::from_toml(e, None, text, file))?;
+    serde_path_to_error::deserialize(de).map_err(|e| {
+        // The path of an unknown field ends with that field: name its table instead.
+        let unknown = e.inner().message().trim_start().starts_with("unknown field");
+        let depth = e.path().iter().count().saturating_sub(usize::from(unknown));
+        let path = source_map::render_tracked(e.path().iter().take(depth));
+        VehicleError::from_toml(e.into_inner(), Some(&path), text, file)
+    })
+}
+
 impl VehicleError {
-    pub(crate) fn from_toml(err: toml::de::Error, text: &str, file: &str) -> Self {
+    /// A parser error (`path` is `None`) or a schema error at `path` (e.g. `stations[2].wheel_mass_kg`,
+    /// or the table of a missing or unknown field; empty at the root).
+    fn from_toml(err: toml::de::Error, path: Option<&str>, text: &str, file: &str) -> Self {
         let line = err.span().map(|s| source_map::line_of_offset(text, s.start));
-        let mut message = err.message().trim().to_string();
-        let header = err.span().and_then(|s| source_map::header_above(text, s.start)).unwrap_or("");
-        if let Some(field) = unknown_field_name(&message) {
-            if header == "[stations.idealized]" && TRAILING_ARM_ONLY.contains(&field) {
-                message.push_str(
-                    " (this field belongs to a `trailing_arm` suspension; a station has either an `idealized` or a `trailing_arm` suspension)",
-                );
-            } else if header == "[stations.trailing_arm]" && IDEALIZED_ONLY.contains(&field) {
-                message.push_str(" (this field belongs to an `idealized` suspension)");
+        let mut message = compact_floats(err.message().trim());
+        match path {
+            Some(path) => {
+                if let Some(field) = unknown_field_name(&message) {
+                    if path.ends_with(".idealized") && TRAILING_ARM_ONLY.contains(&field) {
+                        message.push_str(
+                            " (this field belongs to a `trailing_arm` suspension; a station has either an `idealized` or a `trailing_arm` suspension)",
+                        );
+                    } else if path.ends_with(".trailing_arm") && IDEALIZED_ONLY.contains(&field) {
+                        message.push_str(" (this field belongs to an `idealized` suspension)");
+                    }
+                }
+                let of_table = message.starts_with("missing field") || message.starts_with("unknown field");
+                if !path.is_empty() {
+                    message = format!("{} `{path}`: {message}", if of_table { "table" } else { "field" });
+                }
             }
+            None if message == "duplicate key" => {
+                if let Some((key, table)) = err.span().and_then(|s| source_map::duplicate_key_at(text, s)) {
+                    message = match table.filter(|t| !t.is_empty()) {
+                        Some(table) => format!("duplicate key `{key}` in table `{table}`"),
+                        None => format!("duplicate key `{key}`"),
+                    };
+                }
+            }
+            None => {}
         }
         VehicleError::Syntax { file: file.to_string(), line, message }
     }
@@ -93,4 +125,111 @@ impl VehicleError {
 fn unknown_field_name(message: &str) -> Option<&str> {
     let rest = message.split("unknown field `").nth(1)?;
     rest.split('`').next()
+}
+
+/// Rewrites the floats the parser echoes (`floating point `1e308``) with [`compact`], keeping
+/// a decimal point so that `1.0` still reads as a float.
+fn compact_floats(message: &str) -> String {
+    const TAG: &str = "floating point `";
+    let mut out = String::new();
+    let mut rest = message;
+    while let Some(at) = rest.find(TAG) {
+        out.push_str(&rest[..at + TAG.len()]);
+        rest = &rest[at + TAG.len()..];
+        let end = rest.find('`').unwrap_or(rest.len());
+        match rest[..end].parse::<f64>() {
+            Ok(x) => {
+                let shown = compact(x);
+                let plain = x.is_finite() && !shown.contains(['.', 'e']);
+                out.push_str(&shown);
+                if plain {
+                    out.push_str(".0");
+                }
+            }
+            Err(_) => out.push_str(&rest[..end]),
+        }
+        rest = &rest[end..];
+    }
+    out.push_str(rest);
+    out
+}
+
+/// A number for a message, with at most 6 significant digits and no trailing zeros, like C's
+/// `%g`: `1e308`, `0.401`, `8351`, `-400000`, `1.23457e6`, `-1.23457e-5`, `NaN`, `inf`.
+pub(crate) fn compact(x: f64) -> String {
+    if !x.is_finite() || x == 0.0 {
+        return format!("{x}");
+    }
+    let sci = format!("{x:.5e}");
+    let (mantissa, exponent) = sci.split_once('e').unwrap_or((&sci, "0"));
+    let exponent: i32 = exponent.parse().unwrap_or(0);
+    if (-4..6).contains(&exponent) {
+        let decimals = (5 - exponent) as usize;
+        trim_zeros(&format!("{x:.decimals$}")).to_string()
+    } else {
+        format!("{}e{exponent}", trim_zeros(mantissa))
+    }
+}
+
+/// `x` with `decimals` decimals (`0.7237`) while that shows at most 6 significant digits, else
+/// [`compact`] (so a huge value does not print hundreds of digits).
+pub(crate) fn fixed(x: f64, decimals: usize) -> String {
+    if !x.is_finite() || x.abs() < 10f64.powi(6 - decimals as i32) { format!("{x:.decimals$}") } else { compact(x) }
+}
+
+fn trim_zeros(s: &str) -> &str {
+    if s.contains('.') { s.trim_end_matches('0').trim_end_matches('.') } else { s }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn compact_numbers() {
+        for (x, shown) in [
+            (1e308, "1e308"),
+            (-1e308, "-1e308"),
+            (f64::MAX, "1.79769e308"),
+            (5e-324, "4.94066e-324"),
+            (0.401, "0.401"),
+            (8351.0, "8351"),
+            (-400000.0, "-400000"),
+            (999999.0, "999999"),
+            (999999.7, "1e6"),
+            (1234567.0, "1.23457e6"),
+            (-1.234567e-5, "-1.23457e-5"),
+            (0.0001234567, "0.000123457"),
+            (0.7237, "0.7237"),
+            (23.0, "23"),
+            (0.0, "0"),
+            (-2000.0, "-2000"),
+            (f64::NAN, "NaN"),
+            (f64::INFINITY, "inf"),
+            (f64::NEG_INFINITY, "-inf"),
+        ] {
+            assert_eq!(compact(x), shown, "{x:e}");
+        }
+    }
+
+    #[test]
+    fn fixed_numbers() {
+        assert_eq!(fixed(0.0, 4), "0.0000");
+        assert_eq!(fixed(-1.0, 4), "-1.0000");
+        assert_eq!(fixed(0.72371, 4), "0.7237");
+        assert_eq!(fixed(99.5, 4), "99.5000");
+        assert_eq!(fixed(1234.5678, 4), "1234.57");
+        assert_eq!(fixed(-1e308, 4), "-1e308");
+        assert_eq!(fixed(f64::NAN, 4), "NaN");
+    }
+
+    #[test]
+    fn floats_echoed_by_the_parser_are_compact() {
+        let long = format!("invalid type: floating point `{}.0`, expected usize", "1".to_string() + &"0".repeat(308));
+        assert_eq!(compact_floats(&long), "invalid type: floating point `1e308`, expected usize");
+        assert_eq!(compact_floats("floating point `2.0`, then `x`"), "floating point `2.0`, then `x`");
+        assert_eq!(compact_floats("floating point `0.125`"), "floating point `0.125`");
+        assert_eq!(compact_floats("floating point `NaN`"), "floating point `NaN`");
+        assert_eq!(compact_floats("no float here"), "no float here");
+    }
 }

@@ -182,7 +182,7 @@ pub struct DamperMount {
 }
 
 impl DamperMount {
-    /// Overhang S = √(S_L² + S_P²) from the hinge to end A, m (READING_NOTES: the thesis's S).
+    /// Overhang S = √(S_L² + S_P²) from the hinge to end A, m (the thesis's S, docs/thesis-reading.md#overhang).
     pub fn overhang_m(&self) -> f64 {
         self.s_l_m.hypot(self.s_p_m)
     }
@@ -295,7 +295,7 @@ pub enum GuideWheelRole {
 impl Vehicle {
     /// Parses and validates a vehicle description. `file` names the source in error messages.
     pub fn from_toml_str(text: &str, file: &str) -> Result<Self, VehicleError> {
-        let vehicle: Vehicle = toml::from_str(text).map_err(|e| VehicleError::from_toml(e, text, file))?;
+        let vehicle: Vehicle = error::deserialize(text, file)?;
         validate::validate(&vehicle).map_err(|issue| issue.locate(text, file))?;
         Ok(vehicle)
     }

@@ -1,6 +1,7 @@
 //! Validation of a parsed vehicle description: every impossible or inconsistent value is an
 //! error naming its field.
 
+use super::error::{compact, fixed};
 use super::source_map::{Segment, line_of_path, render};
 use super::{
     DamperMount, Hull, Station, TorsionalBumpStop, Track, TrackSegment, TrailingArm, TranslationalBumpStop, Vehicle,
@@ -42,17 +43,21 @@ fn at(base: &[Segment], more: &[Segment]) -> Vec<Segment> {
 }
 
 fn finite(path: Vec<Segment>, value: f64) -> Check {
-    if value.is_finite() { Ok(()) } else { Err(Issue::new(path, format!("must be a finite number, got {value}"))) }
+    if value.is_finite() {
+        Ok(())
+    } else {
+        Err(Issue::new(path, format!("must be a finite number, got {}", compact(value))))
+    }
 }
 
 fn positive(path: Vec<Segment>, value: f64) -> Check {
     finite(at(&path, &[]), value)?;
-    if value > 0.0 { Ok(()) } else { Err(Issue::new(path, format!("must be positive, got {value}"))) }
+    if value > 0.0 { Ok(()) } else { Err(Issue::new(path, format!("must be positive, got {}", compact(value)))) }
 }
 
 fn non_negative(path: Vec<Segment>, value: f64) -> Check {
     finite(at(&path, &[]), value)?;
-    if value >= 0.0 { Ok(()) } else { Err(Issue::new(path, format!("must not be negative, got {value}"))) }
+    if value >= 0.0 { Ok(()) } else { Err(Issue::new(path, format!("must not be negative, got {}", compact(value)))) }
 }
 
 fn angle_within(path: Vec<Segment>, value: f64, limit_deg: f64) -> Check {
@@ -63,8 +68,9 @@ fn angle_within(path: Vec<Segment>, value: f64, limit_deg: f64) -> Check {
         Err(Issue::new(
             path,
             format!(
-                "must lie within ±{limit_deg}° (±{:.4} rad), got {value} rad; angles are in radians",
-                limit_deg.to_radians()
+                "must lie within ±{limit_deg}° (±{:.4} rad), got {} rad; angles are in radians",
+                limit_deg.to_radians(),
+                compact(value)
             ),
         ))
     }
@@ -183,7 +189,10 @@ fn damper_mount(m: &DamperMount, base: Vec<Segment>) -> Check {
         if (z - derived).abs() > 0.01 {
             return Err(Issue::new(
                 at(&base, &[Key("zeta0_rad")]),
-                format!("{z} rad is inconsistent with atan2(s_p_m, s_l_m) = {derived:.4} rad (tolerance 0.01 rad)"),
+                format!(
+                    "{} rad is inconsistent with atan2(s_p_m, s_l_m) = {derived:.4} rad (tolerance 0.01 rad)",
+                    compact(z)
+                ),
             ));
         }
     }
@@ -209,9 +218,11 @@ fn station_order(v: &Vehicle) -> Check {
             return Err(Issue::new(
                 vec![Key("stations"), Number(i + 2), Key(table), Key(key)],
                 format!(
-                    "stations must be listed from front to rear (wheel centres decreasing): the wheel of station {} at {rear:.4} m is not behind that of station {} at {front:.4} m",
+                    "stations must be listed from front to rear (wheel centres decreasing): the wheel of station {} at {} m is not behind that of station {} at {} m",
                     i + 2,
-                    i + 1
+                    fixed(rear, 4),
+                    i + 1,
+                    fixed(front, 4)
                 ),
             ));
         }
@@ -264,13 +275,19 @@ fn shock_absorbers(v: &Vehicle) -> Check {
         if sa.vp1_m_per_s <= 0.0 {
             return Err(Issue::new(
                 at(&base, &[Key("vp1_m_per_s")]),
-                format!("the extension break velocity must be positive (vp1 > 0 > vp2), got {}", sa.vp1_m_per_s),
+                format!(
+                    "the extension break velocity must be positive (vp1 > 0 > vp2), got {}",
+                    compact(sa.vp1_m_per_s)
+                ),
             ));
         }
         if sa.vp2_m_per_s >= 0.0 {
             return Err(Issue::new(
                 at(&base, &[Key("vp2_m_per_s")]),
-                format!("the compression break velocity must be negative (vp1 > 0 > vp2), got {}", sa.vp2_m_per_s),
+                format!(
+                    "the compression break velocity must be negative (vp1 > 0 > vp2), got {}",
+                    compact(sa.vp2_m_per_s)
+                ),
             ));
         }
     }
@@ -308,15 +325,20 @@ fn track(t: &Track, v: &Vehicle) -> Check {
         return Err(Issue::new(
             vec![Key("track"), Key("front_wheel"), Key("a_m")],
             format!(
-                "the front guide wheel at {} m must be ahead of the first road wheel ({first:.4} m)",
-                t.front_wheel.a_m
+                "the front guide wheel at {} m must be ahead of the first road wheel ({} m)",
+                compact(t.front_wheel.a_m),
+                fixed(first, 4)
             ),
         ));
     }
     if t.rear_wheel.a_m >= last {
         return Err(Issue::new(
             vec![Key("track"), Key("rear_wheel"), Key("a_m")],
-            format!("the rear guide wheel at {} m must be behind the last road wheel ({last:.4} m)", t.rear_wheel.a_m),
+            format!(
+                "the rear guide wheel at {} m must be behind the last road wheel ({} m)",
+                compact(t.rear_wheel.a_m),
+                fixed(last, 4)
+            ),
         ));
     }
     Ok(())
