@@ -30,6 +30,19 @@ enum Command {
         action: commands::vehicle::Action,
     },
     /// Undamped and damped natural frequencies and mode shapes.
+    ///
+    /// Each mode is labelled from its own shape: `pitch`, `bounce`, `wheel-K` (one road wheel),
+    /// `wheels-1,2,5(in-phase)`, `wheels-1,5(anti-phase)` or `wheels-1,2,3(+-+)` (the sense of
+    /// each station taking part, at least 20 % of the largest wheel amplitude), and
+    /// `wheels-...(3-fold)` for modes sharing one undamped frequency (within 1e-4), where no
+    /// single shape can be named. `damped_label` is read from the damped mode's own
+    /// eigenvector, which can differ from the undamped one it is matched to: heavy dampers
+    /// lock some stations (overdamped) and the rest oscillate without them.
+    ///
+    /// A heavily damped hull mode can have a damped frequency above its undamped one: the
+    /// dampers lock the suspension, so the hull rides on the stiffer tires (and track pads)
+    /// instead of the suspension springs; the damped frequency then belongs to that stiffer
+    /// system, not to the undamped mode with damping added.
     Modes(commands::modes::Args),
     /// Nonlinear time-domain run over an obstacle or a terrain profile.
     Transient(commands::transient::Args),

@@ -57,7 +57,7 @@ fn modes_table_and_json() {
     assert_eq!(modes[0]["label"], "pitch");
     assert_eq!(modes[1]["label"], "bounce");
     for m in modes {
-        for key in ["index", "label", "undamped_hz", "damped_hz", "damping_ratio", "overdamped", "shape"] {
+        for key in ["index", "label", "undamped_hz", "damped_label", "damped_hz", "damping_ratio", "overdamped", "shape"] {
             assert!(m.get(key).is_some(), "missing {key}");
         }
         assert_eq!(m["overdamped"].as_bool().unwrap(), m["damped_hz"].is_null());
@@ -68,7 +68,7 @@ fn modes_table_and_json() {
     let wheel: Vec<f64> = modes[2..].iter().map(|m| m["undamped_hz"].as_f64().unwrap()).collect();
     assert!(wheel.windows(2).all(|w| w[0] >= w[1]), "{wheel:?}");
     let csv = ok(&["modes", "--vehicle", "m113a1", "--model", "2", "--format", "csv"]);
-    assert!(csv.starts_with("index,label,undamped_hz,damped_hz,damping_ratio\n"));
+    assert!(csv.starts_with("index,label,undamped_hz,damped_label,damped_hz,damping_ratio\n"));
     assert_eq!(csv.lines().count(), 8);
 }
 

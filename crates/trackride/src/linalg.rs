@@ -77,6 +77,21 @@ pub fn eigenvector(a: &Matrix, lambda: C64) -> Option<Vec<C64>> {
     Some(v.iter().copied().collect())
 }
 
+/// An orthonormal basis (`dimension` vectors) of the invariant subspace of `a` for a cluster
+/// of (nearly) equal eigenvalues near `lambda`: the right singular vectors of A − λI for its
+/// `dimension` smallest singular values. Unlike repeated inverse iteration, which returns the
+/// same vector for every copy of a repeated eigenvalue, it spans the whole eigenspace; `None`
+/// if the SVD fails.
+pub fn eigenspace(a: &Matrix, lambda: C64, dimension: usize) -> Option<Vec<Vec<C64>>> {
+    let n = a.nrows();
+    let shifted = CMatrix::from_fn(n, n, |i, j| C64::new(a[(i, j)], 0.0) - if i == j { lambda } else { C64::new(0.0, 0.0) });
+    let svd = nalgebra::SVD::try_new(shifted, false, true, 1e-15, 10_000)?;
+    let v_t = svd.v_t?;
+    let mut order: Vec<usize> = (0..svd.singular_values.len()).collect();
+    order.sort_by(|&i, &j| svd.singular_values[i].total_cmp(&svd.singular_values[j]));
+    Some(order.iter().take(dimension).map(|&k| v_t.row(k).iter().map(|x| x.conj()).collect()).collect())
+}
+
 /// Solves the complex system A X = B (B with several columns); `None` if A is singular.
 pub fn solve_complex(a: &CMatrix, b: &CMatrix) -> Option<CMatrix> {
     a.clone().lu().solve(b)

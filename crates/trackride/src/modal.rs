@@ -32,23 +32,74 @@ pub enum ModalError {
     NoConvergence,
 }
 
-/// The coordinate a mode is dominated by.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// What a mode shape moves, read from the shape itself.
+///
+/// A mode whose largest share of kinetic energy ψ_j² M_jj is in a hull coordinate is `Pitch` or
+/// `Bounce`. Otherwise it is a road-wheel mode: the stations whose amplitude is at least
+/// [`PARTICIPATION`] of the largest wheel amplitude take part; one station is `Wheel`, several
+/// are `Wheels` with the sign of each one's motion. Modes whose undamped frequencies agree
+/// within [`DEGENERATE_RELATIVE`] form a `Degenerate` group: any combination of their shapes is
+/// also a mode, so no single shape (and no single wheel) can be named, only the stations the
+/// group spans.
+#[derive(Debug, Clone, PartialEq, Eq)]
 pub enum ModeLabel {
     /// Hull pitch.
     Pitch,
     /// Hull bounce.
     Bounce,
-    /// Road-wheel bounce at a station (1-based).
+    /// Road-wheel bounce at one station (1-based).
     Wheel(usize),
+    /// Road wheels moving together.
+    Wheels {
+        /// Stations taking part (1-based, front to rear).
+        stations: Vec<usize>,
+        /// Whether each moves with (`true`) or against (`false`) the largest one.
+        in_phase: Vec<bool>,
+    },
+    /// A group of road-wheel modes at one undamped frequency.
+    Degenerate {
+        /// Stations the group spans (1-based, front to rear).
+        stations: Vec<usize>,
+        /// Number of modes in the group.
+        modes: usize,
+    },
+}
+
+/// Smallest amplitude, relative to the largest road-wheel amplitude, of a station that takes
+/// part in a wheel mode.
+pub const PARTICIPATION: f64 = 0.2;
+
+/// Undamped frequencies closer than this (relative) are one degenerate group.
+pub const DEGENERATE_RELATIVE: f64 = 1e-4;
+
+impl ModeLabel {
+    /// Whether the mode is a road-wheel mode (any of the wheel labels).
+    pub fn is_wheel(&self) -> bool {
+        !matches!(self, ModeLabel::Pitch | ModeLabel::Bounce)
+    }
 }
 
 impl fmt::Display for ModeLabel {
+    /// `pitch`, `bounce`, `wheel-3`, `wheels-1,2,3,4,5(in-phase)`, `wheels-2,4(anti-phase)`,
+    /// `wheels-1,2,3,4,5(-+++-)` (the sign of each station's motion), or
+    /// `wheels-1,2,3,4,5(3-fold)` for a degenerate group of three modes.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let list = |st: &[usize]| st.iter().map(|k| k.to_string()).collect::<Vec<_>>().join(",");
         match self {
             ModeLabel::Pitch => write!(f, "pitch"),
             ModeLabel::Bounce => write!(f, "bounce"),
             ModeLabel::Wheel(k) => write!(f, "wheel-{k}"),
+            ModeLabel::Wheels { stations, in_phase } => {
+                let pattern = if in_phase.iter().all(|p| *p) {
+                    "in-phase".to_string()
+                } else if in_phase.len() == 2 {
+                    "anti-phase".to_string()
+                } else {
+                    in_phase.iter().map(|p| if *p { '+' } else { '-' }).collect()
+                };
+                write!(f, "wheels-{}({pattern})", list(stations))
+            }
+            ModeLabel::Degenerate { stations, modes } => write!(f, "wheels-{}({modes}-fold)", list(stations)),
         }
     }
 }
@@ -60,8 +111,12 @@ impl Serialize for ModeLabel {
 }
 
 /// Damped behaviour of a mode.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct DampedMode {
+    /// What the damped mode moves, read from its own (complex) eigenvector; for an overdamped
+    /// mode from the real eigenvector that resembles the undamped shape most (MAC). `None`
+    /// where no eigenvector could be assigned.
+    pub label: Option<ModeLabel>,
     /// Damped natural frequency ω_d/2π, Hz; `None` if overdamped.
     pub damped_hz: Option<f64>,
     /// Damping ratio ζ = σ/|λ|; `None` if overdamped.
@@ -76,7 +131,7 @@ pub struct Mode {
     /// 1-based position in the thesis's Table 4.5 order: pitch, bounce, then wheel modes by
     /// descending frequency.
     pub index: usize,
-    /// Dominant coordinate (largest share of the modal kinetic energy ψ_j² M_jj).
+    /// What the undamped mode moves, read from its shape ([`ModeLabel`]).
     pub label: ModeLabel,
     /// Undamped natural frequency, Hz.
     pub undamped_hz: f64,
@@ -88,7 +143,8 @@ pub struct Mode {
     pub damped: Option<DampedMode>,
 }
 
-/// Undamped modes of M q̈ + K q = 0, in Table 4.5 order.
+/// Undamped modes of M q̈ + K q = 0, in Table 4.5 order, each labelled from its own shape and
+/// (nearly) coincident wheel modes labelled as one degenerate group.
 pub fn undamped_modes(model: &LinearModel) -> Result<Vec<Mode>, ModalError> {
     let (values, vectors) = linalg::symmetric_generalized_eigen(&model.stiffness, &model.mass)
         .ok_or(ModalError::MassNotPositiveDefinite)?;
@@ -96,63 +152,187 @@ pub fn undamped_modes(model: &LinearModel) -> Result<Vec<Mode>, ModalError> {
     if let Some(&worst) = values.iter().find(|&&v| v < -1e-9 * scale) {
         return Err(ModalError::Unstable { eigenvalue: worst });
     }
+    let raw = vectors.clone();
     let mut modes: Vec<Mode> = values
         .iter()
         .zip(vectors)
         .map(|(&w2, shape)| {
-            let energy_share = energy_share(&model.mass, &shape);
+            let amplitude: Vec<f64> = shape.iter().map(|x| x.abs()).collect();
+            let positive: Vec<bool> = shape.iter().map(|x| *x > 0.0).collect();
             Mode {
                 index: 0,
-                label: dominant(&energy_share),
+                label: shape_label(&amplitude, &positive, &model.mass),
                 undamped_hz: w2.max(0.0).sqrt() / std::f64::consts::TAU,
+                energy_share: energy_share(&model.mass, &shape),
                 shape: normalize_shape(&shape),
-                energy_share,
                 damped: None,
             }
         })
         .collect();
+    let frequencies: Vec<f64> = modes.iter().map(|m| m.undamped_hz).collect();
+    let labels: Vec<ModeLabel> = modes.iter().map(|m| m.label.clone()).collect();
+    // The vectors are M-orthonormal, so Σ_k ψ_jk² over a group is the same for every basis of
+    // its eigenspace.
+    let group_amplitude = |group: &[usize]| -> Vec<f64> {
+        (0..model.mass.nrows()).map(|j| group.iter().map(|&k| raw[k][j] * raw[k][j]).sum::<f64>().sqrt()).collect()
+    };
+    for (mode, label) in modes.iter_mut().zip(degenerate_labels(&frequencies, &labels, &group_amplitude)) {
+        mode.label = label;
+    }
     sort_table_order(&mut modes);
     Ok(modes)
 }
 
 /// Undamped modes with their damped behaviour under the damping matrix of `model`.
+///
+/// Each damped mode is labelled from its own eigenvector, which need not resemble the
+/// undamped mode it is matched to (by MAC): heavy dampers at some stations change which
+/// wheels move together.
 pub fn modes(model: &LinearModel) -> Result<Vec<Mode>, ModalError> {
     let mut modes = undamped_modes(model)?;
     let state = state_matrix(model).ok_or(ModalError::MassNotPositiveDefinite)?;
     let eigenvalues = linalg::general_eigenvalues(&state).ok_or(ModalError::NoConvergence)?;
     let n = model.mass.nrows();
+    let oscillating = |l: &C64| l.im > 1e-7 * l.norm().max(1e-12);
     let mut candidates: Vec<(C64, Vec<C64>)> = Vec::new();
-    for lambda in eigenvalues.into_iter().filter(|l| l.im > 1e-7 * l.norm().max(1e-12)) {
-        let v = linalg::eigenvector(&state, lambda).ok_or(ModalError::NoConvergence)?;
-        candidates.push((lambda, v[..n].to_vec()));
+    let mut real_modes: Vec<(C64, Vec<C64>)> = Vec::new();
+    for lambda in eigenvalues {
+        if oscillating(&lambda) {
+            let v = linalg::eigenvector(&state, lambda).ok_or(ModalError::NoConvergence)?;
+            candidates.push((lambda, v[..n].to_vec()));
+        } else if lambda.im.abs() <= 1e-7 * lambda.norm().max(1e-12) {
+            if let Some(v) = linalg::eigenvector(&state, C64::new(lambda.re, 0.0)) {
+                real_modes.push((lambda, v[..n].to_vec()));
+            }
+        }
     }
     let assignment = match_by_mac(&modes, &candidates, &model.mass);
-    for (mode, matched) in modes.iter_mut().zip(assignment) {
-        mode.damped = Some(match matched {
+    let labels = damped_labels(&state, &candidates, &model.mass);
+    let unmatched: Vec<usize> = (0..modes.len()).filter(|&i| assignment[i].is_none()).collect();
+    let overdamped_modes: Vec<Mode> = unmatched.iter().map(|&i| modes[i].clone()).collect();
+    let real_assignment = match_by_mac(&overdamped_modes, &real_modes, &model.mass);
+    for (i, mode) in modes.iter_mut().enumerate() {
+        mode.damped = Some(match assignment[i] {
             Some(c) => {
                 let lambda = candidates[c].0;
                 DampedMode {
+                    label: Some(labels[c].clone()),
                     damped_hz: Some(lambda.im / std::f64::consts::TAU),
                     damping_ratio: Some(clean_ratio(-lambda.re / lambda.norm())),
                     overdamped: false,
                 }
             }
-            None => DampedMode { damped_hz: None, damping_ratio: None, overdamped: true },
+            None => {
+                let slot = unmatched.iter().position(|&u| u == i);
+                let label = slot
+                    .and_then(|k| real_assignment[k])
+                    .map(|r| complex_shape_label(&real_modes[r].1, &model.mass));
+                DampedMode { label, damped_hz: None, damping_ratio: None, overdamped: true }
+            }
         });
     }
     Ok(modes)
 }
 
+/// Labels of the damped (complex) eigenvectors, each from its own shape, with (nearly)
+/// coincident wheel modes labelled as one degenerate group spanning the stations of the whole
+/// eigenspace (computed afresh: inverse iteration gives every copy the same vector).
+fn damped_labels(state: &Matrix, candidates: &[(C64, Vec<C64>)], mass: &Matrix) -> Vec<ModeLabel> {
+    let n = mass.nrows();
+    let frequencies: Vec<f64> = candidates.iter().map(|(lambda, _)| lambda.norm()).collect();
+    let labels: Vec<ModeLabel> = candidates.iter().map(|(_, v)| complex_shape_label(v, mass)).collect();
+    let group_amplitude = |group: &[usize]| -> Vec<f64> {
+        let mean = group.iter().map(|&k| candidates[k].0).sum::<C64>() / group.len() as f64;
+        let basis = linalg::eigenspace(state, mean, group.len()).unwrap_or_default();
+        (0..n).map(|j| basis.iter().map(|v| v[j].norm_sqr()).sum::<f64>().sqrt()).collect()
+    };
+    degenerate_labels(&frequencies, &labels, &group_amplitude)
+}
+
+/// The label of a complex mode shape: amplitudes |v_j|, and the sign of each component after
+/// the shape is turned so that its component of largest kinetic energy is real and positive.
+fn complex_shape_label(v: &[C64], mass: &Matrix) -> ModeLabel {
+    let lead = (0..v.len()).fold(0, |b, j| if v[j].norm_sqr() * mass[(j, j)] > v[b].norm_sqr() * mass[(b, b)] { j } else { b });
+    let turn = if v[lead].norm() > 0.0 { v[lead].conj() / v[lead].norm() } else { C64::new(1.0, 0.0) };
+    let amplitude: Vec<f64> = v.iter().map(|x| x.norm()).collect();
+    let positive: Vec<bool> = v.iter().map(|x| (x * turn).re > 0.0).collect();
+    shape_label(&amplitude, &positive, mass)
+}
+
+/// The label of a mode shape given each coordinate's amplitude and whether it moves with the
+/// positive sense (q = [y_h, φ_h, y_w1 …]).
+fn shape_label(amplitude: &[f64], positive: &[bool], mass: &Matrix) -> ModeLabel {
+    let share = |j: usize| amplitude[j] * amplitude[j] * mass[(j, j)];
+    let best = (0..amplitude.len()).fold(0, |b, j| if share(j) > share(b) { j } else { b });
+    match best {
+        0 => ModeLabel::Bounce,
+        1 => ModeLabel::Pitch,
+        _ => wheel_label(&amplitude[2..], &positive[2..]),
+    }
+}
+
+/// A wheel mode: the stations moving at least [`PARTICIPATION`] of the largest wheel
+/// amplitude, with their sense relative to the largest.
+fn wheel_label(amplitude: &[f64], positive: &[bool]) -> ModeLabel {
+    let lead = (0..amplitude.len()).fold(0, |b, k| if amplitude[k] > amplitude[b] { k } else { b });
+    let taking_part: Vec<usize> =
+        (0..amplitude.len()).filter(|&k| amplitude[k] >= PARTICIPATION * amplitude[lead]).collect();
+    if taking_part.len() == 1 {
+        return ModeLabel::Wheel(lead + 1);
+    }
+    ModeLabel::Wheels {
+        stations: taking_part.iter().map(|k| k + 1).collect(),
+        in_phase: taking_part.iter().map(|&k| positive[k] == positive[lead]).collect(),
+    }
+}
+
+/// Relabels runs of wheel modes whose frequencies agree within [`DEGENERATE_RELATIVE`] as one
+/// degenerate group spanning every station with at least [`PARTICIPATION`] of the group's
+/// largest wheel amplitude. `group_amplitude` gives, for a group of mode indices, each
+/// coordinate's amplitude over the group's eigenspace, independent of the basis chosen in it.
+fn degenerate_labels(
+    frequencies: &[f64],
+    labels: &[ModeLabel],
+    group_amplitude: &dyn Fn(&[usize]) -> Vec<f64>,
+) -> Vec<ModeLabel> {
+    let mut order: Vec<usize> = (0..frequencies.len()).collect();
+    order.sort_by(|&a, &b| frequencies[a].total_cmp(&frequencies[b]));
+    let mut out = labels.to_vec();
+    let mut start = 0;
+    while start < order.len() {
+        let mut end = start + 1;
+        let close = |a: usize, b: usize| (frequencies[b] - frequencies[a]).abs() <= DEGENERATE_RELATIVE * frequencies[b];
+        while end < order.len()
+            && labels[order[start]].is_wheel()
+            && labels[order[end]].is_wheel()
+            && close(order[end - 1], order[end])
+        {
+            end += 1;
+        }
+        if end - start > 1 {
+            let group = &order[start..end];
+            let amplitude = group_amplitude(group);
+            let wheels = &amplitude[2.min(amplitude.len())..];
+            let largest = wheels.iter().fold(0.0_f64, |m, a| m.max(*a));
+            let stations: Vec<usize> =
+                (0..wheels.len()).filter(|&k| wheels[k] >= PARTICIPATION * largest).map(|k| k + 1).collect();
+            for &i in group {
+                out[i] = ModeLabel::Degenerate { stations: stations.clone(), modes: group.len() };
+            }
+        }
+        start = end;
+    }
+    out
+}
+
 /// Damped frequencies (Hz, `None` = overdamped or not analysed) in the row order of Table
 /// 4.5b: bounce, pitch, then wheel modes by descending damped frequency, overdamped last.
 pub fn damped_frequencies_in_table_order(modes: &[Mode]) -> Vec<Option<f64>> {
-    let freq =
-        |label: ModeLabel| modes.iter().find(|m| m.label == label).and_then(|m| m.damped.and_then(|d| d.damped_hz));
-    let mut wheels: Vec<Option<f64>> = modes
-        .iter()
-        .filter(|m| matches!(m.label, ModeLabel::Wheel(_)))
-        .map(|m| m.damped.and_then(|d| d.damped_hz))
-        .collect();
+    let freq = |label: ModeLabel| {
+        modes.iter().find(|m| m.label == label).and_then(|m| m.damped.as_ref().and_then(|d| d.damped_hz))
+    };
+    let mut wheels: Vec<Option<f64>> =
+        modes.iter().filter(|m| m.label.is_wheel()).map(|m| m.damped.as_ref().and_then(|d| d.damped_hz)).collect();
     wheels.sort_by(|a, b| match (a, b) {
         (Some(x), Some(y)) => y.total_cmp(x),
         (Some(_), None) => std::cmp::Ordering::Less,
@@ -189,15 +369,6 @@ fn energy_share(mass: &Matrix, shape: &[f64]) -> Vec<f64> {
     parts.iter().map(|p| p / total).collect()
 }
 
-fn dominant(share: &[f64]) -> ModeLabel {
-    let best = share.iter().enumerate().fold(0, |b, (j, s)| if *s > share[b] { j } else { b });
-    match best {
-        0 => ModeLabel::Bounce,
-        1 => ModeLabel::Pitch,
-        j => ModeLabel::Wheel(j - 1),
-    }
-}
-
 fn normalize_shape(shape: &[f64]) -> Vec<f64> {
     let peak = shape.iter().fold(0.0_f64, |m, x| if x.abs() > m.abs() { *x } else { m });
     shape.iter().map(|x| x / peak).collect()
@@ -209,7 +380,7 @@ fn sort_table_order(modes: &mut [Mode]) {
     let rank = |m: &Mode| match m.label {
         ModeLabel::Pitch => (0, m.undamped_hz),
         ModeLabel::Bounce => (1, m.undamped_hz),
-        ModeLabel::Wheel(_) => (2, -m.undamped_hz),
+        _ => (2, -m.undamped_hz),
     };
     modes.sort_by(|a, b| {
         let (ra, fa) = rank(a);

@@ -549,7 +549,7 @@ fn seven_wheel_tank_has_sensible_modes() {
             assert!((0.5..3.0).contains(&m.undamped_hz), "hull mode {} at {} Hz", m.label, m.undamped_hz);
         }
         for m in &modes[2..] {
-            assert!(matches!(m.label, ModeLabel::Wheel(k) if (1..=7).contains(&k)), "{summary:?}");
+            assert!(stations_of(&m.label).iter().all(|k| (1..=7).contains(k)) && m.label.is_wheel(), "{summary:?}");
             assert!((5.0..30.0).contains(&m.undamped_hz), "wheel mode {} at {} Hz", m.label, m.undamped_hz);
         }
         // Against the hand-assembled idealized model (plus pads in series and μ_W spans for II).
@@ -640,7 +640,7 @@ fn zero_damping_gives_undamped_frequencies() {
             let modes = modal::modes(&model.linear(LinearDamping::Constant(0.0))).unwrap();
             assert_eq!(modes.len(), model.dof());
             for m in &modes {
-                let d = m.damped.expect("damped analysis");
+                let d = m.damped.as_ref().expect("damped analysis");
                 assert!(!d.overdamped, "{} {kind} {}: overdamped without damping", v.name, m.label);
                 let fd = d.damped_hz.unwrap();
                 assert!(rel(fd, m.undamped_hz) < 1e-6, "{} {kind} {}: {fd} vs {}", v.name, m.label, m.undamped_hz);
@@ -666,7 +666,7 @@ fn decoupled_wheel_damping_ratio_is_sdof() {
     let modes = modal::modes(&model.linear(LinearDamping::Constant(c))).unwrap();
     let w1 = modes.iter().find(|m| m.label == ModeLabel::Wheel(1)).unwrap();
     let w2 = modes.iter().find(|m| m.label == ModeLabel::Wheel(2)).unwrap();
-    let d1 = w1.damped.unwrap();
+    let d1 = w1.damped.as_ref().unwrap();
     let zeta_formula = c / (2.0 * ((k_i + k_w) * 100.0_f64).sqrt());
     let zeta = d1.damping_ratio.unwrap();
     let wn = ((k_i + k_w) / 100.0_f64).sqrt();
@@ -675,7 +675,7 @@ fn decoupled_wheel_damping_ratio_is_sdof() {
     assert!(rel(zeta, zeta_formula) < 1e-6, "ζ {zeta} vs c/(2√(km)) {zeta_formula}");
     assert!(rel(d1.damped_hz.unwrap(), fd_formula) < 1e-6);
     assert!(rel(w1.undamped_hz, wn / TAU) < 1e-6);
-    let zeta2 = w2.damped.unwrap().damping_ratio.unwrap();
+    let zeta2 = w2.damped.as_ref().unwrap().damping_ratio.unwrap();
     assert!(zeta2.abs() < 1e-6, "undamped wheel 2 has ζ = {zeta2}");
 }
 
@@ -687,50 +687,119 @@ fn heavy_damping_overdamps_exactly_the_damped_wheels() {
     let summary: Vec<String> = modes
         .iter()
         .map(|m| {
-            let d = m.damped.unwrap();
+            let d = m.damped.as_ref().unwrap();
             format!("{} {:.4} Hz -> {:?} (ζ {:?})", m.label, m.undamped_hz, d.damped_hz, d.damping_ratio)
         })
         .collect();
     eprintln!("m113a2 Model I, c = 47387.5: {summary:#?}");
-    let over: Vec<&Mode> = modes.iter().filter(|m| m.damped.unwrap().overdamped).collect();
+    let over: Vec<&Mode> = modes.iter().filter(|m| m.damped.as_ref().unwrap().overdamped).collect();
     assert_eq!(over.len(), 3, "{summary:#?}");
     for m in &over {
-        let d = m.damped.unwrap();
+        let d = m.damped.as_ref().unwrap();
         assert!(d.damped_hz.is_none() && d.damping_ratio.is_none());
-        assert!(matches!(m.label, ModeLabel::Wheel(_)), "overdamped {}", m.label);
+        assert!(m.label.is_wheel(), "overdamped {}", m.label);
     }
     // Hull modes stay underdamped, and the undamped stations 3, 4 keep a lightly damped wheel
     // mode close to (K_i + K_w)/m_w (they couple to the damped wheels only through the hull).
     for label in [ModeLabel::Pitch, ModeLabel::Bounce] {
         let m = modes.iter().find(|m| m.label == label).unwrap();
-        let z = m.damped.unwrap().damping_ratio.unwrap();
+        let z = m.damped.as_ref().unwrap().damping_ratio.unwrap();
         assert!(z > 0.0 && z < 1.0, "{label}: ζ {z}");
     }
     let st = &model.stations[2];
     let wheel_hz = ((st.suspension.vertical_rate() + st.ground_stiffness) / st.wheel_mass).sqrt() / TAU;
     let light: Vec<&Mode> =
-        modes.iter().filter(|m| matches!(m.label, ModeLabel::Wheel(_)) && !m.damped.unwrap().overdamped).collect();
+        modes.iter().filter(|m| m.label.is_wheel() && !m.damped.as_ref().unwrap().overdamped).collect();
     assert_eq!(light.len(), 2);
     for m in light {
-        let d = m.damped.unwrap();
+        let d = m.damped.as_ref().unwrap();
         assert!(rel(d.damped_hz.unwrap(), wheel_hz) < 0.02, "{}: {:?} vs {wheel_hz}", m.label, d.damped_hz);
         assert!(d.damping_ratio.unwrap() < 0.05);
     }
 }
 
+/// The stations a wheel label names.
+fn stations_of(label: &ModeLabel) -> Vec<usize> {
+    match label {
+        ModeLabel::Wheel(k) => vec![*k],
+        ModeLabel::Wheels { stations, .. } | ModeLabel::Degenerate { stations, .. } => stations.clone(),
+        ModeLabel::Pitch | ModeLabel::Bounce => Vec::new(),
+    }
+}
+
 #[test]
-fn overdamped_modes_are_labelled_by_the_damped_stations() {
-    // m113a2 Model I: the shock absorbers are at stations 1, 2 and 5.
+fn damped_modes_are_labelled_from_their_own_shapes() {
+    // m113a2 Model I: the shock absorbers are at stations 1, 2 and 5. Heavily damped, those
+    // wheels are overdamped and the modes that still oscillate move stations 3 and 4 only.
     let v = Vehicle::load("m113a2").unwrap();
     let model = RideModel::new(&v, ModelKind::I).unwrap();
     let modes = modal::modes(&model.linear(LinearDamping::Constant(47_387.5))).unwrap();
-    let mut over: Vec<usize> = modes
-        .iter()
-        .filter(|m| m.damped.unwrap().overdamped)
-        .filter_map(|m| if let ModeLabel::Wheel(k) = m.label { Some(k) } else { None })
-        .collect();
-    over.sort_unstable();
-    assert_eq!(over, vec![1, 2, 5]);
+    let mut overdamped_stations = Vec::new();
+    for m in modes.iter().filter(|m| m.label.is_wheel()) {
+        let d = m.damped.as_ref().unwrap();
+        let stations = stations_of(d.label.as_ref().expect("every wheel mode has a damped label"));
+        if d.overdamped {
+            assert!(stations.iter().all(|k| [1, 2, 5].contains(k)), "overdamped {:?}: {stations:?}", d.label);
+            overdamped_stations.extend(stations);
+        } else {
+            assert_eq!(stations, vec![3, 4], "{}: damped {:?}", m.label, d.label);
+        }
+    }
+    overdamped_stations.sort_unstable();
+    overdamped_stations.dedup();
+    assert_eq!(overdamped_stations, vec![1, 2, 5]);
+}
+
+/// The M113 A1's five wheel units are identical: undamped, three of its Model I wheel modes
+/// share one frequency exactly (the two the hull's bounce and pitch split off apart), so they
+/// are one degenerate group, and the in-phase wheel mode is named as such, not after one wheel.
+#[test]
+fn coincident_and_in_phase_wheel_modes_are_named_as_such() {
+    let v = Vehicle::load("m113a1").unwrap();
+    let model = RideModel::new(&v, ModelKind::I).unwrap();
+    let modes = modal::modes(&model.linear(LinearDamping::Nominal)).unwrap();
+    let group: Vec<&Mode> = modes.iter().filter(|m| matches!(m.label, ModeLabel::Degenerate { .. })).collect();
+    assert_eq!(group.len(), 3, "{:?}", modes.iter().map(|m| m.label.to_string()).collect::<Vec<_>>());
+    assert!(group.iter().all(|m| m.label == ModeLabel::Degenerate { stations: vec![1, 2, 3, 4, 5], modes: 3 }));
+    let all_in_phase = ModeLabel::Wheels { stations: vec![1, 2, 3, 4, 5], in_phase: vec![true; 5] };
+    assert!(modes.iter().any(|m| m.label == all_in_phase));
+    // Damped, stations 1 and 5 are overdamped; no oscillating damped mode names them.
+    for m in &modes {
+        let d = m.damped.as_ref().unwrap();
+        if !d.overdamped && m.label.is_wheel() {
+            let stations = stations_of(d.label.as_ref().unwrap());
+            assert!(!stations.contains(&1) && !stations.contains(&5), "{}: {:?}", m.label, d.label);
+        }
+    }
+    // Every label names each station at most once and the labels of the table differ from
+    // one another except inside a degenerate group.
+    for m in &modes {
+        let mut st = stations_of(&m.label);
+        let n = st.len();
+        st.dedup();
+        assert_eq!(st.len(), n);
+    }
+}
+
+/// Model IV of the A1 (track springs couple neighbouring wheels): no two undamped modes carry
+/// the same label (the old dominant-coordinate labels named station 3 twice and station 4
+/// never).
+#[test]
+fn linkage_tracked_wheel_modes_have_distinct_labels() {
+    let v = Vehicle::load("m113a1").unwrap();
+    let model = RideModel::new(&v, ModelKind::IV).unwrap();
+    let modes = modal::undamped_modes(&model.linear(LinearDamping::Undamped)).unwrap();
+    let labels: Vec<String> = modes.iter().map(|m| m.label.to_string()).collect();
+    let mut unique = labels.clone();
+    unique.sort();
+    unique.dedup();
+    assert_eq!(unique.len(), labels.len(), "{labels:?}");
+    let lowest_wheel = modes.iter().filter(|m| m.label.is_wheel()).min_by(|a, b| a.undamped_hz.total_cmp(&b.undamped_hz));
+    assert_eq!(
+        lowest_wheel.unwrap().label,
+        ModeLabel::Wheels { stations: vec![1, 2, 3, 4, 5], in_phase: vec![true; 5] },
+        "the lowest wheel mode moves all wheels in phase: {labels:?}"
+    );
 }
 
 // ---------------------------------------------------------------------------------------------

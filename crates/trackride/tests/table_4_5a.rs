@@ -48,10 +48,12 @@ fn all_84_undamped_frequencies() {
         let modes = computed(model, vehicle);
         let mode = &modes[index - 1];
         let expected_label = row["dominant"].as_str();
-        let label_ok = matches!(
-            (expected_label, mode.label),
-            ("pitch", ModeLabel::Pitch) | ("bounce", ModeLabel::Bounce) | ("wheel", ModeLabel::Wheel(_))
-        );
+        let label_ok = match expected_label {
+            "pitch" => mode.label == ModeLabel::Pitch,
+            "bounce" => mode.label == ModeLabel::Bounce,
+            "wheel" => mode.label.is_wheel(),
+            _ => false,
+        };
         assert!(label_ok, "{model} {vehicle} mode {index}: label {} vs {expected_label}", mode.label);
         let err = rel_err(mode.undamped_hz, published);
         let linkage = model == "III" || model == "IV";

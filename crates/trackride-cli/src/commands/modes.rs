@@ -40,6 +40,7 @@ struct ModeJson {
     index: usize,
     label: String,
     undamped_hz: f64,
+    damped_label: Option<String>,
     damped_hz: Option<f64>,
     damping_ratio: Option<f64>,
     overdamped: bool,
@@ -48,11 +49,12 @@ struct ModeJson {
 
 impl From<&Mode> for ModeJson {
     fn from(m: &Mode) -> Self {
-        let d = m.damped;
+        let d = m.damped.as_ref();
         ModeJson {
             index: m.index,
             label: m.label.to_string(),
             undamped_hz: m.undamped_hz,
+            damped_label: d.and_then(|d| d.label.as_ref()).map(|l| l.to_string()),
             damped_hz: d.and_then(|d| d.damped_hz),
             damping_ratio: d.and_then(|d| d.damping_ratio),
             overdamped: d.is_some_and(|d| d.overdamped),
@@ -84,7 +86,8 @@ pub fn run(args: &Args) -> CliResult {
             print(&json(&doc)?)
         }
         Format::Table | Format::Csv => {
-            let mut t = TextTable::new(&["index", "label", "undamped_hz", "damped_hz", "damping_ratio"]);
+            let mut t =
+                TextTable::new(&["index", "label", "undamped_hz", "damped_label", "damped_hz", "damping_ratio"]);
             for m in &modes {
                 let j = ModeJson::from(m);
                 let damped = if j.overdamped {
@@ -96,6 +99,7 @@ pub fn run(args: &Args) -> CliResult {
                     j.index.to_string(),
                     j.label,
                     sig(j.undamped_hz, 5),
+                    j.damped_label.unwrap_or("-".into()),
                     damped,
                     j.damping_ratio.map(|z| sig(z, 3)).unwrap_or("-".into()),
                 ]);
