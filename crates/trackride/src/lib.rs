@@ -27,4 +27,5 @@ pub mod signal;
 pub mod study;
 pub mod terrain;
 pub mod transient;
+pub mod thesis;
 pub mod vehicle;

@@ -10,6 +10,7 @@ use trackride::frequency::linearize::{LinearizationOptions, Linearizer, amplitud
 use trackride::frequency::{self, InputPattern};
 use trackride::model::{ModelKind, OutputKind, RideModel};
 use trackride::study::Override;
+use trackride::thesis::{PEAK_TABLES, Verdict};
 use trackride::vehicle::Vehicle;
 
 /// (response, low|high) → (peak value, peak frequency).
@@ -94,8 +95,6 @@ fn fit_amplitude() -> f64 {
     (-5..=5).map(|k| coarse + 0.0001 * k as f64).min_by(|a, b| median_at(*a).total_cmp(&median_at(*b))).unwrap()
 }
 
-const TOLERANCE: f64 = 0.05;
-
 #[test]
 fn amplitude_fit_and_friction_band() {
     let y0 = fitted_amplitude();
@@ -115,36 +114,29 @@ fn amplitude_fit_and_friction_band() {
     }
 }
 
-/// Tables 4.10, 4.11, 4.17 at the amplitude fitted on Table 4.10 (and the defaults: v_f = 0.01
-/// m/s, shock-absorber friction at the damped stations, linkage friction at all, bump stops
-/// off): every entry within 5 % and its frequency within 0.2 Hz, except the entries listed in
-/// `known_deviations_transmissibility.csv`, which must lie outside 5 %.
+/// Tables 4.10, 4.11, 4.17 at the default linearization options, judged by
+/// `trackride::thesis::peak_table` (every entry within 5 % and its frequency within 0.2 Hz,
+/// or in a known-deviation class); the default amplitude is the one fitted here on Table 4.10.
 #[test]
 fn tables_4_10_4_11_4_17_at_the_fitted_amplitude() {
-    let options = LinearizationOptions { amplitude_m: fitted_amplitude(), ..LinearizationOptions::default() };
-    let known = common::known_deviations();
+    assert!((fitted_amplitude() - LinearizationOptions::default().amplitude_m).abs() < 1e-9, "default amplitude");
     let mut failures = Vec::new();
-    for (file, table) in [
-        ("table_4_10_nonlinear_damping_model_II.csv", "4.10"),
-        ("table_4_11_nonlinear_damping_model_IV.csv", "4.11"),
-        ("table_4_17_nominal_peaks.csv", "4.17"),
-    ] {
-        let e = errors(file, &options);
-        let mut abs: Vec<f64> = e.iter().map(|x| x.1.abs()).collect();
-        abs.sort_by(f64::total_cmp);
-        eprintln!(
-            "Table {table}: median {:.2} %, 90th percentile {:.2} %, max {:.2} %",
-            100.0 * abs[abs.len() / 2],
-            100.0 * abs[abs.len() * 9 / 10],
-            100.0 * abs[abs.len() - 1]
-        );
-        for (label, err, df) in &e {
-            let listed = known.contains(&(table.to_string(), label.clone()));
-            let outside = err.abs() > TOLERANCE || df.abs() > 0.2 + 1e-6;
-            if listed != outside {
-                failures.push(format!("Table {table} {label}: {:+.2} %, df {df:+.1} Hz, listed {listed}", 100.0 * err));
-            }
+    for id in ["4.10", "4.11", "4.17"] {
+        let spec = PEAK_TABLES.iter().find(|s| s.table == id).unwrap();
+        let t = trackride::thesis::peak_table(spec).unwrap();
+        for s in &t.statistics {
+            eprintln!(
+                "Table {id}, {} reading: {} of {} within, median {:.2} %, max {:.2} %",
+                s.reading,
+                s.within,
+                t.entries.len(),
+                100.0 * s.median_abs_error,
+                100.0 * s.max_abs_error
+            );
         }
+        failures.extend(
+            t.entries.iter().filter(|e| e.verdict == Verdict::Outside).map(|e| format!("Table {id} {}: {:?}", e.entry, e.error)),
+        );
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }

@@ -9,26 +9,19 @@ use crate::fail::{CliError, CliResult};
 use crate::html::{self, Figure};
 use crate::output::{TextTable, print, sig, write_atomic, write_atomic_bytes};
 use crate::plot::{Axis, Chart, Series, Style};
-use crate::reference::{
-    KNOWN_DEVIATIONS, ReferenceTable, TABLE_4_5A, TABLE_4_5B, TABLE_4_6, TABLE_4_7, TABLE_4_8, TABLE_4_9, TABLE_4_10,
-    TABLE_4_11, TABLE_4_17,
-};
 use rayon::prelude::*;
-use std::collections::HashMap;
 use std::path::PathBuf;
 use std::time::Instant;
 use trackride::frequency::linearize::{LinearizationOptions, Linearizer};
 use trackride::frequency::{self, InputPattern};
-use trackride::modal::{self, Mode};
 use trackride::model::OutputKind;
 use trackride::model::forces::ForceLaws;
 use trackride::model::forces::{Contact, DamperLaw, FrictionLaw};
-use trackride::model::{LinearDamping, ModelKind, RideModel};
+use trackride::model::{ModelKind, RideModel};
 use trackride::random::{HARMONIC_AMPLITUDE_M, RandomLinearization, RandomOptions};
 use trackride::ride::absorbed_power::Axis as SeatAxis;
 use trackride::ride::iso2631::Weighting;
 use trackride::ride::record::{AxisEvaluation, evaluate_axis};
-use trackride::study::Override;
 use trackride::transient::harmonic::{HarmonicOptions, steady_state};
 use trackride::transient::study::{ObstacleResponse, THESIS_BLOCK_LENGTH_M, cross_obstacle, thesis_obstacles};
 use trackride::transient::{TransientOptions, TransientResult};
@@ -86,10 +79,11 @@ pub fn run(args: &Args) -> CliResult {
     // The tables and the figures that need no table's data run side by side.
     let (tables, extra) = rayon::join(
         || -> Result<(Vec<Section>, Vec<Placed>), CliError> {
-            let mut sections = vec![table_4_5a()?, table_4_5b()?];
-            for spec in transmissibility_specs() {
-                sections.push(transmissibility_section(&spec)?);
-            }
+            let mut sections: Vec<Section> = trackride::thesis::all_tables()
+                .map_err(CliError::Failure)?
+                .iter()
+                .map(comparison_section)
+                .collect();
             let (check, check_figure) = linearization_validation()?;
             sections.push(check);
             let mut figures = vec![(FIG_4_18_ID, check_figure)];
@@ -388,159 +382,12 @@ fn models_for(vehicle: &str, kind: ModelKind) -> Result<RideModel, CliError> {
     Ok(RideModel::new(&v, kind)?)
 }
 
-fn parse(cell: &str, table: &ReferenceTable) -> Result<f64, CliError> {
+fn parse(cell: &str, table: &crate::reference::ReferenceTable) -> Result<f64, CliError> {
     cell.parse().map_err(|_| CliError::Failure(format!("{}: `{cell}` is not a number", table.file)))
 }
 
 fn pct(err: f64) -> String {
     format!("{:+.3}", 100.0 * err)
-}
-
-/// Table 4.5a. Tolerances as in `crates/trackride/tests/table_4_5a.rs`.
-fn table_4_5a() -> Result<Section, CliError> {
-    let mut table = TextTable::new(&[
-        "model",
-        "vehicle",
-        "mode",
-        "dominant",
-        "thesis_hz",
-        "trackride_hz",
-        "error_pct",
-        "tolerance",
-        "status",
-    ]);
-    let mut statuses = Vec::new();
-    let mut cache: HashMap<(String, String), Vec<Mode>> = HashMap::new();
-    for row in TABLE_4_5A.rows() {
-        let (model, vehicle, dominant) = (row["model"], row["vehicle"], row["dominant"]);
-        let index: usize = row["mode"].parse().map_err(|_| CliError::Failure("bad mode index".into()))?;
-        let published = parse(row["frequency_hz"], &TABLE_4_5A)?;
-        let key = (model.to_string(), vehicle.to_string());
-        if !cache.contains_key(&key) {
-            let kind: ModelKind = model.parse()?;
-            let m = models_for(vehicle, kind)?;
-            cache.insert(key.clone(), modal::undamped_modes(&m.linear(LinearDamping::Undamped))?);
-        }
-        let modes = &cache[&key];
-        let computed = modes[index - 1].undamped_hz;
-        let err = (computed - published) / published;
-        let linkage = model == "III" || model == "IV";
-        let (tolerance, status) = if (model, vehicle, index) == ("III", "m113a1", 2) {
-            let e = (computed - 1.7057) / 1.7057;
-            (
-                "typo: vs 1.7057, 0.5 %".to_string(),
-                if e.abs() <= 5e-3 { Status::KnownDeviation } else { Status::Outside },
-            )
-        } else if linkage && dominant == "pitch" {
-            (
-                "known: -1.85..-1.45 %".into(),
-                if (-0.0185..=-0.0145).contains(&err) { Status::KnownDeviation } else { Status::Outside },
-            )
-        } else {
-            let tol = if linkage { 5e-3 } else { 1e-3 };
-            (format!("{} %", 100.0 * tol), if err.abs() <= tol { Status::Within } else { Status::Outside })
-        };
-        statuses.push(status);
-        table.push(vec![
-            model.into(),
-            vehicle.into(),
-            index.to_string(),
-            dominant.into(),
-            published.to_string(),
-            sig(computed, 5),
-            pct(err),
-            tolerance,
-            status.as_str().into(),
-        ]);
-    }
-    let mut notes: Vec<String> = TABLE_4_5A.notes().iter().map(|s| s.to_string()).collect();
-    notes.push(
-        "Known deviation: Models III/IV hull pitch is 1.56-1.79 % below the thesis with the physical Lagrange mass matrix (eqs 2.16-2.20); no consistent reading of the thesis reproduces all twelve III/IV entries (README, Known deviations)."
-            .into(),
-    );
-    Ok(Section { id: "table_4_5a", title: "Table 4.5a: undamped natural frequencies".into(), notes, table, statuses })
-}
-
-/// Tolerance of a Table 4.5b entry, relative, as in `crates/trackride/tests/table_4_5b.rs`
-/// (which records the measurements behind each): `Err(reason)` for entries shown but not
-/// matched (Model III/IV pitch: the known pitch-inertia deviation of Table 4.5a; Model IV heavy
-/// damping: no reading found).
-fn table_4_5b_tolerance(model: &str, heavy: bool, dominant: &str) -> Result<f64, &'static str> {
-    match (model, heavy, dominant) {
-        ("III" | "IV", _, "pitch") => Err("known: III/IV pitch"),
-        ("IV", true, _) => Err("not matched"),
-        ("I" | "II", true, _) | ("II", false, _) => Ok(5e-3),
-        ("III", true, _) => Ok(2e-2),
-        _ => Ok(1.5e-2),
-    }
-}
-
-fn table_4_5b() -> Result<Section, CliError> {
-    let mut table = TextTable::new(&[
-        "model",
-        "damping_ns_per_m",
-        "row",
-        "dominant",
-        "thesis_hz",
-        "trackride_hz",
-        "error_pct",
-        "tolerance",
-        "status",
-    ]);
-    let mut statuses = Vec::new();
-    let mut cache: HashMap<(String, String), Vec<Option<f64>>> = HashMap::new();
-    for row in TABLE_4_5B.rows() {
-        let (model, damping) = (row["model"], row["damping_ns_per_m"]);
-        let key = (model.to_string(), damping.to_string());
-        if !cache.contains_key(&key) {
-            let m = models_for(row["vehicle"], model.parse()?)?;
-            let modes = modal::modes(&m.linear(LinearDamping::Constant(parse(damping, &TABLE_4_5B)?)))?;
-            cache.insert(key.clone(), modal::damped_frequencies_in_table_order(&modes));
-        }
-        let computed = cache.get(&key).cloned().unwrap_or_default();
-        let index: usize = row["row"].parse().map_err(|_| CliError::Failure("bad row".into()))?;
-        let ours = computed.get(index - 1).copied().flatten();
-        let heavy = parse(damping, &TABLE_4_5B)? > 20_000.0;
-        let tolerance = table_4_5b_tolerance(model, heavy, row["dominant"]);
-        let (thesis, err, status) = match (row["frequency_hz"], ours) {
-            ("overdamped", None) => ("overdamped".to_string(), "-".to_string(), Status::Within),
-            ("overdamped", Some(_)) | (_, None) => (
-                row["frequency_hz"].to_string(),
-                "-".into(),
-                if tolerance.is_ok() { Status::Outside } else { Status::KnownDeviation },
-            ),
-            (cell, Some(f)) => {
-                let published = parse(cell, &TABLE_4_5B)?;
-                let e = (f - published) / published;
-                let status = match tolerance {
-                    Ok(tol) if e.abs() <= tol => Status::Within,
-                    Ok(_) => Status::Outside,
-                    Err(_) => Status::KnownDeviation,
-                };
-                (cell.to_string(), pct(e), status)
-            }
-        };
-        statuses.push(status);
-        table.push(vec![
-            model.into(),
-            damping.into(),
-            index.to_string(),
-            row["dominant"].into(),
-            thesis,
-            ours.map(|f| sig(f, 5)).unwrap_or("overdamped".into()),
-            err,
-            tolerance.map(|t| format!("{} %", 100.0 * t)).unwrap_or_else(|reason| reason.to_string()),
-            status.as_str().into(),
-        ]);
-    }
-    let notes = TABLE_4_5B.notes().iter().map(|s| s.to_string()).collect();
-    Ok(Section {
-        id: "table_4_5b",
-        title: "Table 4.5b: damped natural frequencies, M113 A2 (reading of a scrambled table)".into(),
-        notes,
-        table,
-        statuses,
-    })
 }
 
 /// One obstacle case of the transient study.
@@ -849,224 +696,73 @@ fn findings(cases: &[Case]) -> Section {
 }
 
 /// How a transmissibility table is computed and judged.
-struct TransmissibilitySpec {
-    id: &'static str,
-    table_id: &'static str,
-    title: &'static str,
-    reference: ReferenceTable,
-    linearized: bool,
-    tolerance: f64,
-    frequency_tolerance_hz: f64,
-}
-
-fn transmissibility_specs() -> Vec<TransmissibilitySpec> {
-    // Tolerances as in crates/trackride/tests/transmissibility_*.rs: value (relative) and peak
-    // frequency (Hz; the grid step is 0.1 Hz).
-    let spec =
-        |id, table_id, title, reference, linearized, tolerance, frequency_tolerance_hz: f64| TransmissibilitySpec {
-            id,
-            table_id,
-            title,
-            reference,
-            linearized,
-            tolerance,
-            frequency_tolerance_hz: frequency_tolerance_hz + 1e-6,
-        };
-    vec![
-        spec(
-            "table_4_6",
-            "4.6",
-            "Table 4.6: transmissibility peaks, Model I, constant damping",
-            TABLE_4_6,
-            false,
-            0.01,
-            0.0,
-        ),
-        spec(
-            "table_4_7",
-            "4.7",
-            "Table 4.7: transmissibility peaks, Model II, constant damping",
-            TABLE_4_7,
-            false,
-            0.01,
-            0.0,
-        ),
-        spec(
-            "table_4_8",
-            "4.8",
-            "Table 4.8: transmissibility peaks, Model III, constant damping",
-            TABLE_4_8,
-            false,
-            0.10,
-            0.1,
-        ),
-        spec(
-            "table_4_9",
-            "4.9",
-            "Table 4.9: transmissibility peaks, Model IV, constant damping",
-            TABLE_4_9,
-            false,
-            0.10,
-            0.1,
-        ),
-        spec(
-            "table_4_10",
-            "4.10",
-            "Table 4.10: Model II, piecewise dampers and friction, locally linearized",
-            TABLE_4_10,
-            true,
-            0.05,
-            0.2,
-        ),
-        spec(
-            "table_4_11",
-            "4.11",
-            "Table 4.11: Model IV, piecewise dampers and friction, locally linearized",
-            TABLE_4_11,
-            true,
-            0.05,
-            0.2,
-        ),
-        spec(
-            "table_4_17",
-            "4.17",
-            "Table 4.17: nominal vehicles, all nonlinearities locally linearized (low peaks)",
-            TABLE_4_17,
-            true,
-            0.05,
-            0.2,
-        ),
-    ]
-}
-
-/// The damping of a table row: a constant (Tables 4.6–4.9), a (C̄1, C̄2) pair (4.10, 4.11) or
-/// the vehicle's nominal shock absorbers (4.17); and its label as in the known-deviation list.
-fn row_damping(row: &std::collections::HashMap<&str, &str>) -> (Option<f64>, Option<(f64, f64)>, String) {
-    let num = |k: &str| row.get(k).and_then(|v| v.parse::<f64>().ok());
-    match (num("damping_ns_per_m"), num("c1_ns_per_m"), num("c2_ns_per_m")) {
-        (Some(c), _, _) => (Some(c), None, format!("c={}", row["damping_ns_per_m"])),
-        (None, Some(a), Some(b)) => (None, Some((a, b)), format!("c1={a} c2={b}")),
-        _ => (None, None, "nominal".into()),
+/// The report section of one of the library's table comparisons: one row per published
+/// entry (its label split into columns), the verdict, the reasons of the known deviations and
+/// the error statistics under every reading computed.
+fn comparison_section(t: &trackride::thesis::TableComparison) -> Section {
+    let frequency_table = t.table.starts_with("4.5");
+    let mut header: Vec<&str> = vec!["model", "vehicle"];
+    header.extend(if frequency_table { ["case", "dominant"] } else { ["damping", "response_peak"] });
+    header.extend(["thesis", "trackride", "error_pct"]);
+    if !frequency_table {
+        header.extend(["thesis_hz", "trackride_hz"]);
     }
-}
-
-/// (response, peak) → (value, frequency) for one configuration.
-type PeakMap = HashMap<(String, String), (f64, f64)>;
-
-fn configuration_peaks(
-    model: ModelKind,
-    vehicle: &str,
-    constant: Option<f64>,
-    pair: Option<(f64, f64)>,
-    linearized: bool,
-) -> Result<PeakMap, CliError> {
-    let mut v = Vehicle::load(vehicle)?;
-    if let Some((c1, c2)) = pair {
-        let sets = [("c1_ns_per_m", c1), ("c3_ns_per_m", c1), ("c2_ns_per_m", c2), ("c4_ns_per_m", c2)]
-            .iter()
-            .map(|(k, x)| Override::number(&format!("shock_absorbers[*].{k}"), *x))
-            .collect::<Result<Vec<_>, _>>()
-            .map_err(|e| CliError::Failure(e.to_string()))?;
-        v = v.with_overrides(&sets).map_err(|e| CliError::Failure(e.to_string()))?;
-    }
-    let m = RideModel::new(&v, model)?;
-    let grid = frequency::thesis_grid();
-    let n = m.station_count();
-    let u = |f: f64| frequency::input_vector(InputPattern::InPhase, &vec![0.0; n], f);
-    let responses: Vec<Vec<frequency::C64>> = if linearized {
-        Linearizer::new(&m, LinearizationOptions::default()).over(&grid, &u).into_iter().map(|p| p.response).collect()
-    } else {
-        let lin = m.linear(constant.map_or(LinearDamping::Nominal, LinearDamping::Constant));
-        grid.iter().map(|&f| frequency::coordinate_response(&lin, f, &u(f)).unwrap_or_default()).collect()
-    };
-    let mut out = HashMap::new();
-    for (name, kind) in [("hull_bounce", OutputKind::HullBounce), ("hull_pitch", OutputKind::PitchAtFirstStation)] {
-        let row = m.output_row(kind).map_err(CliError::Failure)?;
-        let values: Vec<f64> = responses.iter().map(|q| frequency::output(&row, q).norm()).collect();
-        let (low, high) = frequency::low_high_peaks(&grid, &values);
-        for (label, p) in [("low", low), ("high", high)] {
-            if let Some(p) = p {
-                out.insert((name.to_string(), label.to_string()), (p.value, p.frequency_hz));
+    header.extend(["tolerance", "status"]);
+    let mut table = TextTable::new(&header);
+    let mut statuses = Vec::new();
+    let mut reasons: Vec<String> = Vec::new();
+    let cell = |x: Option<f64>, digits| x.map_or_else(|| "-".to_string(), |x| sig(x, digits));
+    for e in &t.entries {
+        let tokens: Vec<&str> = e.entry.split_whitespace().collect();
+        let (last, middle) = if frequency_table { (1, &tokens[2..tokens.len() - 1]) } else { (2, &tokens[2..tokens.len() - 2]) };
+        let mut row = vec![tokens[0].to_string(), tokens[1].to_string(), middle.join(" "), tokens[tokens.len() - last..].join(" ")];
+        let overdamped = |x: Option<f64>| x.map_or_else(|| "overdamped".to_string(), |x| sig(x, 5));
+        if frequency_table {
+            row.extend([overdamped(e.published), overdamped(e.computed)]);
+        } else {
+            row.extend([cell(e.published, 4), cell(e.computed, 4)]);
+        }
+        row.push(e.error.map_or_else(|| "-".to_string(), pct));
+        if !frequency_table {
+            row.extend([cell(e.published_hz, 3), cell(e.computed_hz, 3)]);
+        }
+        row.extend([e.tolerance.clone(), e.verdict.as_str().to_string()]);
+        table.push(row);
+        statuses.push(match e.verdict {
+            trackride::thesis::Verdict::Within => Status::Within,
+            trackride::thesis::Verdict::KnownDeviation => Status::KnownDeviation,
+            trackride::thesis::Verdict::Outside => Status::Outside,
+        });
+        if let Some(r) = &e.reason {
+            if !reasons.contains(r) {
+                reasons.push(r.clone());
             }
         }
     }
-    Ok(out)
-}
-
-fn transmissibility_section(spec: &TransmissibilitySpec) -> Result<Section, CliError> {
-    let known: Vec<(String, String, String)> = KNOWN_DEVIATIONS
-        .rows()
-        .iter()
-        .map(|r| (r["table"].to_string(), r["entry"].to_string(), r["reason"].to_string()))
-        .collect();
-    let mut table = TextTable::new(&[
-        "model",
-        "vehicle",
-        "damping",
-        "response",
-        "peak",
-        "thesis",
-        "trackride",
-        "error_pct",
-        "thesis_hz",
-        "trackride_hz",
-        "tolerance",
-        "status",
-    ]);
-    let mut statuses = Vec::new();
-    let mut cache: HashMap<String, PeakMap> = HashMap::new();
-    let mut reasons = Vec::new();
-    for row in spec.reference.rows() {
-        let (model, vehicle, response) = (row["model"], row["vehicle"], row["response"]);
-        let peak = row.get("peak").copied().unwrap_or("low");
-        let (constant, pair, damping) = row_damping(&row);
-        let key = format!("{model} {vehicle} {damping}");
-        if !cache.contains_key(&key) {
-            cache.insert(key.clone(), configuration_peaks(model.parse()?, vehicle, constant, pair, spec.linearized)?);
-        }
-        // A window without a local maximum has no peak: shown as `-`, never within tolerance.
-        let found = cache[&key].get(&(response.to_string(), peak.to_string())).copied();
-        let (value, freq) = found.unwrap_or((f64::NAN, f64::NAN));
-        let published = parse(row["transmissibility"], &spec.reference)?;
-        let published_hz = parse(row["frequency_hz"], &spec.reference)?;
-        let err = (value - published) / published;
-        let label = format!("{key} {response} {peak}");
-        let listed = known.iter().find(|(t, e, _)| t == spec.table_id && *e == label);
-        let freq_ok = (freq - published_hz).abs() <= spec.frequency_tolerance_hz;
-        let status = if err.abs() <= spec.tolerance && freq_ok {
-            Status::Within
-        } else if let Some((_, _, reason)) = listed {
-            reasons.push(format!("{label}: {reason}"));
-            Status::KnownDeviation
-        } else {
-            Status::Outside
-        };
-        statuses.push(status);
-        table.push(vec![
-            model.into(),
-            vehicle.into(),
-            damping,
-            response.into(),
-            peak.into(),
-            published.to_string(),
-            found.map_or("-".into(), |_| sig(value, 4)),
-            found.map_or("-".into(), |_| pct(err)),
-            published_hz.to_string(),
-            found.map_or("-".into(), |_| sig(freq, 3)),
-            format!("{} %", 100.0 * spec.tolerance),
-            status.as_str().into(),
-        ]);
-    }
-    let mut notes: Vec<String> = spec.reference.notes().iter().map(|s| s.to_string()).collect();
-    if spec.linearized {
-        let o = LinearizationOptions::default();
+    let mut notes = t.notes.clone();
+    for st in &t.statistics {
+        let groups: Vec<String> = st
+            .groups
+            .iter()
+            .map(|(g, n, med, max)| format!("{g} ({n}): median {:.2} %, max {:.2} %", 100.0 * med, 100.0 * max))
+            .collect();
         notes.push(format!(
-            "Linearization: input amplitude {} m at every wheel (fitted on Table 4.10, held for all tables), friction band {} m/s, shock-absorber friction at the damped stations, linkage friction at all stations, bump stops off.",
-            o.amplitude_m, o.friction_band_m_per_s
+            "{} reading{}: {} of {} within tolerance; |error| median {:.2} %, max {:.2} %; {}.",
+            st.reading,
+            if st.reading == t.reading { " (verdicts)" } else { "" },
+            st.within,
+            t.entries.len(),
+            100.0 * st.median_abs_error,
+            100.0 * st.max_abs_error,
+            groups.join("; ")
         ));
     }
-    notes.extend(reasons.into_iter().map(|r| format!("Known deviation {r}")));
-    Ok(Section { id: spec.id, title: spec.title.into(), notes, table, statuses })
+    for r in reasons {
+        let n = t.entries.iter().filter(|e| e.reason.as_deref() == Some(r.as_str())).count();
+        notes.push(format!("Known deviation ({n} {}): {r}.", if n == 1 { "entry" } else { "entries" }));
+    }
+    let id: &'static str = Box::leak(format!("table_{}", t.table.replace('.', "_")).into_boxed_str());
+    Section { id, title: t.title.clone(), notes, table, statuses }
 }
 
 /// The thesis's Fig 4.18 check for Model IV: linearized transmissibility against the

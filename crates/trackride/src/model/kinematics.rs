@@ -8,6 +8,51 @@ use crate::vehicle::{Station, TrailingArm};
 
 use super::ModelKind;
 
+/// How the inclined shock absorber's stroke follows the motions of a trailing arm (Models
+/// III/IV). See [`Suspension::damper_row`] and `docs/thesis-reading.md#damper-lever`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum LinkageReading {
+    /// The physical default: one moment arm κ about the torsion-bar axis, that of the line of
+    /// action through the hull mount B at the inclination β0, so the stroke rate is
+    /// v = κ (φ̇_h − θ̇_w) and an arm locked to the hull does not stroke the damper.
+    #[default]
+    Physical,
+    /// A reading of the thesis's published numbers, not physics: the row of eqs 2.24–2.25
+    /// with the hull-pitch lever's (b_s − b_t) cos β0 term reversed in sign (a suspected sign
+    /// or depth-reference slip in the thesis's own program), v = λ (ẏ_h − ẏ_w − a_t φ̇_h) +
+    /// [(a_t − a_s) sin β0 − (b_s − b_t) cos β0] φ̇_h, λ = S cos γ0 /(R cos θ0).
+    Thesis,
+}
+
+impl LinkageReading {
+    /// `physical` or `thesis`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            LinkageReading::Physical => "physical",
+            LinkageReading::Thesis => "thesis",
+        }
+    }
+}
+
+impl std::fmt::Display for LinkageReading {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+impl std::str::FromStr for LinkageReading {
+    type Err = String;
+    /// `physical` or `thesis`.
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s {
+            "physical" => Ok(LinkageReading::Physical),
+            "thesis" => Ok(LinkageReading::Thesis),
+            _ => Err(format!("unknown linkage reading `{s}`: use `physical` (the default) or `thesis`")),
+        }
+    }
+}
+
 /// Inclined shock-absorber geometry of a trailing arm (thesis Fig 2.18, Table 4.3).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DamperGeometry {
@@ -21,6 +66,8 @@ pub struct DamperGeometry {
     pub overhang: f64,
     /// Overhang angle ζ0, rad.
     pub zeta0: f64,
+    /// How the stroke follows the motions.
+    pub reading: LinkageReading,
 }
 
 /// Kinematics and spring of one station's suspension.
@@ -58,7 +105,7 @@ impl Suspension {
     /// The suspension `kind` uses at `station`: Models I/II take an idealized station as it is
     /// and the idealized equivalent of a trailing arm; Models III/IV need a trailing arm
     /// (`None` otherwise).
-    pub fn for_model(station: &Station, kind: ModelKind) -> Option<Self> {
+    pub fn for_model(station: &Station, kind: ModelKind, reading: LinkageReading) -> Option<Self> {
         match (&station.idealized, &station.trailing_arm, kind.linkage()) {
             (Some(i), _, false) => Some(Suspension::Idealized {
                 a: i.a_m,
@@ -66,7 +113,7 @@ impl Suspension {
                 bump_stop: i.bump_stop.as_ref().map(|b| (b.clearance_m, b.stiffness_n_per_m)),
             }),
             (_, Some(arm), false) => Some(idealized_equivalent(arm)),
-            (_, Some(arm), true) => Some(trailing_arm(arm)),
+            (_, Some(arm), true) => Some(trailing_arm(arm, reading)),
             _ => None,
         }
     }
@@ -121,24 +168,40 @@ impl Suspension {
         r
     }
 
-    /// Row of the relative velocity across the shock absorber.
+    /// Row of the relative velocity across the shock absorber (extension positive).
     ///
-    /// Idealized: v = ẏ_h − a_i φ̇_h − ẏ_w (eq 2.6). Trailing arm (eqs 2.24–2.25 with the first
-    /// term of v_A read as the hull's y_h, docs/thesis-reading.md#damper-velocity; only then do
-    /// the damper forces match the generalized forces of eqs 2.16–2.18):
-    /// v_B − v_A = λ (ẏ_h − ẏ_w − a_t φ̇_h) + [(a_t − a_s) sin β0 + (b_s − b_t) cos β0] φ̇_h,
-    /// λ = S cos γ0 /(R cos θ0), γ0 = β0 + θ0 + ζ0 − π/2. `None` for an arm without geometry.
+    /// Idealized: v = ẏ_h − a_i φ̇_h − ẏ_w (eq 2.6). Trailing arm, physical reading: the damper
+    /// acts along the line through its hull mount B (a_s, b_s) at the inclination β0; the arm
+    /// rotates relative to the hull by φ_h − θ_w about the torsion bar (a_t, b_t), so the
+    /// stroke rate is v = κ (φ̇_h − θ̇_w) with the line's moment arm about the bar
+    /// κ = (a_t − a_s) sin β0 + (b_s − b_t) cos β0 and θ_w = (y_w − y_h + a_t φ_h)/(R cos θ0)
+    /// (eq 2.19). The arm mount A (S, ζ0) lies on that line for a consistent description
+    /// (checked by `vehicle check`); then κ = S cos γ0, γ0 = β0 + θ0 + ζ0 − π/2, and this is
+    /// exactly eqs 2.24–2.25 with the first term of v_A read as the hull's y_h (only then do the
+    /// damper forces match the generalized forces of eqs 2.16–2.18). B with β0 is used, not A,
+    /// because the thesis's inclination study (§4.6) varies β0 with the hull mount fixed and
+    /// the hull mounts are tabulated directly (Table 4.3), while A is given through S_L, S_P
+    /// and ζ0. For the thesis reading see [`LinkageReading::Thesis`]. `None` for an arm
+    /// without geometry.
     pub fn damper_row(&self, n: usize, station: usize) -> Option<Vec<f64>> {
         match *self {
             Suspension::Idealized { .. } => Some(self.deflection_row(n, station)),
             Suspension::TrailingArm { a_t, b_t, arm_length, theta0, damper, .. } => {
                 let g = damper?;
-                let gamma0 = g.beta0 + theta0 + g.zeta0 - std::f64::consts::FRAC_PI_2;
-                let lambda = g.overhang * gamma0.cos() / (arm_length * theta0.cos());
-                let kappa = (a_t - g.a_s) * g.beta0.sin() + (g.b_s - b_t) * g.beta0.cos();
+                let lever = arm_length * theta0.cos();
+                let from_b = |depth_sign: f64| (a_t - g.a_s) * g.beta0.sin() + depth_sign * (g.b_s - b_t) * g.beta0.cos();
+                let (pitch_lever, arm_lever) = match g.reading {
+                    LinkageReading::Physical => (from_b(1.0), from_b(1.0)),
+                    LinkageReading::Thesis => {
+                        let gamma0 = g.beta0 + theta0 + g.zeta0 - std::f64::consts::FRAC_PI_2;
+                        (from_b(-1.0), g.overhang * gamma0.cos())
+                    }
+                };
+                // v = pitch_lever φ̇_h − arm_lever θ̇_w, θ̇_w = (ẏ_w − ẏ_h + a_t φ̇_h)/(R cos θ0).
+                let lambda = arm_lever / lever;
                 let mut r = vec![0.0; n];
                 r[0] = lambda;
-                r[1] = kappa - lambda * a_t;
+                r[1] = pitch_lever - lambda * a_t;
                 r[2 + station] = -lambda;
                 Some(r)
             }
@@ -178,7 +241,7 @@ impl Suspension {
     }
 }
 
-fn trailing_arm(arm: &TrailingArm) -> Suspension {
+fn trailing_arm(arm: &TrailingArm, reading: LinkageReading) -> Suspension {
     Suspension::TrailingArm {
         a_t: arm.a_t_m,
         b_t: arm.b_t_m,
@@ -191,6 +254,7 @@ fn trailing_arm(arm: &TrailingArm) -> Suspension {
             beta0: m.beta0_rad,
             overhang: m.overhang_m(),
             zeta0: m.zeta0(),
+            reading,
         }),
         bump_stop: arm.bump_stop.as_ref().map(|b| (b.clearance_rad, b.stiffness_nm_per_rad)),
     }
@@ -200,7 +264,7 @@ fn trailing_arm(arm: &TrailingArm) -> Suspension {
 /// K_θ/(R cos θ0)², bump stop as given for Models I/II or the vertical equivalent of the
 /// torsional one.
 fn idealized_equivalent(arm: &TrailingArm) -> Suspension {
-    let linkage = trailing_arm(arm);
+    let linkage = trailing_arm(arm, LinkageReading::Physical);
     let bump_stop = match &arm.idealized_bump_stop {
         Some(b) => Some((b.clearance_m, b.stiffness_n_per_m)),
         None => linkage.bump_stop_vertical(),

@@ -27,7 +27,7 @@ mod kinematics;
 pub mod outputs;
 mod statics;
 
-pub use kinematics::Suspension;
+pub use kinematics::{LinkageReading, Suspension};
 pub use outputs::{OutputKind, OutputMap};
 pub use statics::StaticEquilibrium;
 
@@ -163,6 +163,8 @@ pub struct StationModel {
 pub struct RideModel {
     /// Which model.
     pub kind: ModelKind,
+    /// How the trailing arms' shock absorbers stroke (Models III/IV; see [`LinkageReading`]).
+    pub linkage_reading: LinkageReading,
     /// The vehicle description it was built from.
     pub vehicle: Vehicle,
     /// Hull mass used, kg (untracked for I/III, tracked for II/IV).
@@ -191,14 +193,22 @@ pub struct LinearModel {
 }
 
 impl RideModel {
-    /// Builds `kind` for `vehicle` and solves its static equilibrium.
+    /// Builds `kind` for `vehicle` (physical linkage reading) and solves its static
+    /// equilibrium.
     pub fn new(vehicle: &Vehicle, kind: ModelKind) -> Result<Self, ModelError> {
+        Self::with_linkage_reading(vehicle, kind, LinkageReading::Physical)
+    }
+
+    /// Builds `kind` for `vehicle` with the given reading of the shock-absorber linkage
+    /// (it matters for Models III/IV only) and solves its static equilibrium.
+    pub fn with_linkage_reading(vehicle: &Vehicle, kind: ModelKind, reading: LinkageReading) -> Result<Self, ModelError> {
         vehicle.validate().map_err(|e| unsupported(vehicle, kind, e.to_string()))?;
         let (hull_mass, pitch_inertia) = hull_properties(vehicle, kind)?;
-        let stations = station_models(vehicle, kind)?;
+        let stations = station_models(vehicle, kind, reading)?;
         let elements = element::assemble(vehicle, kind, &stations);
         let mut model = RideModel {
             kind,
+            linkage_reading: reading,
             vehicle: vehicle.clone(),
             hull_mass,
             pitch_inertia,
@@ -341,14 +351,14 @@ fn hull_properties(vehicle: &Vehicle, kind: ModelKind) -> Result<(f64, f64), Mod
     }
 }
 
-fn station_models(vehicle: &Vehicle, kind: ModelKind) -> Result<Vec<StationModel>, ModelError> {
+fn station_models(vehicle: &Vehicle, kind: ModelKind, reading: LinkageReading) -> Result<Vec<StationModel>, ModelError> {
     let pad = vehicle.track.as_ref().map(|t| t.pad_stiffness_n_per_m);
     vehicle
         .stations
         .iter()
         .enumerate()
         .map(|(i, s)| {
-            let suspension = Suspension::for_model(s, kind).ok_or_else(|| {
+            let suspension = Suspension::for_model(s, kind, reading).ok_or_else(|| {
                 unsupported(vehicle, kind, format!("station {} has an idealized suspension; Models III and IV need a trailing arm at every station", i + 1))
             })?;
             let ground_stiffness = match (kind.tracked(), pad) {

@@ -1,0 +1,221 @@
+//! Tables 4.6–4.11 and 4.17: the low and high transmissibility peaks of hull bounce and pitch
+//! under the in-phase input at all wheels, on the thesis's 0.1 Hz grid (§4.6).
+
+use super::tables::{
+    ReferenceTable, Row, TABLE_4_6, TABLE_4_7, TABLE_4_8, TABLE_4_9, TABLE_4_10, TABLE_4_11, TABLE_4_17,
+};
+use super::{Comparison, LINKAGE_READINGS, Statistics, TableComparison, judge, statistics};
+use crate::frequency::linearize::{LinearizationOptions, Linearizer};
+use crate::frequency::{self, InputPattern};
+use crate::model::{LinearDamping, LinkageReading, ModelKind, OutputKind, RideModel};
+use crate::study::Override;
+use crate::vehicle::Vehicle;
+use rayon::prelude::*;
+use std::collections::HashMap;
+
+/// One of the peak tables and how it is judged.
+#[derive(Debug, Clone, Copy)]
+pub struct PeakTable {
+    /// Thesis table number.
+    pub table: &'static str,
+    /// Title.
+    pub title: &'static str,
+    /// The published values.
+    pub reference: ReferenceTable,
+    /// Locally linearized nonlinear model (Tables 4.10, 4.11, 4.17) or linear with constant
+    /// damping (4.6–4.9).
+    pub linearized: bool,
+    /// Relative tolerance of the peak value.
+    pub tolerance: f64,
+    /// Tolerance of the peak frequency, Hz (the grid step is 0.1 Hz).
+    pub frequency_tolerance_hz: f64,
+}
+
+/// The peak tables in thesis order.
+pub const PEAK_TABLES: [PeakTable; 7] = [
+    PeakTable { table: "4.6", title: "Table 4.6: transmissibility peaks, Model I, constant damping", reference: TABLE_4_6, linearized: false, tolerance: 0.01, frequency_tolerance_hz: 0.0 },
+    PeakTable { table: "4.7", title: "Table 4.7: transmissibility peaks, Model II, constant damping", reference: TABLE_4_7, linearized: false, tolerance: 0.01, frequency_tolerance_hz: 0.0 },
+    PeakTable { table: "4.8", title: "Table 4.8: transmissibility peaks, Model III, constant damping", reference: TABLE_4_8, linearized: false, tolerance: 0.10, frequency_tolerance_hz: 0.1 },
+    PeakTable { table: "4.9", title: "Table 4.9: transmissibility peaks, Model IV, constant damping", reference: TABLE_4_9, linearized: false, tolerance: 0.10, frequency_tolerance_hz: 0.1 },
+    PeakTable { table: "4.10", title: "Table 4.10: Model II, piecewise dampers and friction, locally linearized", reference: TABLE_4_10, linearized: true, tolerance: 0.05, frequency_tolerance_hz: 0.2 },
+    PeakTable { table: "4.11", title: "Table 4.11: Model IV, piecewise dampers and friction, locally linearized", reference: TABLE_4_11, linearized: true, tolerance: 0.05, frequency_tolerance_hz: 0.2 },
+    PeakTable { table: "4.17", title: "Table 4.17: nominal vehicles, all nonlinearities locally linearized (low peaks)", reference: TABLE_4_17, linearized: true, tolerance: 0.05, frequency_tolerance_hz: 0.2 },
+];
+
+/// (response, low|high) → (peak value, peak frequency Hz).
+type Peaks = HashMap<(String, String), (f64, f64)>;
+
+/// The damping of a row: constant (4.6–4.9), a (C̄1, C̄2) pair (4.10, 4.11) or the nominal
+/// shock absorbers (4.17); with its label in the entry name.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum RowDamping {
+    Constant(f64),
+    Pair(f64, f64),
+    Nominal,
+}
+
+impl RowDamping {
+    fn of(row: &Row) -> (RowDamping, String) {
+        let num = |k: &str| row.get(k).and_then(|v| v.parse::<f64>().ok());
+        match (num("damping_ns_per_m"), num("c1_ns_per_m"), num("c2_ns_per_m")) {
+            (Some(c), _, _) => (RowDamping::Constant(c), format!("c={}", row["damping_ns_per_m"])),
+            (None, Some(a), Some(b)) => (RowDamping::Pair(a, b), format!("c1={a} c2={b}")),
+            _ => (RowDamping::Nominal, "nominal".into()),
+        }
+    }
+}
+
+/// One configuration of a table (model, vehicle, damping).
+#[derive(Debug, Clone, PartialEq)]
+struct Configuration {
+    key: String,
+    model: ModelKind,
+    vehicle: String,
+    damping: RowDamping,
+}
+
+/// Low/high peaks of hull bounce and pitch (a_1 φ_h) for one configuration and reading.
+fn configuration_peaks(c: &Configuration, linearized: bool, reading: LinkageReading) -> Result<Peaks, String> {
+    let mut v = Vehicle::load(&c.vehicle).map_err(|e| e.to_string())?;
+    if let RowDamping::Pair(c1, c2) = c.damping {
+        let sets = [("c1_ns_per_m", c1), ("c3_ns_per_m", c1), ("c2_ns_per_m", c2), ("c4_ns_per_m", c2)]
+            .iter()
+            .map(|(k, x)| Override::number(&format!("shock_absorbers[*].{k}"), *x))
+            .collect::<Result<Vec<_>, _>>()
+            .map_err(|e| e.to_string())?;
+        v = v.with_overrides(&sets).map_err(|e| e.to_string())?;
+    }
+    let m = RideModel::with_linkage_reading(&v, c.model, reading).map_err(|e| e.to_string())?;
+    let grid = frequency::thesis_grid();
+    let n = m.station_count();
+    let u = |f: f64| frequency::input_vector(InputPattern::InPhase, &vec![0.0; n], f);
+    let responses: Vec<Vec<frequency::C64>> = if linearized {
+        Linearizer::new(&m, LinearizationOptions::default()).over(&grid, &u).into_iter().map(|p| p.response).collect()
+    } else {
+        let damping = match c.damping {
+            RowDamping::Constant(x) => LinearDamping::Constant(x),
+            _ => LinearDamping::Nominal,
+        };
+        let lin = m.linear(damping);
+        grid.iter()
+            .map(|&f| {
+                frequency::coordinate_response(&lin, f, &u(f))
+                    .ok_or_else(|| format!("{}: singular dynamic stiffness at {f} Hz", c.key))
+            })
+            .collect::<Result<_, _>>()?
+    };
+    let mut out = HashMap::new();
+    for (name, kind) in [("hull_bounce", OutputKind::HullBounce), ("hull_pitch", OutputKind::PitchAtFirstStation)] {
+        let row = m.output_row(kind)?;
+        let values: Vec<f64> = responses.iter().map(|q| frequency::output(&row, q).norm()).collect();
+        let (low, high) = frequency::low_high_peaks(&grid, &values);
+        for (label, p) in [("low", low), ("high", high)] {
+            if let Some(p) = p {
+                out.insert((name.to_string(), label.to_string()), (p.value, p.frequency_hz));
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// The comparisons of `spec` under one linkage reading (verdicts by that reading).
+pub fn peak_comparisons(spec: &PeakTable, reading: LinkageReading) -> Result<Vec<Comparison>, String> {
+    let rows = spec.reference.rows();
+    let mut configurations: Vec<Configuration> = Vec::new();
+    for row in &rows {
+        let (damping, label) = RowDamping::of(row);
+        let key = format!("{} {} {label}", row["model"], row["vehicle"]);
+        if !configurations.iter().any(|c| c.key == key) {
+            let model: ModelKind = row["model"].parse().map_err(|e: crate::model::ModelError| e.to_string())?;
+            configurations.push(Configuration { key, model, vehicle: row["vehicle"].clone(), damping });
+        }
+    }
+    let peaks: Vec<Peaks> = configurations
+        .par_iter()
+        .map(|c| configuration_peaks(c, spec.linearized, reading))
+        .collect::<Result<_, _>>()?;
+    rows.iter()
+        .map(|row| {
+            let (_, label) = RowDamping::of(row);
+            let key = format!("{} {} {label}", row["model"], row["vehicle"]);
+            let index = configurations.iter().position(|c| c.key == key).unwrap_or_default();
+            let peak = row.get("peak").cloned().unwrap_or_else(|| "low".into());
+            let found = peaks[index].get(&(row["response"].clone(), peak.clone())).copied();
+            let published = spec.reference.number(row, "transmissibility")?;
+            let published_hz = spec.reference.number(row, "frequency_hz")?;
+            let error = found.map(|(v, _)| (v - published) / published);
+            let frequency_ok = found.is_some_and(|(_, f)| (f - published_hz).abs() <= spec.frequency_tolerance_hz + 1e-6);
+            let within = error.is_some_and(|e| e.abs() <= spec.tolerance) && frequency_ok;
+            let entry = format!("{key} {} {peak}", row["response"]);
+            let (verdict, reason) = judge(spec.table, &entry, error, within);
+            Ok(Comparison {
+                entry,
+                published: Some(published),
+                computed: found.map(|p| p.0),
+                error,
+                published_hz: Some(published_hz),
+                computed_hz: found.map(|p| p.1),
+                tolerance: format!("{} %, {} Hz", 100.0 * spec.tolerance, spec.frequency_tolerance_hz),
+                verdict,
+                reason,
+            })
+        })
+        .collect()
+}
+
+/// `response peak` of an entry (`III m113a1 c=5000 hull_pitch low` → `hull_pitch low`).
+fn response_and_peak(c: &Comparison) -> String {
+    let tokens: Vec<&str> = c.entry.split_whitespace().collect();
+    tokens[tokens.len().saturating_sub(2)..].join(" ")
+}
+
+/// Table `spec` against trackride: computed under both linkage readings where the models are
+/// linkage models (III, IV), the verdicts by the reading with the lower median |error|.
+pub fn peak_table(spec: &PeakTable) -> Result<TableComparison, String> {
+    let linkage = spec.reference.rows().iter().any(|r| matches!(r["model"].as_str(), "III" | "IV"));
+    let readings: &[LinkageReading] = if linkage { &LINKAGE_READINGS } else { &LINKAGE_READINGS[..1] };
+    let mut results: Vec<(LinkageReading, Vec<Comparison>, Statistics)> = readings
+        .iter()
+        .map(|&r| {
+            let c = peak_comparisons(spec, r)?;
+            let s = statistics(r.as_str(), &c, &response_and_peak);
+            Ok((r, c, s))
+        })
+        .collect::<Result<_, String>>()?;
+    results.sort_by(|a, b| a.2.median_abs_error.total_cmp(&b.2.median_abs_error));
+    let reading = results[0].0;
+    let statistics = results.iter().map(|r| r.2.clone()).collect();
+    let mut notes: Vec<String> = spec.reference.notes().iter().map(|s| s.to_string()).collect();
+    if spec.linearized {
+        let o = LinearizationOptions::default();
+        notes.push(format!(
+            "Linearization: input amplitude {} m at every wheel (fitted on Table 4.10, held for all tables), friction band {} m/s, shock-absorber friction at the damped stations, linkage friction at all stations, bump stops off.",
+            o.amplitude_m, o.friction_band_m_per_s
+        ));
+    }
+    if linkage {
+        notes.push(reading_note(reading));
+    }
+    let entries = results.swap_remove(0).1;
+    Ok(TableComparison {
+        table: spec.table,
+        title: spec.title.to_string(),
+        reading: reading.as_str().to_string(),
+        notes,
+        entries,
+        statistics,
+    })
+}
+
+/// What the chosen linkage reading means, for a table's notes.
+pub(crate) fn reading_note(reading: LinkageReading) -> String {
+    match reading {
+        LinkageReading::Physical => "Verdicts by the physical linkage reading (one damper lever about the torsion bar, docs/thesis-reading.md#damper-lever), which reproduces this table better than the thesis reading.".into(),
+        LinkageReading::Thesis => "Verdicts by the thesis reading of the linkage (the hull-pitch lever's (b_s − b_t) cos β0 term with its sign reversed, docs/thesis-reading.md#damper-lever): a reading of the published numbers that reproduces this table better than the physical one, not physics.".into(),
+    }
+}
+
+/// Tables 4.6–4.11 and 4.17.
+pub fn peak_tables() -> Result<Vec<TableComparison>, String> {
+    PEAK_TABLES.iter().map(peak_table).collect()
+}
