@@ -11,6 +11,7 @@ mod plot;
 mod reference;
 mod studies;
 mod sweep_file;
+mod warn;
 
 use clap::{Parser, Subcommand};
 

@@ -8,11 +8,13 @@ macro_rules! study {
 }
 
 /// (file name, TOML text) of each study.
-pub const STUDIES: [(&str, &str); 9] = [
+pub const STUDIES: [(&str, &str); 11] = [
     study!("damping_a1.toml"),
     study!("absorber_location_a1.toml"),
     study!("absorber_location_a2.toml"),
     study!("inclination_a1.toml"),
+    study!("inclination_a2.toml"),
+    study!("inclination_a1half.toml"),
     study!("torsion_bar_a1.toml"),
     study!("track_tension_a1.toml"),
     study!("ride_damping_a1.toml"),

@@ -57,7 +57,9 @@ fn modes_table_and_json() {
     assert_eq!(modes[0]["label"], "pitch");
     assert_eq!(modes[1]["label"], "bounce");
     for m in modes {
-        for key in ["index", "label", "undamped_hz", "damped_label", "damped_hz", "damping_ratio", "overdamped", "shape"] {
+        for key in
+            ["index", "label", "undamped_hz", "damped_label", "damped_hz", "damping_ratio", "overdamped", "shape"]
+        {
             assert!(m.get(key).is_some(), "missing {key}");
         }
         assert_eq!(m["overdamped"].as_bool().unwrap(), m["damped_hz"].is_null());
@@ -667,6 +669,161 @@ fn ride_limit_monte_carlo_and_synthesis() {
     assert_eq!(readings, ["statistical", "harmonic", "thesis"]);
 }
 
+/// `ride` has a 0.1–10 Hz total (the band of the 6 W criterion) beside the 0.1 Hz to --max-hz
+/// one, and says which band each number covers: in the JSON (`field_bands_hz`), above the table
+/// and in the plot's title and legend.
+#[test]
+fn ride_says_which_band_each_number_covers() {
+    let base = ["ride", "--vehicle", "m113a1", "--model", "II", "--terrain", "pasture", "--linearization", "linear"];
+    let run = |extra: &[&str]| ok(&[&base[..], extra].concat());
+    let doc: serde_json::Value = serde_json::from_str(&run(&["--max-hz", "15", "--format", "json"])).unwrap();
+    let r = &doc["results"][0];
+    let f = |k: &str| r[k].as_f64().unwrap_or_else(|| panic!("no {k}"));
+    assert_eq!(f("total_10hz_w"), r["bands"][0]["total_w"].as_f64().unwrap());
+    assert!((f("vertical_10hz_w") + f("horizontal_10hz_w") - f("total_10hz_w")).abs() < 1e-9 * f("total_10hz_w"));
+    assert!(f("total_10hz_w") < f("total_w"));
+    let bands = &doc["field_bands_hz"];
+    assert_eq!(bands["total_10hz_w"], serde_json::json!([0.1, 10.0]));
+    assert_eq!(bands["total_w"], serde_json::json!([0.1, 15.0]));
+    assert_eq!(bands["iso_vertical_wk_m_s2"], serde_json::json!([0.1, 15.0]));
+
+    let csv = run(&["--format", "csv"]);
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    let row: Vec<f64> = csv.lines().nth(1).unwrap().split(',').take(7).map(|c| c.parse().unwrap()).collect();
+    let col = |name: &str| row[header.iter().position(|h| *h == name).unwrap_or_else(|| panic!("no {name}"))];
+    let ten = col("total_10hz_w");
+    assert!((col("vertical_10hz_w") + col("horizontal_10hz_w") - ten).abs() < 2e-3 * ten);
+    let table = run(&[]);
+    let head = "*_10hz_w 0.1-10 Hz, vertical_w/horizontal_w/total_w and the ISO rms 0.1-20 Hz";
+    assert!(table.lines().next().unwrap().contains(head), "{table}");
+
+    let dir = scratch("ride_band_plot");
+    let (speeds, bins) = (dir.join("speeds.svg"), dir.join("bins.svg"));
+    run(&["--speeds", "10,20", "--plot", speeds.to_str().unwrap()]);
+    let svg = std::fs::read_to_string(&speeds).unwrap();
+    let title = "seat, 0.1-20 Hz"; // the title: absorbed power at the driver's seat, 0.1-20 Hz
+    assert!(svg.contains(title) && svg.contains("total, 0.1-10 Hz"), "speeds plot");
+    run(&["--max-hz", "12", "--plot", bins.to_str().unwrap()]);
+    let svg = std::fs::read_to_string(&bins).unwrap();
+    assert!(svg.contains("absorbed power per 0.1 Hz bin, 0.1-12 Hz"), "bins plot");
+}
+
+/// `sweep --max-hz` sets the band of total_w, `total_10hz_w` is the 0.1–10 Hz total and each
+/// `--band` adds its three columns: every value equals `ride`'s for the same case; bands beyond
+/// the bins and a --max-hz below 10 Hz are refused.
+#[test]
+fn sweep_takes_max_hz_bands_and_the_10hz_total() {
+    let dir = scratch("sweep_bands");
+    let out = dir.join("s.csv");
+    let mut args = SMALL_SWEEP[..7].to_vec();
+    args.extend(["--terrains", "pasture", "--speeds", "15", "--metrics", "total_w,total_10hz_w", "--linearization"]);
+    args.extend(["linear", "--max-hz", "15", "--band", "4:8", "--out", out.to_str().unwrap()]);
+    ok(&args);
+    let text = std::fs::read_to_string(&out).unwrap();
+    let header: Vec<&str> = text.lines().nth(1).unwrap().split(',').collect();
+    let names = ["total_w", "total_10hz_w", "vertical_4_8hz_w", "horizontal_4_8hz_w", "total_4_8hz_w"];
+    assert_eq!(&header[5..10], names, "{text}");
+    let row: Vec<&str> = text.lines().nth(2).unwrap().split(',').collect();
+    let swept = |k: usize| row[5 + k].parse::<f64>().unwrap();
+    let json = ok(&[
+        "ride",
+        "--vehicle",
+        "m113a2",
+        "--model",
+        "II",
+        "--set",
+        &format!("{}={}", SMALL_SWEEP[6].split('=').next().unwrap(), row[2]),
+        "--terrain",
+        "pasture",
+        "--speed-kmh",
+        "15",
+        "--linearization",
+        "linear",
+        "--max-hz",
+        "15",
+        "--band",
+        "4:8",
+        "--format",
+        "json",
+    ]);
+    let doc: serde_json::Value = serde_json::from_str(&json).unwrap();
+    let r = &doc["results"][0];
+    let expected = [
+        r["total_w"].as_f64().unwrap(),
+        r["total_10hz_w"].as_f64().unwrap(),
+        r["bands"][2]["vertical_w"].as_f64().unwrap(),
+        r["bands"][2]["horizontal_w"].as_f64().unwrap(),
+        r["bands"][2]["total_w"].as_f64().unwrap(),
+    ];
+    for (k, e) in expected.iter().enumerate() {
+        assert!((swept(k) - e).abs() <= 1e-8 * e, "{}: sweep {} vs ride {e}", names[k], swept(k));
+    }
+    assert!(swept(1) < swept(0));
+    for (extra, phrase) in [
+        (vec!["--band", "1:30"], "outside the computed bins"),
+        (vec!["--metrics", "total_12_25hz_w"], "outside the computed bins"),
+        (vec!["--max-hz", "5"], "--max-hz must lie in 10..1000"),
+    ] {
+        let mut a = SMALL_SWEEP[..7].to_vec();
+        a.extend(extra);
+        a.extend(["--out", out.to_str().unwrap()]);
+        let r = trackride(&a);
+        assert_eq!(r.status.code(), Some(2), "{a:?}");
+        assert!(stderr(&r).contains(phrase), "{}", stderr(&r));
+    }
+}
+
+/// A power that falls back below the limit and crosses it again (Model I, M113 A2, Belgian
+/// pavé: above 6 W near 10 km/h, below it from about 15 to 29 km/h): `ride-limit` reports every
+/// window over the limit in the table, CSV, JSON and plot, the first crossing as the
+/// ride-limited speed, and "not reached up to V" where the limit is never reached.
+#[test]
+fn ride_limit_reports_every_window_over_the_limit() {
+    let base = ["ride-limit", "--vehicle", "m113a2", "--model", "I", "--terrain", "belgian-pave"];
+    let with = |extra: &[&str]| ok(&[&base[..], extra].concat());
+    let doc: serde_json::Value = serde_json::from_str(&with(&["--format", "json"])).unwrap();
+    let point = &doc["curve"][0];
+    let windows = point["limit"]["windows"].as_array().unwrap();
+    assert!(windows.len() >= 2, "{windows:?}");
+    let edge = |k: usize, key: &str| windows[k][key].as_f64().unwrap();
+    assert_eq!(point["limit"]["speed_kmh"].as_f64(), Some(edge(0, "from_kmh")));
+    // Above at 10 km/h, back below by 16 km/h, over again before 60 km/h.
+    assert!((0..windows.len()).any(|k| edge(k, "from_kmh") < 10.0 && edge(k, "to_kmh") > 10.0), "{windows:?}");
+    let gap = windows
+        .windows(2)
+        .find(|w| w[0]["to_kmh"].as_f64().unwrap() < 16.0 && w[1]["from_kmh"].as_f64().unwrap() > 26.0);
+    assert!(gap.is_some(), "no gap below the limit from 16 to 26 km/h: {windows:?}");
+    assert!(windows.last().unwrap()["to_highest"].as_bool().unwrap());
+    assert!(point["not_reached_up_to_kmh"].is_null());
+    assert!(point["note"].as_str().unwrap().contains("back below it from"), "{point}");
+
+    let table = with(&[]);
+    assert!(table.lines().next().unwrap().contains("windows_above_limit_kmh"), "{table}");
+    assert!(table.contains(" to >=60.00") && table.contains("speed windows"), "{table}");
+    let csv = with(&["--format", "csv"]);
+    let row = csv.lines().nth(1).unwrap();
+    assert!(row.contains(&format!("{:.2} to {:.2}; ", edge(0, "from_kmh"), edge(0, "to_kmh"))), "{csv}");
+
+    // Never reached: said so, with the highest speed of the sweep.
+    let never = with(&["--roughness-scales", "0.5", "--format", "json"]);
+    let doc: serde_json::Value = serde_json::from_str(&never).unwrap();
+    let point = &doc["curve"][0];
+    assert!(point["limit"]["windows"].as_array().unwrap().is_empty() && point["limit"]["speed_kmh"].is_null());
+    assert_eq!(point["not_reached_up_to_kmh"].as_f64(), Some(60.0));
+    assert!(with(&["--roughness-scales", "0.5"]).contains("6 W not reached up to 60 km/h"));
+
+    // The plot draws each window on the limit line.
+    let dir = scratch("limit_windows");
+    let svg = dir.join("one.svg");
+    with(&["--plot", svg.to_str().unwrap()]);
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(text.contains(&format!("at or above the limit ({} speed windows)", windows.len())), "legend");
+    let curve = dir.join("curve.svg");
+    with(&["--roughness-scales", "0.7,0.9,1.1", "--plot", curve.to_str().unwrap()]);
+    let text = std::fs::read_to_string(&curve).unwrap();
+    assert!(text.contains("back below the limit") && text.contains("over the limit again"), "window edges");
+}
+
 /// Shards run with different harmonic amplitudes are different sweeps: the merge refuses them.
 #[test]
 fn shards_of_different_amplitudes_do_not_merge() {
@@ -687,4 +844,183 @@ fn shards_of_different_amplitudes_do_not_merge() {
     assert_eq!(r.status.code(), Some(2));
     assert!(stderr(&r).contains("belongs to another sweep"), "{}", stderr(&r));
     assert!(!merged.exists());
+}
+
+/// Writes `vehicle` as a TOML file in `dir` and returns its path.
+fn vehicle_file(dir: &Path, name: &str, vehicle: &trackride::vehicle::Vehicle) -> String {
+    let path = dir.join(name);
+    std::fs::write(&path, toml::to_string(vehicle).unwrap()).unwrap();
+    path.to_str().unwrap().to_string()
+}
+
+/// The presets, with every model, every analysis path and every built-in terrain, print no
+/// plausibility warning.
+#[test]
+fn presets_print_no_warning() {
+    for v in ["m113a1", "m113a2", "m113a1half"] {
+        let out = trackride(&["vehicle", "check", v]);
+        assert!(out.status.success() && !stderr(&out).contains("warning"), "{v}: {}", stderr(&out));
+        for m in ["I", "II", "III", "IV"] {
+            let out = trackride(&["modes", "--vehicle", v, "--model", m]);
+            assert!(out.status.success() && stderr(&out).is_empty(), "{v} Model {m}: {}", stderr(&out));
+        }
+    }
+    for t in trackride::terrain::spectrum::NAMES {
+        let out = trackride(&["terrain", "show", t]);
+        assert!(out.status.success() && stderr(&out).is_empty(), "{t}: {}", stderr(&out));
+    }
+    let out = trackride(&["psd", "--vehicle", "m113a1", "--model", "IV", "--terrain", "pasture", "--format", "csv"]);
+    assert!(out.status.success() && stderr(&out).is_empty(), "{}", stderr(&out));
+}
+
+/// A 30 t hull on the A1: the clearance is measured from static equilibrium, so nothing is
+/// refused, but `vehicle check` and the analyses warn, naming the station, the static
+/// deflection (twist) and the clearance in both forms.
+#[test]
+fn a_hull_too_heavy_for_its_bump_travel_is_warned_about() {
+    let dir = scratch("heavy");
+    let mut heavy = trackride::vehicle::Vehicle::load("m113a1").unwrap();
+    heavy.hull.mass_kg = 30_000.0;
+    heavy.hull.mass_tracked_kg = Some(30_000.0);
+    let path = vehicle_file(&dir, "heavy.toml", &heavy);
+    let out = trackride(&["vehicle", "check", &path]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let err = stderr(&out);
+    let lines: Vec<&str> = err.lines().filter(|l| l.starts_with("warning: ")).collect();
+    assert_eq!(lines.len(), 4, "one per model: {err}");
+    for (line, model) in lines.iter().zip(["I", "II", "III", "IV"]) {
+        assert!(line.contains(&format!("Model {model}: station 1: static")), "{line}");
+    }
+    assert!(lines[0].contains("static suspension deflection (from the unloaded spring) 0.2728 m"), "{err}");
+    assert!(lines[0].contains("exceeds the bump-stop clearance 0.1254 m"), "{err}");
+    assert!(lines[2].contains("static arm twist (from the unloaded torsion bar) 0.9331 rad"), "{err}");
+    assert!(lines[2].contains("exceeds the bump-stop clearance 0.401 rad"), "{err}");
+    assert!(lines[2].contains("stations[1].trailing_arm.bump_stop.clearance_rad"), "{err}");
+    // Every analysis prints it too, with `--set`.
+    let out = trackride(&["modes", "--vehicle", "m113a1", "--model", "I", "--set", "hull.mass_kg=30000"]);
+    assert!(out.status.success());
+    assert!(stderr(&out).contains("warning: vehicle `m113a1`, Model I: station 1:"), "{}", stderr(&out));
+    assert!(stderr(&out).contains("exceeds the bump-stop clearance 0.1254 m"), "{}", stderr(&out));
+}
+
+/// No model can be built (1e308 N/m tires overflow when both sides are counted): exit 2,
+/// naming why for each model.
+#[test]
+fn vehicle_check_refuses_a_vehicle_no_model_can_run() {
+    let dir = scratch("no_model");
+    let path = dir.join("stiff.toml");
+    let text = ok(&["vehicle", "show", "m113a1"])
+        .replace("tire_stiffness_n_per_m = 612900.0", "tire_stiffness_n_per_m = 1e308");
+    std::fs::write(&path, text).unwrap();
+    let out = trackride(&["vehicle", "check", path.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    let err = stderr(&out);
+    assert!(err.contains("no model can be built"), "{err}");
+    for model in ["I", "II", "III", "IV"] {
+        assert!(err.contains(&format!("  Model {model}: ")), "{err}");
+    }
+    assert!(
+        err.contains("stations[1].tire_stiffness_n_per_m = 1e308 N/m") && err.contains("not a finite number"),
+        "{err}"
+    );
+    assert!(!stdout_of(&out).contains(": valid."), "{}", stdout_of(&out));
+}
+
+fn stdout_of(out: &std::process::Output) -> String {
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
+/// A negative static wheel load makes a description unphysical even when other models build:
+/// `vehicle check` exits 2 naming the station and the load.
+#[test]
+fn vehicle_check_refuses_a_negative_static_wheel_load() {
+    let dir = scratch("negative_load");
+    let mut v = trackride::vehicle::Vehicle::load("m113a1").unwrap();
+    // The wheels 2.5 m further back, the c.g. ahead of them all; a light tracked hull still
+    // stands (Models II/IV), the untracked one pulls its rear wheels off the ground.
+    for s in &mut v.stations {
+        s.trailing_arm.as_mut().unwrap().a_t_m -= 2.5;
+    }
+    let track = v.track.as_mut().unwrap();
+    track.front_wheel.a_m -= 2.5;
+    track.rear_wheel.a_m -= 2.5;
+    v.hull.mass_tracked_kg = Some(300.0);
+    let path = vehicle_file(&dir, "nose_heavy.toml", &v);
+    let out = trackride(&["vehicle", "check", &path]);
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    let err = stderr(&out);
+    assert!(err.contains("Models I, III have no physical static equilibrium"), "{err}");
+    assert!(
+        err.contains(
+            "Model I: vehicle `m113a1`, Model I: no physical static equilibrium: station 4 carries a static load of -"
+        ),
+        "{err}"
+    );
+    assert_eq!(stdout_of(&out).lines().filter(|l| l.contains(" ok ")).count(), 2, "{}", stdout_of(&out));
+}
+
+/// Unit mistakes warn on stderr (`warning:`) and change no exit code: a mass in tonnes,
+/// lengths in mm, a spectrum in cm³.
+#[test]
+fn unit_mistakes_are_warned_about() {
+    let out = trackride(&["modes", "--vehicle", "m113a1", "--model", "I", "--set", "hull.mass_kg=8.351"]);
+    assert!(out.status.success());
+    let err = stderr(&out);
+    assert!(
+        err.contains("warning: vehicle `m113a1`: hull.mass_kg = 8.351 kg") && err.contains("tonnes instead of kg"),
+        "{err}"
+    );
+    assert!(err.contains("Model I: hull mode bounce at"), "{err}");
+
+    let out = trackride(&["modes", "--vehicle", "m113a1", "--model", "IV", "--set", "driver.a_m=999.7"]);
+    assert!(out.status.success());
+    assert!(
+        stderr(&out).contains("warning: vehicle `m113a1`: driver.a_m = 999.7 m")
+            && stderr(&out).contains("mm instead of m"),
+        "{}",
+        stderr(&out)
+    );
+    let dir = scratch("units");
+    let mut wheeled = trackride::vehicle::Vehicle::load("m113a1").unwrap();
+    wheeled.track = None;
+    wheeled.stations[0].trailing_arm.as_mut().unwrap().a_t_m = 1577.0;
+    let path = vehicle_file(&dir, "mm.toml", &wheeled);
+    let out = trackride(&["vehicle", "check", &path]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert!(stderr(&out).contains("stations[1].trailing_arm.a_t_m = 1577 m"), "{}", stderr(&out));
+
+    // The user spectrum of tests/data in cm³ (×1e6).
+    let data = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../tests/data/terrain_user_spectrum.csv");
+    let scaled: String = std::fs::read_to_string(data)
+        .unwrap()
+        .lines()
+        .map(|l| match l.split_once(',').map(|(f, p)| (f, p.parse::<f64>())) {
+            Some((f, Ok(p))) => format!("{f},{}\n", p * 1e6),
+            _ => format!("{l}\n"),
+        })
+        .collect();
+    let csv = dir.join("cm3.csv");
+    std::fs::write(&csv, scaled).unwrap();
+    for args in [
+        vec!["terrain", "show", csv.to_str().unwrap()],
+        vec![
+            "ride",
+            "--vehicle",
+            "m113a1",
+            "--model",
+            "I",
+            "--terrain",
+            csv.to_str().unwrap(),
+            "--linearization",
+            "linear",
+        ],
+    ] {
+        let out = trackride(&args);
+        assert!(out.status.success(), "{args:?}: {}", stderr(&out));
+        let err = stderr(&out);
+        assert!(
+            err.contains("warning: terrain `") && err.contains("rms elevation 53.17 m") && err.contains("cm³"),
+            "{err}"
+        );
+    }
 }

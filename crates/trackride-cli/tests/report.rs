@@ -86,7 +86,9 @@ fn browser_or_visible_skip() -> Option<PathBuf> {
     match chromium() {
         Some(browser) => Some(browser),
         None if std::env::var_os("TRACKRIDE_REQUIRE_BROWSER").is_some() => {
-            panic!("TRACKRIDE_REQUIRE_BROWSER is set but no Chromium was found (install Debian's `chromium` or set CHROMIUM=path)")
+            panic!(
+                "TRACKRIDE_REQUIRE_BROWSER is set but no Chromium was found (install Debian's `chromium` or set CHROMIUM=path)"
+            )
         }
         None => skip("no Chromium found (install Debian's `chromium` or set CHROMIUM=path to run it)"),
     }
@@ -299,6 +301,98 @@ fn reproduce_writes_a_self_contained_html_report() {
     assert_eq!(count(&report, "](figures/"), svgs.len(), "report.md and index.html differ in figures");
 }
 
+/// The fields of one CSV line (quoted fields may hold commas).
+fn csv_fields(line: &str) -> Vec<String> {
+    let (mut fields, mut field, mut quoted) = (Vec::new(), String::new(), false);
+    let mut chars = line.chars().peekable();
+    while let Some(c) = chars.next() {
+        match (c, quoted) {
+            ('"', true) if chars.peek() == Some(&'"') => {
+                field.push('"');
+                chars.next();
+            }
+            ('"', _) => quoted = !quoted,
+            (',', false) => fields.push(std::mem::take(&mut field)),
+            _ => field.push(c),
+        }
+    }
+    fields.push(field);
+    fields
+}
+
+/// The report keeps the readings apart and says which it uses: Tables 5.2–5.5 (compared with
+/// the published values) the harmonic reading, the results without published values the
+/// statistical one, the default of the commands, so that the report's ride-limited speeds and
+/// windows, and its absorbed power against speed, are what `ride-limit` and `ride` print; each
+/// ride-quality section names its reading and gives counts, not "mostly".
+#[test]
+fn ride_quality_sections_name_their_reading_and_match_the_commands() {
+    let dir = report_dir();
+    let html = std::fs::read_to_string(dir.join("index.html")).unwrap();
+    let sections = elements(&html, "section");
+    let section = |id: &str| *sections.iter().find(|s| s.starts_with(&format!("<section id=\"{id}\""))).unwrap();
+    for (id, reading) in [
+        ("tables_5_2_to_5_5", "harmonic reading"),
+        ("absorbed_power_vs_speed", "statistical reading"),
+        ("ride_limited_speed", "statistical reading"),
+    ] {
+        let s = section(id);
+        let heading = elements(s, "h2")[0];
+        assert!(heading.contains(reading), "section `{id}` does not name its reading in its heading: {heading}");
+        assert!(s.contains(&format!("Reading: the {reading}")), "section `{id}` has no note on its reading");
+    }
+    let studies: Vec<&&str> = sections.iter().filter(|s| s.starts_with("<section id=\"study_ride_")).collect();
+    assert!(!studies.is_empty());
+    for s in studies {
+        assert!(s.contains(" reading (") || s.contains("statistical (Gaussian"), "a ride study without its reading");
+    }
+    assert!(section("ride_limited_speed").contains("Of the 48 cases at roughness scale 1: "), "no counts");
+    assert!(section("tables_5_2_to_5_5").contains(" of 192 entries; "), "no counts");
+
+    // The ride-limited speed, its windows and the note, as `trackride ride-limit` prints them.
+    let csv = std::fs::read_to_string(dir.join("ride_limited_speed.csv")).unwrap();
+    let header = csv_fields(csv.lines().next().unwrap());
+    let col = |name: &str| header.iter().position(|h| h == name).unwrap_or_else(|| panic!("no column {name}"));
+    let rows: Vec<Vec<String>> = csv.lines().skip(1).map(csv_fields).collect();
+    for (model, vehicle, terrain) in
+        [("IV", "m113a1", "pasture"), ("I", "m113a2", "belgian-pave"), ("IV", "m113a2", "mvee-random")]
+    {
+        let row = rows
+            .iter()
+            .find(|r| r[0] == model && r[1] == vehicle && r[2] == terrain && r[col("roughness_scale")] == "1.00")
+            .unwrap_or_else(|| panic!("no row {model} {vehicle} {terrain}"));
+        let out = common::ok(&[
+            "ride-limit",
+            "--vehicle",
+            vehicle,
+            "--model",
+            model,
+            "--terrain",
+            terrain,
+            "--format",
+            "csv",
+        ]);
+        let cli = csv_fields(out.lines().nth(1).unwrap());
+        let case = format!("{vehicle} Model {model} {terrain}");
+        assert_eq!(row[col("ride_limited_speed_kmh")], cli[2], "{case}: ride-limited speed, report vs ride-limit");
+        assert_eq!(row[col("windows_above_limit_kmh")], cli[3], "{case}: windows");
+        assert_eq!(row[col("result")], cli[4], "{case}: note");
+    }
+    // Absorbed power against speed, as `trackride ride` prints its 0.1-10 Hz total.
+    let csv = std::fs::read_to_string(dir.join("absorbed_power_vs_speed.csv")).unwrap();
+    let report: Vec<String> = csv
+        .lines()
+        .filter(|l| l.starts_with("IV,m113a1,pasture,"))
+        .map(|l| l.rsplit(',').next().unwrap().to_string())
+        .collect();
+    let args = ["ride", "--vehicle", "m113a1", "--model", "IV", "--terrain", "pasture", "--speeds", "5:40:5"];
+    let out = common::ok(&[&args[..], &["--format", "csv"]].concat());
+    let header = csv_fields(out.lines().next().unwrap());
+    let k = header.iter().position(|h| h == "total_10hz_w").unwrap();
+    let cli: Vec<String> = out.lines().skip(1).map(|l| csv_fields(l)[k].clone()).collect();
+    assert_eq!(report, cli, "absorbed power against speed, report vs ride (total_10hz_w)");
+}
+
 #[test]
 fn plot_writes_png_of_800_by_500_and_svg() {
     let dir = scratch("plot");
@@ -365,7 +459,7 @@ fn terrain_ride_limit_and_monte_carlo_plots() {
     let base = ["ride-limit", "--vehicle", "m113a1", "--model", "II", "--terrain", "pasture", "--speeds", "5:20:5"];
     let out = trackride(&[&base[..], &["--roughness-scales", "0.01,0.02", "--plot", empty.to_str().unwrap()]].concat());
     assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stdout).contains("below the limit at every speed"));
+    assert!(String::from_utf8_lossy(&out.stdout).contains("6 W not reached up to 20 km/h"));
     assert!(String::from_utf8_lossy(&out.stderr).contains("no roughness scale has a ride-limited speed"));
     assert!(!empty.exists());
 

@@ -16,20 +16,38 @@ fn main() {
         for table in ["5.4", "5.5"] {
             let mut errs = Vec::new();
             for r in TABLES_5_2_TO_5_5.rows().iter().filter(|r| r["table"] == table) {
-                let m = RideModel::with_linkage_reading(&Vehicle::load(&r["vehicle"]).unwrap(), r["model"].parse::<ModelKind>().unwrap(), reading).unwrap();
+                let m = RideModel::with_linkage_reading(
+                    &Vehicle::load(&r["vehicle"]).unwrap(),
+                    r["model"].parse::<ModelKind>().unwrap(),
+                    reading,
+                )
+                .unwrap();
                 let t = TerrainSpectrum::named(&r["terrain"]).unwrap();
                 let hi = if r["band_upper_hz"] == "10" { 10.0 } else { 20.0 };
                 let q = ride_quality(&m, &t, 15.0, &o, &[(0.1, hi)]).unwrap();
                 let ours = if r["axis"] == "vertical" { q.bands[0].vertical_w } else { q.bands[0].horizontal_w };
                 let e = ours / TABLES_5_2_TO_5_5.number(r, "absorbed_power_w").unwrap() - 1.0;
                 if std::env::args().any(|a| a == "-v") {
-                    println!("{reading} {table} {} {} {} {} {}: {:+.1} %", r["model"], r["vehicle"], r["terrain"], r["axis"], r["band_upper_hz"], 100.0 * e);
+                    println!(
+                        "{reading} {table} {} {} {} {} {}: {:+.1} %",
+                        r["model"],
+                        r["vehicle"],
+                        r["terrain"],
+                        r["axis"],
+                        r["band_upper_hz"],
+                        100.0 * e
+                    );
                 }
                 errs.push(e.abs());
             }
             errs.sort_by(f64::total_cmp);
             let within = errs.iter().filter(|e| **e <= 0.1).count();
-            println!("{reading} Table {table}: median {:.1} %, max {:.1} %, {within} of {} within 10 %", 100.0 * errs[errs.len() / 2], 100.0 * errs[errs.len() - 1], errs.len());
+            println!(
+                "{reading} Table {table}: median {:.1} %, max {:.1} %, {within} of {} within 10 %",
+                100.0 * errs[errs.len() / 2],
+                100.0 * errs[errs.len() - 1],
+                errs.len()
+            );
         }
     }
 }

@@ -18,9 +18,21 @@ fn main() {
     }
     for t in thesis::all_tables().unwrap() {
         let (within, known, outside) = t.counts();
-        println!("Table {} ({} entries): verdicts by the {} reading: {within} within, {known} known, {outside} outside", t.table, t.entries.len(), t.reading);
+        println!(
+            "Table {} ({} entries): verdicts by the {} reading: {within} within, {known} known, {outside} outside",
+            t.table,
+            t.entries.len(),
+            t.reading
+        );
         for s in &t.statistics {
-            println!("  {:>8}: {} of {} within, median {:.2} %, max {:.2} %", s.reading, s.within, t.entries.len(), 100.0 * s.median_abs_error, 100.0 * s.max_abs_error);
+            println!(
+                "  {:>8}: {} of {} within, median {:.2} %, max {:.2} %",
+                s.reading,
+                s.within,
+                t.entries.len(),
+                100.0 * s.median_abs_error,
+                100.0 * s.max_abs_error
+            );
             for (g, n, med, max) in &s.groups {
                 println!("      {g:<22} {n:>3}  median {:>6.2} %  max {:>6.2} %", 100.0 * med, 100.0 * max);
             }

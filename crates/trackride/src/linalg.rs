@@ -84,7 +84,8 @@ pub fn eigenvector(a: &Matrix, lambda: C64) -> Option<Vec<C64>> {
 /// if the SVD fails.
 pub fn eigenspace(a: &Matrix, lambda: C64, dimension: usize) -> Option<Vec<Vec<C64>>> {
     let n = a.nrows();
-    let shifted = CMatrix::from_fn(n, n, |i, j| C64::new(a[(i, j)], 0.0) - if i == j { lambda } else { C64::new(0.0, 0.0) });
+    let shifted =
+        CMatrix::from_fn(n, n, |i, j| C64::new(a[(i, j)], 0.0) - if i == j { lambda } else { C64::new(0.0, 0.0) });
     let svd = nalgebra::SVD::try_new(shifted, false, true, 1e-15, 10_000)?;
     let v_t = svd.v_t?;
     let mut order: Vec<usize> = (0..svd.singular_values.len()).collect();

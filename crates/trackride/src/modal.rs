@@ -224,9 +224,8 @@ pub fn modes(model: &LinearModel) -> Result<Vec<Mode>, ModalError> {
             }
             None => {
                 let slot = unmatched.iter().position(|&u| u == i);
-                let label = slot
-                    .and_then(|k| real_assignment[k])
-                    .map(|r| complex_shape_label(&real_modes[r].1, &model.mass));
+                let label =
+                    slot.and_then(|k| real_assignment[k]).map(|r| complex_shape_label(&real_modes[r].1, &model.mass));
                 DampedMode { label, damped_hz: None, damping_ratio: None, overdamped: true }
             }
         });
@@ -252,7 +251,8 @@ fn damped_labels(state: &Matrix, candidates: &[(C64, Vec<C64>)], mass: &Matrix) 
 /// The label of a complex mode shape: amplitudes |v_j|, and the sign of each component after
 /// the shape is turned so that its component of largest kinetic energy is real and positive.
 fn complex_shape_label(v: &[C64], mass: &Matrix) -> ModeLabel {
-    let lead = (0..v.len()).fold(0, |b, j| if v[j].norm_sqr() * mass[(j, j)] > v[b].norm_sqr() * mass[(b, b)] { j } else { b });
+    let lead = (0..v.len())
+        .fold(0, |b, j| if v[j].norm_sqr() * mass[(j, j)] > v[b].norm_sqr() * mass[(b, b)] { j } else { b });
     let turn = if v[lead].norm() > 0.0 { v[lead].conj() / v[lead].norm() } else { C64::new(1.0, 0.0) };
     let amplitude: Vec<f64> = v.iter().map(|x| x.norm()).collect();
     let positive: Vec<bool> = v.iter().map(|x| (x * turn).re > 0.0).collect();
@@ -301,7 +301,8 @@ fn degenerate_labels(
     let mut start = 0;
     while start < order.len() {
         let mut end = start + 1;
-        let close = |a: usize, b: usize| (frequencies[b] - frequencies[a]).abs() <= DEGENERATE_RELATIVE * frequencies[b];
+        let close =
+            |a: usize, b: usize| (frequencies[b] - frequencies[a]).abs() <= DEGENERATE_RELATIVE * frequencies[b];
         while end < order.len()
             && labels[order[start]].is_wheel()
             && labels[order[end]].is_wheel()

@@ -86,7 +86,10 @@ fn with_consistent_mounts_the_row_is_the_thesis_row() {
             let Some(m) = arm.damper_mount.as_mut() else { continue };
             m.zeta0_rad = None; // ζ0 = atan2(S_P, S_L) exactly
             // A = O + S_L (−cos θ0, sin θ0) + S_P (sin θ0, cos θ0) (a ahead, b below).
-            let (ax, ay) = (a_t - m.s_l_m * theta0.cos() + m.s_p_m * theta0.sin(), b_t + m.s_l_m * theta0.sin() + m.s_p_m * theta0.cos());
+            let (ax, ay) = (
+                a_t - m.s_l_m * theta0.cos() + m.s_p_m * theta0.sin(),
+                b_t + m.s_l_m * theta0.sin() + m.s_p_m * theta0.cos(),
+            );
             // Keep B's depth and slide it along the line through A at β0.
             let run = (ay - m.b_s_m) / m.beta0_rad.tan();
             m.a_s_m = ax - run;

@@ -794,7 +794,8 @@ fn linkage_tracked_wheel_modes_have_distinct_labels() {
     unique.sort();
     unique.dedup();
     assert_eq!(unique.len(), labels.len(), "{labels:?}");
-    let lowest_wheel = modes.iter().filter(|m| m.label.is_wheel()).min_by(|a, b| a.undamped_hz.total_cmp(&b.undamped_hz));
+    let lowest_wheel =
+        modes.iter().filter(|m| m.label.is_wheel()).min_by(|a, b| a.undamped_hz.total_cmp(&b.undamped_hz));
     assert_eq!(
         lowest_wheel.unwrap().label,
         ModeLabel::Wheels { stations: vec![1, 2, 3, 4, 5], in_phase: vec![true; 5] },

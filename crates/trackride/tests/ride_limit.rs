@@ -80,3 +80,69 @@ fn criterion_sums_its_band() {
     let err = ride_limited_speed(&model, &pave, &options, &outside, &[5.0, 10.0]).unwrap_err().to_string();
     assert!(err.contains("ride limit") && err.contains("0.1..30"), "{err}");
 }
+
+/// A constructed power curve above 6 W on [5, 15] and [25, 35] km/h and below elsewhere:
+/// every window is found from the sampled points, its crossings refined by bisection to the
+/// tolerance; windows open at either end of the sweep are flagged.
+#[test]
+fn every_window_over_the_limit_is_found_from_sampled_points() {
+    use trackride::ride::limit::{CROSSING_TOLERANCE_KMH, limit_windows};
+    let curve = |v: f64| 6.0 + 3.0 * (std::f64::consts::PI * (v - 5.0) / 10.0).sin();
+    let sample = |from: f64, to: f64| -> Vec<(f64, f64)> {
+        let n = ((to - from) / 2.0).round() as usize;
+        (0..=n).map(|k| from + 2.0 * k as f64).map(|v| (v, curve(v))).collect()
+    };
+    let windows =
+        |sweep: &[(f64, f64)]| limit_windows(sweep, 6.0, CROSSING_TOLERANCE_KMH, |v| Ok::<f64, ()>(curve(v))).unwrap();
+    let near = |a: f64, b: f64| (a - b).abs() <= CROSSING_TOLERANCE_KMH;
+
+    // 2..40 km/h: two closed windows, below at both ends.
+    let w = windows(&sample(2.0, 40.0));
+    assert_eq!(w.len(), 2, "{w:?}");
+    for (win, (from, to)) in w.iter().zip([(5.0, 15.0), (25.0, 35.0)]) {
+        assert!(near(win.from_kmh, from) && near(win.to_kmh, to), "{win:?}");
+        assert!(!win.from_lowest && !win.to_highest, "{win:?}");
+    }
+    // 6..30 km/h: above at the lowest speed, and still above at the highest.
+    let w = windows(&sample(6.0, 30.0));
+    assert_eq!(w.len(), 2, "{w:?}");
+    assert!(w[0].from_lowest && w[0].from_kmh == 6.0 && near(w[0].to_kmh, 15.0), "{w:?}");
+    assert!(near(w[1].from_kmh, 25.0) && w[1].to_highest && w[1].to_kmh == 30.0, "{w:?}");
+    // 16..24 km/h: never reached.
+    assert!(windows(&sample(16.0, 24.0)).is_empty());
+}
+
+/// A real non-monotonic case (Model I, M113 A2, Belgian pavé, statistical reading): the total
+/// absorbed power 0.1–10 Hz is above 6 W near 10 km/h, back below it from about 15 to 29 km/h,
+/// and above it again at higher speed. The ride-limited speed is the first crossing, and every
+/// sweep point over the limit lies inside a window, every one below outside all of them.
+#[test]
+fn a_power_falling_back_below_the_limit_gives_several_windows() {
+    let model = RideModel::new(&Vehicle::load("m113a2").unwrap(), ModelKind::I).unwrap();
+    let pave = TerrainSpectrum::named("belgian-pave").unwrap();
+    // The reading of `trackride ride-limit` by default.
+    let options = RandomOptions { linearization: RandomLinearization::Statistical, ..RandomOptions::default() };
+    let criterion = PowerLimit::default();
+    let speeds: Vec<f64> = (1..=30).map(|k| 2.0 * k as f64).collect();
+    let r = ride_limited_speed(&model, &pave, &options, &criterion, &speeds).unwrap();
+    assert!(r.windows.len() >= 2, "{:?}", r.windows);
+    assert_eq!(r.speed_kmh, Some(r.windows[0].from_kmh));
+    let power = |v: f64| total_power(&model, &pave, v, &options, criterion.band_hz).unwrap();
+    assert!(power(10.0) >= 6.0 && power(20.0) < 6.0, "{} / {}", power(10.0), power(20.0));
+    for pair in r.windows.windows(2) {
+        assert!(pair[0].to_kmh < pair[1].from_kmh, "{pair:?}");
+    }
+    for &(v, p) in &r.sweep {
+        let inside = r.windows.iter().any(|w| w.from_kmh <= v && v <= w.to_kmh);
+        assert_eq!(inside, p >= 6.0, "{v} km/h: {p} W, windows {:?}", r.windows);
+    }
+    // Each crossing is a crossing: the power changes side across it.
+    for w in &r.windows {
+        if !w.from_lowest {
+            assert!(power(w.from_kmh - 0.01) < 6.0 && power(w.from_kmh + 0.01) >= 6.0, "{w:?}");
+        }
+        if !w.to_highest {
+            assert!(power(w.to_kmh - 0.01) >= 6.0 && power(w.to_kmh + 0.01) < 6.0, "{w:?}");
+        }
+    }
+}

@@ -125,9 +125,10 @@ fn thesis_ride_sensitivity_findings_hold() {
     let value = |r: &trackride::study::sweep::CaseResult, k: usize| r.outcome.as_ref().unwrap()[k].unwrap();
     // The optimum holds in every case but one: the A1 on pasture at 15 km/h, where with the
     // physical damper lever the lightest dampers give 7.65 W against 7.80 W (2 % lower).
-    for (file, optimum, exceptions) in
-        [("ride_damping_a1.toml", "12.5 / 2.5", vec![("pasture", 15.0)]), ("ride_damping_a2.toml", "22.5 / 3.25", vec![])]
-    {
+    for (file, optimum, exceptions) in [
+        ("ride_damping_a1.toml", "12.5 / 2.5", vec![("pasture", 15.0)]),
+        ("ride_damping_a2.toml", "22.5 / 3.25", vec![]),
+    ] {
         let rows = study(file);
         let mut cases: Vec<(String, f64)> = rows.iter().map(|r| (r.case.terrain.clone(), r.case.speed_kmh)).collect();
         cases.sort_by(|a, b| a.partial_cmp(b).unwrap());
@@ -159,5 +160,30 @@ fn thesis_ride_sensitivity_findings_hold() {
             r.case.terrain,
             r.case.speed_kmh
         );
+    }
+}
+
+/// Thesis §4.6.3 (Table 4.13 setting, Model IV): a steeper shock absorber (β0 up, turned about
+/// its hull mount B) lowers the low bounce and pitch peaks and raises the peaks at the wheel
+/// resonance. Measured with the physical damper lever, ratios to the nominal β0 (low, high β0):
+/// A1 bounce 1.231 / 0.912, pitch 1.286 / 0.876, high bounce 0.768 / 1.253; A2 bounce 1.059 /
+/// 0.991, pitch 0.972 / 1.057, high bounce 0.872 / 1.196; A1½ bounce 1.072 / 0.969, pitch 1.043 /
+/// 0.999, high bounce 0.856 / 1.205. The one exception is the A2's low pitch peak, which rises:
+/// its dampers (C̄1 = 47.4 kN·s/m at stations 1, 2, 5) are past the pitch mode's optimum damping,
+/// so a longer lever raises the peak, as heavier damping does in the thesis's own Table 4.11.
+#[test]
+fn thesis_inclination_trends_hold() {
+    let value = |r: &trackride::study::sweep::CaseResult, k: usize| r.outcome.as_ref().unwrap()[k].unwrap();
+    for (file, pitch_falls) in
+        [("inclination_a1.toml", true), ("inclination_a2.toml", false), ("inclination_a1half.toml", true)]
+    {
+        let rows = study(file);
+        assert_eq!(rows.len(), 3);
+        let [low, nominal, high] = [&rows[0], &rows[1], &rows[2]];
+        assert!(value(low, 0) > value(nominal, 0) && value(nominal, 0) > value(high, 0), "{file}: low bounce peak");
+        let falls = value(low, 1) > value(nominal, 1) && value(nominal, 1) > value(high, 1);
+        let rises = value(low, 1) < value(nominal, 1) && value(nominal, 1) < value(high, 1);
+        assert!(if pitch_falls { falls } else { rises }, "{file}: low pitch peak");
+        assert!(value(low, 2) < value(nominal, 2) && value(nominal, 2) < value(high, 2), "{file}: high bounce peak");
     }
 }

@@ -10,7 +10,9 @@ fn every_known_deviation_class_is_used_and_nothing_is_outside() {
     let tables = thesis::all_tables().unwrap();
     let outside: Vec<String> = tables
         .iter()
-        .flat_map(|t| t.entries.iter().filter(|e| e.verdict == Verdict::Outside).map(move |e| format!("{} {}", t.table, e.entry)))
+        .flat_map(|t| {
+            t.entries.iter().filter(|e| e.verdict == Verdict::Outside).map(move |e| format!("{} {}", t.table, e.entry))
+        })
         .collect();
     assert!(outside.is_empty(), "outside: {outside:#?}");
     for class in thesis::deviation_classes() {
@@ -18,7 +20,9 @@ fn every_known_deviation_class_is_used_and_nothing_is_outside() {
             .iter()
             .filter(|t| t.table == class.table)
             .flat_map(|t| &t.entries)
-            .filter(|e| e.verdict == Verdict::KnownDeviation && class.matches(&class.table, &e.entry) && class.holds(e.error))
+            .filter(|e| {
+                e.verdict == Verdict::KnownDeviation && class.matches(&class.table, &e.entry) && class.holds(e.error)
+            })
             .count();
         assert!(held > 0, "class {} `{}` holds no deviating entry: remove or narrow it", class.table, class.entry);
     }

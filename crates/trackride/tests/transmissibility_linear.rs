@@ -25,7 +25,9 @@ fn outside(t: &TableComparison) -> Vec<String> {
     t.entries
         .iter()
         .filter(|e| e.verdict == Verdict::Outside)
-        .map(|e| format!("Table {} {}: {:?} vs {:?}, {:?} Hz", t.table, e.entry, e.computed, e.published, e.computed_hz))
+        .map(|e| {
+            format!("Table {} {}: {:?} vs {:?}, {:?} Hz", t.table, e.entry, e.computed, e.published, e.computed_hz)
+        })
         .collect()
 }
 

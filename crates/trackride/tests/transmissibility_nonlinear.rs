@@ -135,7 +135,10 @@ fn tables_4_10_4_11_4_17_at_the_fitted_amplitude() {
             );
         }
         failures.extend(
-            t.entries.iter().filter(|e| e.verdict == Verdict::Outside).map(|e| format!("Table {id} {}: {:?}", e.entry, e.error)),
+            t.entries
+                .iter()
+                .filter(|e| e.verdict == Verdict::Outside)
+                .map(|e| format!("Table {id} {}: {:?}", e.entry, e.error)),
         );
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));

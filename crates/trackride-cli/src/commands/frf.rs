@@ -156,7 +156,7 @@ impl FrequencyArgs {
     /// Builds the model and computes every output's response over the grid.
     pub fn curves(&self) -> Result<(RideModel, Curves), CliError> {
         let vehicle = load_vehicle(&self.target.vehicle, &self.target.sets)?;
-        let model = RideModel::new(&vehicle, self.target.model)?;
+        let model = crate::warn::build_model(&vehicle, self.target.model)?;
         let outputs: Vec<OutputKind> =
             self.outputs.iter().map(|s| s.parse()).collect::<Result<_, _>>().map_err(CliError::BadInput)?;
         let rows: Vec<Vec<f64>> =

@@ -6,8 +6,8 @@ use crate::commands::{Grid, ModelArgs, json, parse_grid, progress};
 use crate::fail::{CliError, CliResult};
 use crate::output::{Format, TextTable, print, sig};
 use crate::plot::{Axis, Chart, Series};
+use trackride::model::OutputKind;
 use trackride::model::forces::Contact;
-use trackride::model::{OutputKind, RideModel};
 use trackride::ride::criteria::{SinusoidalComfort, sinusoidal_comfort};
 use trackride::transient::harmonic::{HarmonicOptions, steady_state_with_progress};
 
@@ -53,7 +53,7 @@ pub struct Args {
 /// Runs `harmonic`.
 pub fn run(args: &Args) -> CliResult {
     let vehicle = crate::commands::load_vehicle(&args.target.vehicle, &args.target.sets)?;
-    let model = RideModel::new(&vehicle, args.target.model)?;
+    let model = crate::warn::build_model(&vehicle, args.target.model)?;
     let kinds: Vec<OutputKind> =
         args.outputs.iter().map(|s| s.parse::<OutputKind>()).collect::<Result<_, _>>().map_err(CliError::BadInput)?;
     let mut rows: Vec<Vec<f64>> =

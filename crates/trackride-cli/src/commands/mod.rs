@@ -92,10 +92,13 @@ pub fn parse_override(s: &str) -> Result<trackride::study::Override, String> {
 /// Loads a vehicle (preset or file) and applies the `--set` overrides.
 pub fn load_vehicle(name: &str, sets: &[trackride::study::Override]) -> Result<trackride::vehicle::Vehicle, CliError> {
     let vehicle = trackride::vehicle::Vehicle::load(name)?;
-    if sets.is_empty() {
-        return Ok(vehicle);
-    }
-    vehicle.with_overrides(sets).map_err(|e| CliError::BadInput(e.to_string()))
+    let vehicle = if sets.is_empty() {
+        vehicle
+    } else {
+        vehicle.with_overrides(sets).map_err(|e| CliError::BadInput(e.to_string()))?
+    };
+    crate::warn::vehicle(&vehicle);
+    Ok(vehicle)
 }
 
 /// The vehicle, model and `--set` overrides every analysis command takes.

@@ -6,7 +6,7 @@ use crate::output::{Format, TextTable, print, sig};
 use crate::plot::{Axis, Chart, Series, Style};
 use serde::Serialize;
 use trackride::modal::{self, Mode};
-use trackride::model::{LinearDamping, ModelKind, RideModel};
+use trackride::model::{LinearDamping, ModelKind};
 
 /// Options of `trackride modes`.
 #[derive(clap::Args)]
@@ -66,7 +66,7 @@ impl From<&Mode> for ModeJson {
 /// Runs `modes`.
 pub fn run(args: &Args) -> CliResult {
     let vehicle = crate::commands::load_vehicle(&args.target.vehicle, &args.target.sets)?;
-    let model = RideModel::new(&vehicle, args.target.model)?;
+    let model = crate::warn::build_model(&vehicle, args.target.model)?;
     if let Some(path) = &args.plot {
         crate::plot::file_kind(path)?;
     }

@@ -79,11 +79,8 @@ pub fn run(args: &Args) -> CliResult {
     // The tables and the figures that need no table's data run side by side.
     let (tables, extra) = rayon::join(
         || -> Result<(Vec<Section>, Vec<Placed>), CliError> {
-            let mut sections: Vec<Section> = trackride::thesis::all_tables()
-                .map_err(CliError::Failure)?
-                .iter()
-                .map(comparison_section)
-                .collect();
+            let mut sections: Vec<Section> =
+                trackride::thesis::all_tables().map_err(CliError::Failure)?.iter().map(comparison_section).collect();
             let (check, check_figure) = linearization_validation()?;
             sections.push(check);
             let mut figures = vec![(FIG_4_18_ID, check_figure)];
@@ -130,10 +127,12 @@ pub fn run(args: &Args) -> CliResult {
     ))
 }
 
-/// The random-response options of the report's Chapter-5 (random-terrain) computations: the
-/// harmonic reading (the one closest to Tables 5.2–5.5), the frequency bins and the element
-/// options. Tables 5.2–5.5, absorbed power against speed and the ride-limited speed take theirs
-/// from here; the studies use their files' own settings (`linearization`, `max_hz`).
+/// The random-response options of the report's comparison with the published Tables 5.2–5.5:
+/// the harmonic reading (the one closest to those tables), the frequency bins and the element
+/// options. The results without a published value (absorbed power against speed, the
+/// ride-limited speed) take the same bins and element options with the physical, statistical
+/// reading (`ride_quality::physical_options`, the CLI's default); the studies use their files'
+/// own settings (`linearization`, `max_hz`).
 fn ride_options() -> RandomOptions {
     RandomOptions {
         linearization: RandomLinearization::Harmonic { amplitude_m: HARMONIC_AMPLITUDE_M },
@@ -700,32 +699,82 @@ fn findings(cases: &[Case]) -> Section {
 /// entry (its label split into columns), the verdict, the reasons of the known deviations and
 /// the error statistics under every reading computed.
 fn comparison_section(t: &trackride::thesis::TableComparison) -> Section {
-    let frequency_table = t.table.starts_with("4.5");
-    let mut header: Vec<&str> = vec!["model", "vehicle"];
-    header.extend(if frequency_table { ["case", "dominant"] } else { ["damping", "response_peak"] });
-    header.extend(["thesis", "trackride", "error_pct"]);
-    if !frequency_table {
-        header.extend(["thesis_hz", "trackride_hz"]);
-    }
-    header.extend(["tolerance", "status"]);
-    let mut table = TextTable::new(&header);
+    let header: &[&str] = match t.table {
+        "4.5a" => {
+            &["model", "vehicle", "mode", "dominant", "thesis_hz", "trackride_hz", "error_pct", "tolerance", "status"]
+        }
+        "4.5b" => &[
+            "model",
+            "damping_ns_per_m",
+            "row",
+            "dominant",
+            "thesis_hz",
+            "trackride_hz",
+            "error_pct",
+            "tolerance",
+            "status",
+        ],
+        _ => &[
+            "model",
+            "vehicle",
+            "damping",
+            "response",
+            "peak",
+            "thesis",
+            "trackride",
+            "error_pct",
+            "thesis_hz",
+            "trackride_hz",
+            "tolerance",
+            "status",
+        ],
+    };
+    let mut table = TextTable::new(header);
     let mut statuses = Vec::new();
     let mut reasons: Vec<String> = Vec::new();
     let cell = |x: Option<f64>, digits| x.map_or_else(|| "-".to_string(), |x| sig(x, digits));
+    let overdamped = |x: Option<f64>| x.map_or_else(|| "overdamped".to_string(), |x| sig(x, 5));
     for e in &t.entries {
         let tokens: Vec<&str> = e.entry.split_whitespace().collect();
-        let (last, middle) = if frequency_table { (1, &tokens[2..tokens.len() - 1]) } else { (2, &tokens[2..tokens.len() - 2]) };
-        let mut row = vec![tokens[0].to_string(), tokens[1].to_string(), middle.join(" "), tokens[tokens.len() - last..].join(" ")];
-        let overdamped = |x: Option<f64>| x.map_or_else(|| "overdamped".to_string(), |x| sig(x, 5));
-        if frequency_table {
-            row.extend([overdamped(e.published), overdamped(e.computed)]);
-        } else {
-            row.extend([cell(e.published, 4), cell(e.computed, 4)]);
-        }
-        row.push(e.error.map_or_else(|| "-".to_string(), pct));
-        if !frequency_table {
-            row.extend([cell(e.published_hz, 3), cell(e.computed_hz, 3)]);
-        }
+        let error = e.error.map_or_else(|| "-".to_string(), pct);
+        let mut row: Vec<String> = match t.table {
+            // `III m113a1 mode-1 pitch`
+            "4.5a" => vec![
+                tokens[0].into(),
+                tokens[1].into(),
+                tokens[2].trim_start_matches("mode-").into(),
+                tokens[3].into(),
+                cell(e.published, 5),
+                cell(e.computed, 5),
+                error,
+            ],
+            // `IV m113a2 c=47387.5 row-2 pitch`
+            "4.5b" => vec![
+                tokens[0].into(),
+                tokens[2].trim_start_matches("c=").into(),
+                tokens[3].trim_start_matches("row-").into(),
+                tokens[4].into(),
+                overdamped(e.published),
+                overdamped(e.computed),
+                error,
+            ],
+            // `IV m113a1 c1=16890 c2=3490 hull_pitch low`
+            _ => {
+                let n = tokens.len();
+                vec![
+                    tokens[0].into(),
+                    tokens[1].into(),
+                    tokens[2..n - 2].join(" "),
+                    tokens[n - 2].into(),
+                    tokens[n - 1].into(),
+                    cell(e.published, 4),
+                    cell(e.computed, 4),
+                    error,
+                    cell(e.published_hz, 3),
+                    cell(e.computed_hz, 3),
+                ]
+            }
+        };
         row.extend([e.tolerance.clone(), e.verdict.as_str().to_string()]);
         table.push(row);
         statuses.push(match e.verdict {
@@ -894,7 +943,7 @@ fn study_section(file: &str, text: &str) -> Result<Section, CliError> {
         }
         table.push(row);
     }
-    let notes = vec![
+    let mut notes = vec![
         format!("{} Source: {}.", study.description, study.source),
         format!(
             "Study file studies/{file}; rerun with `trackride sweep-study studies/{file} --out results.csv`. The thesis's tables of this study are not part of this repository's reference data (docs/thesis-reading.md#tables-not-transcribed), so only trackride's values are shown."
@@ -906,6 +955,7 @@ fn study_section(file: &str, text: &str) -> Result<Section, CliError> {
             ride_quality::reading(&sweep.random)
         ),
     ];
+    notes.extend(study.notes.iter().cloned());
     let id: &'static str = Box::leak(format!("study_{}", study.name.replace('-', "_")).into_boxed_str());
     Ok(Section { id, title: format!("Sensitivity study: {}", study.description), notes, table, statuses: Vec::new() })
 }

@@ -6,7 +6,7 @@ use crate::fail::{CliError, CliResult};
 use crate::output::{Format, TextTable, print, sig};
 use crate::plot::{Axis, Chart, Series, Style};
 use trackride::frequency::linearize::LinearizationOptions;
-use trackride::model::{LinearDamping, OutputKind, RideModel};
+use trackride::model::{LinearDamping, OutputKind};
 use trackride::random::{HARMONIC_AMPLITUDE_M, RandomLinearization, RandomOptions, random_response};
 use trackride::ride::quality::{RideQuality, ride_quality};
 use trackride::terrain::spectrum::{NAMES, TerrainSpectrum};
@@ -112,7 +112,35 @@ pub fn terrain(name: &str, scale: f64) -> Result<TerrainSpectrum, CliError> {
     } else {
         TerrainSpectrum::named(name).map_err(|e| bad(e.to_string()))?
     };
-    if (scale - 1.0).abs() > 0.0 { spectrum.scaled(scale).map_err(|e| bad(e.to_string())) } else { Ok(spectrum) }
+    let spectrum =
+        if (scale - 1.0).abs() > 0.0 { spectrum.scaled(scale).map_err(|e| bad(e.to_string()))? } else { spectrum };
+    crate::warn::spectrum(name, &spectrum);
+    Ok(spectrum)
+}
+
+/// Checks `--max-hz` (Hz): 10..1000, so that the 0.1–10 Hz band lies within the bins.
+pub fn check_max_hz(max_hz: f64) -> Result<(), CliError> {
+    if !(max_hz.is_finite() && (10.0..=1000.0).contains(&max_hz)) {
+        return Err(bad(format!(
+            "--max-hz must lie in 10..1000 (the 0.1-10 Hz band is always reported), got {max_hz}"
+        )));
+    }
+    Ok(())
+}
+
+/// Checks each `--band` LO:HI (Hz) against the 0.1 Hz bins up to `max_hz` (Hz): within them,
+/// and holding at least one bin centre.
+pub fn check_bands(bands: &[(f64, f64)], max_hz: f64) -> Result<(), CliError> {
+    let step = RandomOptions::default().step_hz;
+    if let Some((lo, hi)) = bands.iter().find(|(lo, hi)| *lo < step - 1e-9 || *hi > max_hz + 1e-9) {
+        return Err(bad(format!(
+            "--band {lo}:{hi} lies outside the computed bins {step}..{max_hz} Hz (raise --max-hz?)"
+        )));
+    }
+    if let Some((lo, hi)) = bands.iter().find(|(lo, hi)| (hi / step + 1e-9).floor() < (lo / step - 1e-9).ceil()) {
+        return Err(bad(format!("--band {lo}:{hi} holds no {step} Hz bin centre: widen it")));
+    }
+    Ok(())
 }
 
 impl RandomArgs {
@@ -120,12 +148,7 @@ impl RandomArgs {
         if !(self.friction_band.is_finite() && self.friction_band > 0.0) {
             return Err(bad(format!("--friction-band must be positive, got {} m/s", self.friction_band)));
         }
-        if !(self.max_hz.is_finite() && (10.0..=1000.0).contains(&self.max_hz)) {
-            return Err(bad(format!(
-                "--max-hz must lie in 10..1000 (the 0.1-10 Hz band is always reported), got {}",
-                self.max_hz
-            )));
-        }
+        check_max_hz(self.max_hz)?;
         Ok(RandomOptions {
             max_hz: self.max_hz,
             linearization: self.linearization.reading(self.amplitude_m)?,
@@ -139,18 +162,7 @@ impl RandomArgs {
 
     /// The thesis's bands (0.1–10 Hz, 0.1–max-hz), then the `--band`s, each checked against the bins.
     fn bands(&self) -> Result<Vec<(f64, f64)>, CliError> {
-        let step = RandomOptions::default().step_hz;
-        if let Some((lo, hi)) = self.bands.iter().find(|(lo, hi)| *lo < step - 1e-9 || *hi > self.max_hz + 1e-9) {
-            return Err(bad(format!(
-                "--band {lo}:{hi} lies outside the computed bins {step}..{} Hz (raise --max-hz?)",
-                self.max_hz
-            )));
-        }
-        if let Some((lo, hi)) =
-            self.bands.iter().find(|(lo, hi)| (hi / step + 1e-9).floor() < (lo / step - 1e-9).ceil())
-        {
-            return Err(bad(format!("--band {lo}:{hi} holds no {step} Hz bin centre: widen it")));
-        }
+        check_bands(&self.bands, self.max_hz)?;
         let mut bands = vec![(0.1, 10.0), (0.1, self.max_hz)];
         bands.extend(&self.bands);
         Ok(bands)
@@ -165,11 +177,13 @@ impl RandomArgs {
     }
 }
 
-/// Runs `ride`: absorbed power (0.1–10 and 0.1–20 Hz bands) and ISO 2631-1 weighted rms per speed.
+/// Runs `ride`: absorbed power (0.1–10 Hz and 0.1 Hz to `--max-hz` bands, and the `--band`s)
+/// and ISO 2631-1 weighted rms (0.1 Hz to `--max-hz`) per speed; every output says which band
+/// each number covers.
 pub fn run_ride(args: &RandomArgs) -> CliResult {
     check_plot(args)?;
     let vehicle = load_vehicle(&args.target.vehicle, &args.target.sets)?;
-    let model = RideModel::new(&vehicle, args.target.model)?;
+    let model = crate::warn::build_model(&vehicle, args.target.model)?;
     let spectrum = terrain(&args.terrain, args.roughness_scale)?;
     let options = args.options()?;
     let bands = args.bands()?;
@@ -181,6 +195,10 @@ pub fn run_ride(args: &RandomArgs) -> CliResult {
         let what = format!("{} Model {}, {}", vehicle.name, args.target.model, args.terrain);
         ride_chart(&what, &results, args.speeds.is_some()).write(path)?;
     }
+    // bands[0] is 0.1–10 Hz, bands[1] 0.1 Hz to --max-hz (that of vertical_w, horizontal_w,
+    // total_w and the rms values).
+    let whole = [0.1, args.max_hz];
+    let ten = [0.1, 10.0];
     match args.format {
         Format::Json => {
             let docs: Vec<serde_json::Value> = results
@@ -188,6 +206,8 @@ pub fn run_ride(args: &RandomArgs) -> CliResult {
                 .map(|q| {
                     serde_json::json!({
                         "speed_kmh": q.speed_kmh, "vertical_w": q.vertical_w, "horizontal_w": q.horizontal_w, "total_w": q.total_w,
+                        "vertical_10hz_w": q.bands[0].vertical_w, "horizontal_10hz_w": q.bands[0].horizontal_w,
+                        "total_10hz_w": q.bands[0].total_w,
                         "bands": q.bands, "iso_vertical_wk_m_s2": q.iso_vertical_wk_m_s2, "iso_horizontal_wd_m_s2": q.iso_horizontal_wd_m_s2,
                         "rms_vertical_m_s2": q.rms_vertical_m_s2, "rms_horizontal_m_s2": q.rms_horizontal_m_s2,
                         "beyond_break": q.beyond_break, "converged": q.converged,
@@ -196,8 +216,16 @@ pub fn run_ride(args: &RandomArgs) -> CliResult {
                     })
                 })
                 .collect();
+            let field_bands = serde_json::json!({
+                "vertical_w": whole, "horizontal_w": whole, "total_w": whole,
+                "vertical_10hz_w": ten, "horizontal_10hz_w": ten, "total_10hz_w": ten,
+                "iso_vertical_wk_m_s2": whole, "iso_horizontal_wd_m_s2": whole,
+                "rms_vertical_m_s2": whole, "rms_horizontal_m_s2": whole,
+                "bands": "each its own low_hz..high_hz",
+            });
             print(&json(
-                &serde_json::json!({"vehicle": vehicle.name, "model": args.target.model.as_str(), "terrain": args.terrain, "results": docs}),
+                &serde_json::json!({"vehicle": vehicle.name, "model": args.target.model.as_str(), "terrain": args.terrain,
+                    "field_bands_hz": field_bands, "results": docs}),
             )?)
         }
         Format::Table | Format::Csv => {
@@ -205,6 +233,7 @@ pub fn run_ride(args: &RandomArgs) -> CliResult {
                 "speed_kmh",
                 "vertical_10hz_w",
                 "horizontal_10hz_w",
+                "total_10hz_w",
                 "vertical_w",
                 "horizontal_w",
                 "total_w",
@@ -222,6 +251,7 @@ pub fn run_ride(args: &RandomArgs) -> CliResult {
                     sig(q.speed_kmh, 3),
                     sig(q.bands[0].vertical_w, 4),
                     sig(q.bands[0].horizontal_w, 4),
+                    sig(q.bands[0].total_w, 4),
                     sig(q.vertical_w, 4),
                     sig(q.horizontal_w, 4),
                     sig(q.total_w, 4),
@@ -235,7 +265,19 @@ pub fn run_ride(args: &RandomArgs) -> CliResult {
                     }
                 }
             }
-            print(&if args.format == Format::Csv { t.to_csv() } else { t.to_text() })
+            if args.format == Format::Csv {
+                print(&t.to_csv())
+            } else {
+                let head = format!(
+                    "{} Model {}, {}; absorbed power over bin centres: *_10hz_w 0.1-10 Hz, vertical_w/horizontal_w/total_w and the ISO rms 0.1-{} Hz{}\n",
+                    vehicle.name,
+                    args.target.model,
+                    args.terrain,
+                    args.max_hz,
+                    if args.bands.is_empty() { "" } else { ", *_LO_HIhz_w LO-HI Hz" }
+                );
+                print(&(head + &t.to_text()))
+            }
         }
     }
 }
@@ -247,7 +289,7 @@ pub fn run_psd(args: &RandomArgs) -> CliResult {
         return Err(bad("--band applies to `trackride ride` (absorbed power), not to `psd`"));
     }
     let vehicle = load_vehicle(&args.target.vehicle, &args.target.sets)?;
-    let model = RideModel::new(&vehicle, args.target.model)?;
+    let model = crate::warn::build_model(&vehicle, args.target.model)?;
     let spectrum = terrain(&args.terrain, args.roughness_scale)?;
     let response =
         random_response(&model, &spectrum, args.speed_kmh / 3.6, &args.options()?).map_err(|e| bad(e.to_string()))?;
@@ -310,18 +352,33 @@ fn check_plot(args: &RandomArgs) -> Result<(), CliError> {
 /// Absorbed power at the driver's seat: against speed (`over_speed`), or per 0.1 Hz bin at the
 /// one speed of `results`.
 pub fn ride_chart(what: &str, results: &[RideQuality], over_speed: bool) -> Chart {
+    // The band of vertical_w, horizontal_w, total_w and of the per-bin contributions: every bin.
+    let band = results.first().map_or(String::new(), |q| {
+        let (lo, hi) =
+            (q.frequencies_hz.first().copied().unwrap_or(0.0), q.frequencies_hz.last().copied().unwrap_or(0.0));
+        // Bin centres to the millihertz, without padding: "0.1-20 Hz".
+        let hz = |f: f64| (f * 1000.0).round() / 1000.0;
+        format!("{}-{} Hz", hz(lo), hz(hi))
+    });
     if over_speed {
         let pick = |f: fn(&RideQuality) -> f64| results.iter().map(|q| (q.speed_kmh, f(q))).collect::<Vec<_>>();
-        let series = vec![
-            Series::line("vertical", pick(|q| q.vertical_w), 0),
-            Series::line("fore-aft", pick(|q| q.horizontal_w), 1),
-            Series::line("total", pick(|q| q.total_w), 2),
-        ]
-        .into_iter()
-        .flat_map(|s| [s.clone(), Series { label: String::new(), ..s.styled(Style::Markers) }])
-        .collect();
+        let mut lines = vec![
+            Series::line(format!("vertical, {band}"), pick(|q| q.vertical_w), 0),
+            Series::line(format!("fore-aft, {band}"), pick(|q| q.horizontal_w), 1),
+            Series::line(format!("total, {band}"), pick(|q| q.total_w), 2),
+        ];
+        // The total over 0.1–10 Hz (the band of the 6 W criterion), where it was computed.
+        let ten = |q: &RideQuality| q.bands.iter().find(|b| b.low_hz == 0.1 && b.high_hz == 10.0).map(|b| b.total_w);
+        if results.iter().all(|q| ten(q).is_some()) {
+            let points = results.iter().filter_map(|q| Some((q.speed_kmh, ten(q)?))).collect();
+            lines.push(Series::line("total, 0.1-10 Hz", points, 3).styled(Style::Dashed));
+        }
+        let series = lines
+            .into_iter()
+            .flat_map(|s| [s.clone(), Series { label: String::new(), ..s.styled(Style::Markers) }])
+            .collect();
         return Chart::new(
-            format!("{what}: absorbed power at the driver's seat"),
+            format!("{what}: absorbed power at the driver's seat, {band}"),
             Axis::linear_from_zero("speed (km/h)"),
             Axis::linear_from_zero("absorbed power (W)"),
             series,
@@ -335,7 +392,7 @@ pub fn ride_chart(what: &str, results: &[RideQuality], over_speed: bool) -> Char
     }
     let speed = results.first().map_or(String::new(), |q| format!(" at {} km/h", q.speed_kmh));
     Chart::new(
-        format!("{what}{speed}: absorbed power per 0.1 Hz bin"),
+        format!("{what}{speed}: absorbed power per 0.1 Hz bin, {band}"),
         Axis::linear_from_zero("frequency (Hz)"),
         Axis::linear_from_zero("absorbed power (W)"),
         series,

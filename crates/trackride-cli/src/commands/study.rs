@@ -9,9 +9,8 @@ use crate::sweep_file::{Cell, FileFormat, Identity, Kind, Row, SweepTable, colum
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 use trackride::frequency::linearize::LinearizationOptions;
-use trackride::model::RideModel;
 use trackride::random::RandomOptions;
-use trackride::ride::limit::{DEFAULT_LIMIT_W, PowerLimit, RoughnessPoint, ride_limit_curve};
+use trackride::ride::limit::{DEFAULT_LIMIT_W, LimitWindow, PowerLimit, RideLimit, RoughnessPoint, ride_limit_curve};
 use trackride::ride::monte_carlo::{MonteCarlo, MonteCarloOptions, TimeDomainPower, time_domain_power};
 use trackride::ride::quality::{RideQuality, ride_quality};
 use trackride::study::sweep::{Design, Metric, Sweep, Variation};
@@ -52,11 +51,21 @@ pub struct SweepArgs {
     /// Speeds, km/h (start:stop:step or a list).
     #[arg(long, default_value = "15", value_parser = parse_grid)]
     pub speeds: Grid,
-    /// Metrics (comma-separated): total_w, vertical_w, horizontal_w, iso_vertical_wk_m_s2,
+    /// Metrics (comma-separated): total_w, vertical_w, horizontal_w (absorbed power 0.1 Hz to
+    /// --max-hz), total_10hz_w (0.1-10 Hz, the band of the 6 W criterion), iso_vertical_wk_m_s2,
     /// pitch_hz, bounce_hz, peak_driver_acc, driver_vdv (over the 20.32 cm semicircle),
     /// bounce_peak_low, pitch_peak_low, bounce_peak_high (linearized transmissibility).
     #[arg(long, value_delimiter = ',', default_value = "total_w,vertical_w")]
     pub metrics: Vec<Metric>,
+    /// Highest frequency bin of the ride metrics, Hz (bins of 0.1 Hz from 0.1 Hz): total_w,
+    /// vertical_w, horizontal_w and iso_vertical_wk_m_s2 cover 0.1 Hz to it.
+    #[arg(long, default_value_t = 20.0)]
+    pub max_hz: f64,
+    /// Absorbed-power band LO:HI in Hz (bin centres, repeatable), e.g. `--band 4:8`: adds the
+    /// columns vertical_LO_HIhz_w, horizontal_LO_HIhz_w and total_LO_HIhz_w after the metrics,
+    /// as `ride --band` does.
+    #[arg(long = "band", value_name = "LO:HI", value_parser = super::ride::parse_band)]
+    pub bands: Vec<(f64, f64)>,
     /// Random-response linearization of the ride metrics.
     #[arg(long, value_enum, default_value = "statistical")]
     pub linearization: LinearizationChoice,
@@ -101,6 +110,17 @@ pub fn run_sweep(args: &SweepArgs) -> CliResult {
         return Err(bad(format!("speeds must be positive, got {v} km/h")));
     }
     let (shard, shards) = parse_shard(args.shard.as_deref())?;
+    super::ride::check_max_hz(args.max_hz)?;
+    super::ride::check_bands(&args.bands, args.max_hz)?;
+    let metric_bands: Vec<(f64, f64)> = args
+        .metrics
+        .iter()
+        .filter(|m| matches!(m, Metric::Band { .. }))
+        .filter_map(|m| m.band_hz(args.max_hz))
+        .collect();
+    super::ride::check_bands(&metric_bands, args.max_hz)?;
+    let mut metrics = args.metrics.clone();
+    metrics.extend(args.bands.iter().flat_map(|(lo, hi)| Metric::band(*lo, *hi)));
     let design = match args.lhs {
         Some(0) => return Err(bad("--lhs needs at least 1 sample")),
         Some(samples) => Design::LatinHypercube { samples, seed: args.seed },
@@ -114,8 +134,8 @@ pub fn run_sweep(args: &SweepArgs) -> CliResult {
         design,
         terrains: args.terrains.clone(),
         speeds: args.speeds.0.clone(),
-        metrics: args.metrics.clone(),
-        random: random_options(args.linearization, args.amplitude_m)?,
+        metrics,
+        random: RandomOptions { max_hz: args.max_hz, ..random_options(args.linearization, args.amplitude_m)? },
     };
     let spec = format!(
         "{} {} {:?} {:?} {:?} {:?} {:?} {:?} {:?}",
@@ -151,6 +171,7 @@ fn case_count(sweep: &Sweep) -> Result<usize, CliError> {
 fn run_and_write(sweep: &Sweep, spec: &str, (shard, shards): (usize, usize), out: &std::path::Path) -> CliResult {
     let format = FileFormat::for_output(out)?;
     let total = case_count(sweep)?;
+    crate::warn::model_if_built(&sweep.vehicle, sweep.model);
     let mine = (0..total).filter(|i| i % shards == shard).count();
     let bar = progress(mine as u64, "sweep");
     let started = std::time::Instant::now();
@@ -217,6 +238,7 @@ pub fn run_study(args: &StudyArgs) -> CliResult {
     let text = std::fs::read_to_string(&args.study).map_err(|e| bad(format!("cannot read study file {file}: {e}")))?;
     let study = trackride::study::definition::StudyFile::from_toml_str(&text, &file).map_err(bad)?;
     let sweep = study.sweep().map_err(|e| bad(format!("{file}: {e}")))?;
+    crate::warn::vehicle(&sweep.vehicle);
     run_and_write(&sweep, &text, parse_shard(args.shard.as_deref())?, &args.out)
 }
 
@@ -302,8 +324,9 @@ pub struct LimitArgs {
     /// Band LO:HI (Hz) of the total absorbed power held against the limit.
     #[arg(long, default_value = "0.1:10", value_parser = super::ride::parse_band)]
     pub band: (f64, f64),
-    /// Speeds of the sweep that brackets the crossing, km/h.
-    #[arg(long, default_value = "2:60:2", value_parser = parse_grid)]
+    /// Speeds of the sweep that brackets the crossings, km/h (a window over the limit narrower
+    /// than their spacing can be missed).
+    #[arg(long, default_value = DEFAULT_LIMIT_SPEEDS, value_parser = parse_grid)]
     pub speeds: Grid,
     /// Factors on the roughness coefficient (the ride-limited-speed curve against roughness).
     #[arg(long, default_value = "1", value_parser = parse_grid)]
@@ -318,9 +341,56 @@ pub struct LimitArgs {
     #[arg(long, value_enum, default_value = "table")]
     pub format: Format,
     /// Also plot (FILE.png or FILE.svg): with one roughness scale, total absorbed power
-    /// against speed with the limit; with several, the ride-limited speed against rms elevation.
+    /// against speed with the limit and each speed window over it; with several, the
+    /// ride-limited speed against rms elevation, with the other window edges marked.
     #[arg(long)]
     pub plot: Option<PathBuf>,
+}
+
+/// The speed sweep of `ride-limit` by default, km/h (start:stop:step).
+pub const DEFAULT_LIMIT_SPEEDS: &str = "2:60:2";
+
+/// The speed windows of `limit` over the limit, km/h, as text: `from to to` each, `;` between
+/// them; `<=` marks a window already open at the lowest speed of the sweep, `>=` one still open
+/// at the highest; `-` for none.
+pub fn windows_text(limit: &RideLimit) -> String {
+    let one = |w: &LimitWindow| {
+        let from = if w.from_lowest { format!("<={:.2}", w.from_kmh) } else { format!("{:.2}", w.from_kmh) };
+        let to = if w.to_highest { format!(">={:.2}", w.to_kmh) } else { format!("{:.2}", w.to_kmh) };
+        format!("{from} to {to}")
+    };
+    if limit.windows.is_empty() { "-".into() } else { limit.windows.iter().map(one).collect::<Vec<_>>().join("; ") }
+}
+
+/// One sentence on `limit` against `limit_w` (W): where the limit is first reached (or that it
+/// is not reached up to the highest speed of the sweep, or already exceeded at its lowest), and
+/// where the power falls back below it.
+pub fn limit_note(limit: &RideLimit, limit_w: f64) -> String {
+    // Sweep speeds as given (2, 60), not padded.
+    let speed = |v: f64| format!("{v}");
+    let highest = speed(limit.sweep.last().map_or(f64::NAN, |p| p.0));
+    let Some(first) = limit.windows.first() else {
+        return format!("{limit_w} W not reached up to {highest} km/h");
+    };
+    let start = if limit.above_at_lowest {
+        format!("above {limit_w} W already at {} km/h", speed(first.from_kmh))
+    } else {
+        format!("reaches {limit_w} W at {:.2} km/h", first.from_kmh)
+    };
+    let gaps: Vec<String> =
+        limit.windows.windows(2).map(|w| format!("{:.2} to {:.2}", w[0].to_kmh, w[1].from_kmh)).collect();
+    let rest = if !gaps.is_empty() {
+        format!(
+            "above it in {} speed windows, back below it from {} km/h",
+            limit.windows.len(),
+            gaps.join(" and from ")
+        )
+    } else if first.to_highest {
+        format!("above it up to {highest} km/h")
+    } else {
+        format!("back below it from {:.2} km/h up to {highest} km/h", first.to_kmh)
+    };
+    format!("{start}; {rest}")
 }
 
 /// Runs `ride-limit`.
@@ -329,7 +399,7 @@ pub fn run_limit(args: &LimitArgs) -> CliResult {
         crate::plot::file_kind(path)?;
     }
     let vehicle = load_vehicle(&args.target.vehicle, &args.target.sets)?;
-    let model = RideModel::new(&vehicle, args.target.model)?;
+    let model = crate::warn::build_model(&vehicle, args.target.model)?;
     let spectrum = terrain(&args.terrain, 1.0)?;
     if !(args.limit_w.is_finite() && args.limit_w > 0.0) {
         return Err(bad(format!("--limit-w must be positive, got {}", args.limit_w)));
@@ -356,24 +426,38 @@ pub fn run_limit(args: &LimitArgs) -> CliResult {
     )
     .map_err(|e| bad(e.to_string()))?;
     let printed = match args.format {
-        Format::Json => print(&json(
-            &serde_json::json!({"vehicle": vehicle.name, "model": args.target.model.as_str(), "terrain": args.terrain, "limit_w": args.limit_w, "band_hz": args.band, "curve": curve}),
-        )?),
+        Format::Json => {
+            // Each point as the library writes it, with the sentence of the table's note and,
+            // where the limit is never reached, the highest speed it is not reached up to.
+            let points: Vec<serde_json::Value> = curve
+                .iter()
+                .map(|p| {
+                    let mut v = serde_json::to_value(p).map_err(|e| CliError::Failure(e.to_string()))?;
+                    let highest = p.limit.sweep.last().map(|s| s.0).filter(|_| p.limit.windows.is_empty());
+                    v["not_reached_up_to_kmh"] = serde_json::json!(highest);
+                    v["note"] = serde_json::json!(limit_note(&p.limit, args.limit_w));
+                    Ok(v)
+                })
+                .collect::<Result<_, CliError>>()?;
+            print(&json(
+                &serde_json::json!({"vehicle": vehicle.name, "model": args.target.model.as_str(), "terrain": args.terrain, "limit_w": args.limit_w, "band_hz": args.band, "curve": points}),
+            )?)
+        }
         _ => {
-            let mut t = TextTable::new(&["roughness_scale", "rms_elevation_m", "ride_limited_speed_kmh", "note"]);
+            let mut t = TextTable::new(&[
+                "roughness_scale",
+                "rms_elevation_m",
+                "ride_limited_speed_kmh",
+                "windows_above_limit_kmh",
+                "note",
+            ]);
             for p in &curve {
-                let note = if p.limit.above_at_lowest {
-                    "above the limit at the lowest speed"
-                } else if p.limit.speed_kmh.is_none() {
-                    "below the limit at every speed"
-                } else {
-                    ""
-                };
                 t.push(vec![
                     sig(p.scale, 3),
                     sig(p.rms_elevation_m, 4),
                     p.limit.speed_kmh.map_or("-".into(), |v| format!("{v:.2}")),
-                    note.into(),
+                    windows_text(&p.limit),
+                    limit_note(&p.limit, args.limit_w),
                 ]);
             }
             print(&if args.format == Format::Csv { t.to_csv() } else { t.to_text() })
@@ -388,9 +472,10 @@ pub fn run_limit(args: &LimitArgs) -> CliResult {
 }
 
 /// The `ride-limit` plot: for one roughness, the swept total absorbed power against speed, the
-/// limit (dashed) and the crossing; for several, the ride-limited speed against rms elevation
-/// (roughnesses without a crossing inside the sweep left out: over the limit already at its
-/// lowest speed, or below it at every speed).
+/// limit (dashed), every speed window over it (a segment on the limit line) and the first
+/// crossing; for several, the ride-limited speed against rms elevation with the other window
+/// edges as markers (roughnesses without a crossing inside the sweep left out: over the limit
+/// already at its lowest speed, or below it at every speed).
 fn limit_chart(curve: &[RoughnessPoint], args: &LimitArgs, vehicle: &str) -> Result<Chart, CliError> {
     let model = args.target.model.as_str();
     let band = format!("{}-{} Hz", args.band.0, args.band.1);
@@ -406,6 +491,18 @@ fn limit_chart(curve: &[RoughnessPoint], args: &LimitArgs, vehicle: &str) -> Res
             Series::line(format!("limit {} W", args.limit_w), vec![(lo, args.limit_w), (hi, args.limit_w)], 1)
                 .styled(Style::Dashed),
         ];
+        // Each window over the limit as a segment on the limit line, its ends marked.
+        for (k, w) in point.limit.windows.iter().enumerate() {
+            let n = point.limit.windows.len();
+            let label = if k == 0 {
+                format!("at or above the limit ({n} speed window{})", if n == 1 { "" } else { "s" })
+            } else {
+                String::new()
+            };
+            let ends = vec![(w.from_kmh, args.limit_w), (w.to_kmh, args.limit_w)];
+            series.push(Series::line(label, ends.clone(), 3));
+            series.push(Series::line(String::new(), ends, 3).styled(Style::Markers));
+        }
         if let Some(v) = point.limit.speed_kmh {
             series.push(
                 Series::line(format!("ride-limited {v:.1} km/h"), vec![(v, args.limit_w)], 2).styled(Style::Markers),
@@ -430,11 +527,31 @@ fn limit_chart(curve: &[RoughnessPoint], args: &LimitArgs, vehicle: &str) -> Res
     }
     points.sort_by(|a, b| a.0.total_cmp(&b.0));
     let line = Series::line("ride-limited speed", points.clone(), 0);
+    let mut series = vec![line, Series::line("computed points", points, 0).styled(Style::Markers)];
+    // The other edges of the windows over the limit: where the power falls back below it, and
+    // where it reaches it again.
+    let edges = |pick: fn(&[LimitWindow]) -> Vec<f64>| -> Vec<(f64, f64)> {
+        let mut e: Vec<(f64, f64)> = curve
+            .iter()
+            .filter(|p| !p.limit.above_at_lowest)
+            .flat_map(|p| pick(&p.limit.windows).into_iter().map(move |v| (100.0 * p.rms_elevation_m, v)))
+            .collect();
+        e.sort_by(|a, b| a.0.total_cmp(&b.0));
+        e
+    };
+    let below = edges(|ws| ws.iter().filter(|w| !w.to_highest).map(|w| w.to_kmh).collect());
+    let again = edges(|ws| ws.iter().skip(1).map(|w| w.from_kmh).collect());
+    if !below.is_empty() {
+        series.push(Series::line("back below the limit", below, 1).styled(Style::Markers));
+    }
+    if !again.is_empty() {
+        series.push(Series::line("over the limit again", again, 3).styled(Style::Markers));
+    }
     Ok(Chart::new(
         format!("{vehicle}, Model {model}, scaled {}: ride-limited speed ({} W, {band})", args.terrain, args.limit_w),
         Axis::linear("rms elevation, 0.05-5 cycles/m (cm)"),
         Axis::linear_from_zero("ride-limited speed (km/h)"),
-        vec![line, Series::line("computed points", points, 0).styled(Style::Markers)],
+        series,
     ))
 }
 
@@ -472,7 +589,7 @@ pub fn run_monte_carlo(args: &MonteCarloArgs) -> CliResult {
         crate::plot::file_kind(path)?;
     }
     let vehicle = load_vehicle(&args.target.vehicle, &args.target.sets)?;
-    let model = RideModel::new(&vehicle, args.target.model)?;
+    let model = crate::warn::build_model(&vehicle, args.target.model)?;
     let spectrum = terrain(&args.terrain, 1.0)?;
     if !(args.speed_kmh.is_finite() && args.speed_kmh > 0.0 && args.length.is_finite() && args.length > 50.0) {
         return Err(bad("--speed-kmh must be positive and --length more than 50 m"));

@@ -6,7 +6,6 @@ use crate::fail::{CliError, CliResult};
 use crate::output::{Format, TextTable, print, sig, write_atomic};
 use crate::plot::{Axis, Chart, Series};
 use std::path::PathBuf;
-use trackride::model::RideModel;
 use trackride::model::forces::Contact;
 use trackride::ride::record::{AxisEvaluation, SeatEvaluation, evaluate_seat};
 use trackride::terrain::{Profile, Terrain};
@@ -115,7 +114,7 @@ fn terrain(args: &Args) -> Result<Terrain, CliError> {
 /// Runs `transient`.
 pub fn run(args: &Args) -> CliResult {
     let vehicle = crate::commands::load_vehicle(&args.target.vehicle, &args.target.sets)?;
-    let model = RideModel::new(&vehicle, args.target.model)?;
+    let model = crate::warn::build_model(&vehicle, args.target.model)?;
     let terrain = terrain(args)?;
     if let Some(path) = &args.plot {
         crate::plot::file_kind(path)?;

@@ -3,7 +3,7 @@
 use crate::commands::json;
 use crate::fail::{CliError, CliResult};
 use crate::output::{TextTable, print, sig};
-use trackride::model::{ModelKind, RideModel};
+use trackride::model::{ModelError, ModelKind, RideModel};
 use trackride::vehicle::{PRESETS, Vehicle, preset};
 
 /// What to do with vehicle descriptions.
@@ -70,33 +70,56 @@ fn show(name: &str, format: ShowFormat) -> CliResult {
 
 fn check(name: &str) -> CliResult {
     let vehicle = Vehicle::load(name)?;
+    crate::warn::vehicle(&vehicle);
+    let mut t =
+        TextTable::new(&["model", "status", "weight_n", "hull_sink_m", "hull_pitch_rad", "suspension_deflection_m"]);
+    // Every model's failure, and those that make the description unphysical (no static equilibrium).
+    let (mut failures, mut unphysical, mut built) = (Vec::new(), Vec::new(), 0);
+    for kind in ModelKind::ALL {
+        match RideModel::new(&vehicle, kind) {
+            Ok(m) => {
+                built += 1;
+                crate::warn::model(&m);
+                let u = &m.statics.displacement;
+                let defl = m.statics.suspension_deflection_m.iter().map(|d| sig(*d, 4)).collect::<Vec<_>>().join(" ");
+                t.push(vec![kind.to_string(), "ok".into(), sig(m.weight(), 6), sig(u[0], 4), sig(u[1], 4), defl]);
+            }
+            Err(e) => {
+                t.push(vec![
+                    kind.to_string(),
+                    format!("unavailable: {e}"),
+                    "-".into(),
+                    "-".into(),
+                    "-".into(),
+                    "-".into(),
+                ]);
+                if matches!(e, ModelError::Statics { .. }) {
+                    unphysical.push(kind.to_string());
+                }
+                failures.push(format!("Model {kind}: {e}"));
+            }
+        }
+    }
+    let verdict = if built == 0 {
+        "the description parses, but no model can be built".to_string()
+    } else if !unphysical.is_empty() {
+        let (models, have) = if unphysical.len() == 1 { ("Model", "has") } else { ("Models", "have") };
+        format!("the description parses, but {models} {} {have} no physical static equilibrium", unphysical.join(", "))
+    } else {
+        "valid".to_string()
+    };
     let mut out = format!(
-        "{}: valid. {} stations, {} shock absorber position(s), {}.\n",
+        "{}: {verdict}. {} stations, {} shock absorber position(s), {}.\n",
         vehicle.name,
         vehicle.station_count(),
         vehicle.shock_absorbers.iter().map(|s| s.stations.len()).sum::<usize>(),
         if vehicle.track.is_some() { "tracked" } else { "no track" }
     );
-    let mut t =
-        TextTable::new(&["model", "status", "weight_n", "hull_sink_m", "hull_pitch_rad", "suspension_deflection_m"]);
-    for kind in ModelKind::ALL {
-        match RideModel::new(&vehicle, kind) {
-            Ok(m) => {
-                let u = &m.statics.displacement;
-                let defl = m.statics.suspension_deflection_m.iter().map(|d| sig(*d, 4)).collect::<Vec<_>>().join(" ");
-                t.push(vec![kind.to_string(), "ok".into(), sig(m.weight(), 6), sig(u[0], 4), sig(u[1], 4), defl]);
-            }
-            Err(e) => t.push(vec![
-                kind.to_string(),
-                format!("unavailable: {e}"),
-                "-".into(),
-                "-".into(),
-                "-".into(),
-                "-".into(),
-            ]),
-        }
-    }
     out.push_str("Static equilibrium on flat ground (y and deflections positive downward/compression):\n");
     out.push_str(&t.to_text());
-    print(&out)
+    print(&out)?;
+    if built == 0 || !unphysical.is_empty() {
+        return Err(CliError::BadInput(format!("`{name}`: {verdict}:\n  {}", failures.join("\n  "))));
+    }
+    Ok(())
 }

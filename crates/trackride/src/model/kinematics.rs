@@ -189,7 +189,8 @@ impl Suspension {
             Suspension::TrailingArm { a_t, b_t, arm_length, theta0, damper, .. } => {
                 let g = damper?;
                 let lever = arm_length * theta0.cos();
-                let from_b = |depth_sign: f64| (a_t - g.a_s) * g.beta0.sin() + depth_sign * (g.b_s - b_t) * g.beta0.cos();
+                let from_b =
+                    |depth_sign: f64| (a_t - g.a_s) * g.beta0.sin() + depth_sign * (g.b_s - b_t) * g.beta0.cos();
                 let (pitch_lever, arm_lever) = match g.reading {
                     LinkageReading::Physical => (from_b(1.0), from_b(1.0)),
                     LinkageReading::Thesis => {

@@ -201,7 +201,11 @@ impl RideModel {
 
     /// Builds `kind` for `vehicle` with the given reading of the shock-absorber linkage
     /// (it matters for Models III/IV only) and solves its static equilibrium.
-    pub fn with_linkage_reading(vehicle: &Vehicle, kind: ModelKind, reading: LinkageReading) -> Result<Self, ModelError> {
+    pub fn with_linkage_reading(
+        vehicle: &Vehicle,
+        kind: ModelKind,
+        reading: LinkageReading,
+    ) -> Result<Self, ModelError> {
         vehicle.validate().map_err(|e| unsupported(vehicle, kind, e.to_string()))?;
         let (hull_mass, pitch_inertia) = hull_properties(vehicle, kind)?;
         let stations = station_models(vehicle, kind, reading)?;
@@ -351,7 +355,11 @@ fn hull_properties(vehicle: &Vehicle, kind: ModelKind) -> Result<(f64, f64), Mod
     }
 }
 
-fn station_models(vehicle: &Vehicle, kind: ModelKind, reading: LinkageReading) -> Result<Vec<StationModel>, ModelError> {
+fn station_models(
+    vehicle: &Vehicle,
+    kind: ModelKind,
+    reading: LinkageReading,
+) -> Result<Vec<StationModel>, ModelError> {
     let pad = vehicle.track.as_ref().map(|t| t.pad_stiffness_n_per_m);
     vehicle
         .stations

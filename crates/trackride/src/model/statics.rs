@@ -5,7 +5,11 @@
 //! (its preload) follows from its deflection row: F = k (r·u_s). The thesis assumes the sprung
 //! weight shared equally by the wheels (§2.3.1); solving the equilibrium instead also gives the
 //! static pitch of a hull whose c.g. is not centred over the springs, and keeps moments
-//! balanced. Bump-stop clearances are measured from this static position (eq 2.4).
+//! balanced. Bump-stop clearances are measured from this static position (eq 2.4), so the
+//! static state is never inside a stop; a static deflection larger than a clearance is a
+//! plausibility warning (`crate::plausibility`). Refused ([`ModelError::Statics`]): a
+//! non-finite stiffness, a solution that does not balance the weight to 1e-6, a wheel whose
+//! static load is not positive.
 
 use super::element::ElementKind;
 use super::{ModelError, RideModel};
@@ -32,14 +36,33 @@ pub struct StaticEquilibrium {
 
 pub(crate) fn solve(model: &RideModel) -> Result<StaticEquilibrium, ModelError> {
     let fail = |reason: String| ModelError::Statics { vehicle: model.vehicle.name.clone(), model: model.kind, reason };
+    if let Some(e) = model.elements.iter().find(|e| e.kind.is_linear_spring() && !e.stiffness().is_finite()) {
+        return Err(fail(format!(
+            "{} is not a finite number ({} N/m with both sides counted): a stiffness beyond the floating-point range",
+            spring_name(model, e),
+            e.stiffness()
+        )));
+    }
     let k = model.stiffness_matrix();
-    let u = linalg::solve(&k, &model.gravity_force())
+    let gravity = model.gravity_force();
+    let u = linalg::solve(&k, &gravity)
         .ok_or_else(|| fail("the stiffness matrix is singular (a wheel or the hull is not supported)".into()))?;
+    if u.iter().any(|x| !x.is_finite()) {
+        return Err(fail(
+            "the static displacement is not finite: a stiffness or mass beyond the floating-point range".into(),
+        ));
+    }
     let element_forces: Vec<f64> = model
         .elements
         .iter()
         .map(|e| if e.kind.is_linear_spring() { e.stiffness() * linalg::dot(&e.row, &u) } else { 0.0 })
         .collect();
+    let unbalanced = unbalanced_force(model, &gravity, &element_forces);
+    if unbalanced.is_nan() || unbalanced > STATIC_TOLERANCE {
+        return Err(fail(format!(
+            "the static equilibrium cannot be solved accurately (unbalanced force {unbalanced:.1e} of the weight): the stiffnesses span too many orders of magnitude for double precision"
+        )));
+    }
     let mut statics = StaticEquilibrium { displacement: u.clone(), element_forces, ..Default::default() };
     for (i, st) in model.stations.iter().enumerate() {
         let deflection = linalg::dot(&st.suspension.deflection_row(model.dof(), i), &u);
@@ -50,13 +73,45 @@ pub(crate) fn solve(model: &RideModel) -> Result<StaticEquilibrium, ModelError> 
         statics.wheel_load_n.push(st.ground_stiffness * ground);
         if ground <= 0.0 {
             return Err(fail(format!(
-                "the ground under station {} would have to pull the wheel down (load {:.1} N)",
+                "station {} carries a static load of {:.1} N: the ground would have to pull the wheel down",
                 i + 1,
                 st.ground_stiffness * ground
             )));
         }
     }
     Ok(statics)
+}
+
+/// Largest unbalanced generalized force at the solved static state, relative to the weight,
+/// above which the solution is refused as inaccurate.
+const STATIC_TOLERANCE: f64 = 1e-6;
+
+/// Largest |F_g − Σ_e F_e r_e| over the weight (Σ F_g).
+fn unbalanced_force(model: &RideModel, gravity: &[f64], forces: &[f64]) -> f64 {
+    let mut residual = gravity.to_vec();
+    for (e, force) in model.elements.iter().zip(forces) {
+        for (r, coeff) in residual.iter_mut().zip(&e.row) {
+            *r -= force * coeff;
+        }
+    }
+    residual.iter().fold(0.0_f64, |m, r| m.max(r.abs())) / gravity.iter().sum::<f64>()
+}
+
+/// Names a linear spring for a message, with the field it comes from.
+fn spring_name(model: &RideModel, e: &super::element::Element) -> String {
+    let Some(i) = e.station else {
+        return "the inter-wheel track stiffness (track.inter_wheel_stiffness_n_per_m)".into();
+    };
+    match e.kind {
+        ElementKind::Ground { .. } => format!(
+            "the ground stiffness of station {} (stations[{}].tire_stiffness_n_per_m = {:e} N/m{})",
+            i + 1,
+            i + 1,
+            model.vehicle.stations[i].tire_stiffness_n_per_m,
+            if model.kind.tracked() { ", in series with the track pad" } else { "" }
+        ),
+        _ => format!("the suspension rate of station {}", i + 1),
+    }
 }
 
 impl RideModel {

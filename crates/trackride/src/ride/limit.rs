@@ -1,6 +1,7 @@
 //! Ride-limited speed (what mobility models such as NRMM compute): the speed at which the
-//! driver's total absorbed power reaches a limit (6 W by convention), and its dependence on the
-//! terrain's roughness.
+//! driver's total absorbed power reaches a limit (6 W by convention), every speed window in
+//! which it is at or above the limit (the power need not rise with speed: it can fall back
+//! below the limit and cross it again), and the dependence on the terrain's roughness.
 
 use super::quality::{QualityError, ride_quality};
 use crate::model::RideModel;
@@ -42,22 +43,97 @@ pub fn total_power(
     Ok(ride_quality(model, spectrum, speed_kmh, options, &[band_hz])?.total_w)
 }
 
+/// Speed resolution of the crossings of the limit, km/h: the bisection between two sweep
+/// points stops when the bracket is this narrow.
+pub const CROSSING_TOLERANCE_KMH: f64 = 0.01;
+
+/// A speed window in which the total absorbed power is at or above the limit.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct LimitWindow {
+    /// Lowest speed of the window, km/h: an up-crossing of the limit (located to
+    /// [`CROSSING_TOLERANCE_KMH`]), or the lowest speed of the sweep if `from_lowest`.
+    pub from_kmh: f64,
+    /// Highest speed of the window, km/h: a down-crossing of the limit, or the highest speed of
+    /// the sweep if `to_highest`.
+    pub to_kmh: f64,
+    /// The power is at or above the limit already at the lowest speed of the sweep: the window
+    /// may extend below `from_kmh`.
+    pub from_lowest: bool,
+    /// The power is still at or above the limit at the highest speed of the sweep: the window
+    /// may extend above `to_kmh`.
+    pub to_highest: bool,
+}
+
 /// Ride-limited speed.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct RideLimit {
-    /// Speed where the total absorbed power first reaches the limit, km/h; `None` if it stays
-    /// below the limit over the whole sweep.
+    /// Speed where the total absorbed power first reaches the limit (the start of the first of
+    /// `windows`), km/h; `None` if it stays below the limit over the whole sweep.
     pub speed_kmh: Option<f64>,
     /// Whether the power is already above the limit at the lowest speed of the sweep (the
     /// vehicle is ride-limited below it).
     pub above_at_lowest: bool,
+    /// Every speed window of the sweep in which the power is at or above the limit, in order of
+    /// speed; empty if the limit is not reached up to the highest speed. A power that falls back
+    /// below the limit and crosses it again gives several windows.
+    pub windows: Vec<LimitWindow>,
     /// The sweep: (speed km/h, total absorbed power W).
     pub sweep: Vec<(f64, f64)>,
 }
 
-/// The lowest speed at which the total absorbed power over the criterion's band reaches its
-/// limit: the sweep `speeds_kmh` (increasing) brackets the first crossing, then bisection on the
-/// speed finds it to 0.01 km/h.
+/// The speed windows in which a power reaches `limit_w` (W), from `sweep`, sampled
+/// (speed km/h, power W) points in increasing speed: each change between two neighbouring
+/// points from below the limit to at-or-above it (or back) is a crossing, located by bisection
+/// on the speed with `power` (km/h → W) until the bracket is narrower than `tolerance_kmh`
+/// (the crossing is the bracket's midpoint). A window narrower than the spacing of the sweep
+/// points, lying between two points both below the limit, is not seen.
+pub fn limit_windows<E>(
+    sweep: &[(f64, f64)],
+    limit_w: f64,
+    tolerance_kmh: f64,
+    mut power: impl FnMut(f64) -> Result<f64, E>,
+) -> Result<Vec<LimitWindow>, E> {
+    let above = |p: f64| p >= limit_w;
+    let mut crossing = |(mut lo, mut hi): (f64, f64), rising: bool| -> Result<f64, E> {
+        // Invariant: `lo` is on the side of the first point, `hi` on that of the second.
+        while hi - lo > tolerance_kmh {
+            let mid = 0.5 * (lo + hi);
+            if above(power(mid)?) == rising {
+                hi = mid;
+            } else {
+                lo = mid;
+            }
+        }
+        Ok(0.5 * (lo + hi))
+    };
+    let mut windows = Vec::new();
+    let mut open: Option<(f64, bool)> = match sweep.first() {
+        Some(&(v, p)) if above(p) => Some((v, true)),
+        _ => None,
+    };
+    for w in sweep.windows(2) {
+        let ((v0, p0), (v1, p1)) = (w[0], w[1]);
+        match (above(p0), above(p1)) {
+            (false, true) => open = Some((crossing((v0, v1), true)?, false)),
+            (true, false) => {
+                let to_kmh = crossing((v0, v1), false)?;
+                if let Some((from_kmh, from_lowest)) = open.take() {
+                    windows.push(LimitWindow { from_kmh, to_kmh, from_lowest, to_highest: false });
+                }
+            }
+            _ => {}
+        }
+    }
+    if let (Some((from_kmh, from_lowest)), Some(&(last, _))) = (open, sweep.last()) {
+        windows.push(LimitWindow { from_kmh, to_kmh: last, from_lowest, to_highest: true });
+    }
+    Ok(windows)
+}
+
+/// The ride-limited speed and every speed window over the limit: the sweep `speeds_kmh`
+/// (increasing) brackets each crossing of the criterion's limit by the total absorbed power
+/// over its band, then bisection on the speed finds it to [`CROSSING_TOLERANCE_KMH`]
+/// ([`limit_windows`]). The ride-limited speed is the start of the first window.
 pub fn ride_limited_speed(
     model: &RideModel,
     spectrum: &TerrainSpectrum,
@@ -83,29 +159,9 @@ pub fn ride_limited_speed(
         sweep.push((v, power(v)?));
     }
     let above_at_lowest = sweep.first().is_some_and(|(_, p)| *p >= limit_w);
-    // Power already at the limit at the lowest speed: that speed is the first reaching it, even
-    // if the power dips below the limit and crosses again further up.
-    let bracket = if above_at_lowest {
-        None
-    } else {
-        sweep.windows(2).find(|w| w[0].1 < limit_w && w[1].1 >= limit_w).map(|w| (w[0].0, w[1].0))
-    };
-    let speed_kmh = match bracket {
-        Some((mut lo, mut hi)) => {
-            while hi - lo > 0.01 {
-                let mid = 0.5 * (lo + hi);
-                if power(mid)? >= limit_w {
-                    hi = mid;
-                } else {
-                    lo = mid;
-                }
-            }
-            Some(0.5 * (lo + hi))
-        }
-        None if above_at_lowest => sweep.first().map(|(v, _)| *v),
-        None => None,
-    };
-    Ok(RideLimit { speed_kmh, above_at_lowest, sweep })
+    let windows = limit_windows(&sweep, limit_w, CROSSING_TOLERANCE_KMH, power)?;
+    let speed_kmh = windows.first().map(|w| w.from_kmh);
+    Ok(RideLimit { speed_kmh, above_at_lowest, windows, sweep })
 }
 
 /// One point of the ride-limited-speed curve against roughness.

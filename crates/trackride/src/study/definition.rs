@@ -40,6 +40,10 @@ pub struct StudyFile {
     /// Thesis section or other source it reproduces.
     #[serde(default)]
     pub source: String,
+    /// Remarks on the study's outcome, shown with its results in the report (e.g. where a
+    /// thesis finding does not hold, and why).
+    #[serde(default)]
+    pub notes: Vec<String>,
     /// Vehicle preset or path.
     pub vehicle: String,
     /// Model I..IV.

@@ -73,15 +73,51 @@ pub enum Design {
     },
 }
 
-/// What each case reports.
+/// The axis of a band's absorbed power ([`Metric::Band`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub enum BandAxis {
+    /// Vertical.
+    Vertical,
+    /// Fore-aft.
+    Horizontal,
+    /// Vertical plus fore-aft (eq 5.7).
+    Total,
+}
+
+impl BandAxis {
+    /// The axis's word in column names.
+    pub fn name(self) -> &'static str {
+        match self {
+            BandAxis::Vertical => "vertical",
+            BandAxis::Horizontal => "horizontal",
+            BandAxis::Total => "total",
+        }
+    }
+}
+
+/// What each case reports. The absorbed powers `TotalW`, `VerticalW` and `HorizontalW` cover
+/// every bin, 0.1 Hz to the random options' `max_hz`; `Total10HzW` covers 0.1–10 Hz (the
+/// thesis's ride-quality band, that of the 6 W criterion); `Band` any band.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub enum Metric {
-    /// Total absorbed power at the driver's seat, W.
+    /// Total absorbed power at the driver's seat over 0.1 Hz to `max_hz`, W.
     TotalW,
-    /// Vertical absorbed power, W.
+    /// Vertical absorbed power over 0.1 Hz to `max_hz`, W.
     VerticalW,
-    /// Fore-aft absorbed power, W.
+    /// Fore-aft absorbed power over 0.1 Hz to `max_hz`, W.
     HorizontalW,
+    /// Total absorbed power over 0.1–10 Hz, W (needs `max_hz` ≥ 10).
+    Total10HzW,
+    /// Absorbed power of one axis over a band of bin centres, W (within the bins); named
+    /// `{axis}_{low}_{high}hz_w` as the band columns of `trackride ride`, e.g. `total_4_8hz_w`.
+    Band {
+        /// The axis.
+        axis: BandAxis,
+        /// Lowest bin centre included, Hz.
+        low_hz: f64,
+        /// Highest bin centre included, Hz.
+        high_hz: f64,
+    },
     /// ISO 2631-1 Wk-weighted rms vertical acceleration, m/s².
     IsoVertical,
     /// Undamped pitch frequency, Hz.
@@ -104,11 +140,13 @@ pub enum Metric {
 
 impl Metric {
     /// Column name.
-    pub fn name(self) -> &'static str {
-        match self {
+    pub fn name(self) -> String {
+        let fixed = match self {
+            Metric::Band { axis, low_hz, high_hz } => return format!("{}_{low_hz}_{high_hz}hz_w", axis.name()),
             Metric::TotalW => "total_w",
             Metric::VerticalW => "vertical_w",
             Metric::HorizontalW => "horizontal_w",
+            Metric::Total10HzW => "total_10hz_w",
             Metric::IsoVertical => "iso_vertical_wk_m_s2",
             Metric::PitchHz => "pitch_hz",
             Metric::BounceHz => "bounce_hz",
@@ -117,8 +155,45 @@ impl Metric {
             Metric::BouncePeak => "bounce_peak_low",
             Metric::PitchPeak => "pitch_peak_low",
             Metric::BouncePeakHigh => "bounce_peak_high",
+        };
+        fixed.to_string()
+    }
+
+    /// The three band metrics (vertical, fore-aft, total) of the band `low_hz`..`high_hz` (bin
+    /// centres, Hz).
+    pub fn band(low_hz: f64, high_hz: f64) -> [Metric; 3] {
+        [BandAxis::Vertical, BandAxis::Horizontal, BandAxis::Total].map(|axis| Metric::Band { axis, low_hz, high_hz })
+    }
+
+    /// The absorbed-power band of a ride metric, Hz (bin centres), for random options with
+    /// bins up to `max_hz`; `None` for the others.
+    pub fn band_hz(self, max_hz: f64) -> Option<(f64, f64)> {
+        match self {
+            Metric::TotalW | Metric::VerticalW | Metric::HorizontalW => Some((0.1, max_hz)),
+            Metric::Total10HzW => Some((0.1, 10.0)),
+            Metric::Band { low_hz, high_hz, .. } => Some((low_hz, high_hz)),
+            _ => None,
         }
     }
+}
+
+/// Parses a band metric's name `{axis}_{low}_{high}hz_w` (Hz).
+fn parse_band_metric(s: &str) -> Option<Metric> {
+    let rest = s.strip_suffix("hz_w")?;
+    let mut parts = rest.splitn(3, '_');
+    let axis = match parts.next()? {
+        "vertical" => BandAxis::Vertical,
+        "horizontal" => BandAxis::Horizontal,
+        "total" => BandAxis::Total,
+        _ => return None,
+    };
+    let low_hz: f64 = parts.next()?.parse().ok()?;
+    let high_hz: f64 = parts.next()?.parse().ok()?;
+    (low_hz.is_finite() && high_hz.is_finite() && low_hz > 0.0 && high_hz > low_hz).then_some(Metric::Band {
+        axis,
+        low_hz,
+        high_hz,
+    })
 }
 
 /// The thesis's transient over the 20.32 cm semicircle at `speed_kmh`: the driver's peak
@@ -144,6 +219,7 @@ impl FromStr for Metric {
             Metric::TotalW,
             Metric::VerticalW,
             Metric::HorizontalW,
+            Metric::Total10HzW,
             Metric::IsoVertical,
             Metric::PitchHz,
             Metric::BounceHz,
@@ -159,8 +235,11 @@ impl FromStr for Metric {
             "iso_vertical" => "iso_vertical_wk_m_s2",
             other => other,
         };
-        all.into_iter().find(|m| m.name() == alias).ok_or_else(|| {
-            format!("unknown metric `{s}`: use {}", all.iter().map(|m| m.name()).collect::<Vec<_>>().join(", "))
+        all.into_iter().find(|m| m.name() == alias).or_else(|| parse_band_metric(alias)).ok_or_else(|| {
+            format!(
+                "unknown metric `{s}`: use {}, or a band's {{vertical,horizontal,total}}_LO_HIhz_w (e.g. total_4_8hz_w)",
+                all.iter().map(|m| m.name()).collect::<Vec<_>>().join(", ")
+            )
         })
     }
 }
@@ -320,18 +399,32 @@ impl Sweep {
         let overrides: Vec<Override> = fixed.into_iter().chain(varied).collect();
         let vehicle = self.vehicle.with_overrides(&overrides).map_err(|e| e.to_string())?;
         let model = RideModel::new(&vehicle, self.model).map_err(|e| e.to_string())?;
-        let needs_ride = self
-            .metrics
-            .iter()
-            .any(|m| matches!(m, Metric::TotalW | Metric::VerticalW | Metric::HorizontalW | Metric::IsoVertical));
+        let max_hz = self.random.max_hz;
+        let needs_ride = self.metrics.iter().any(|m| m.band_hz(max_hz).is_some() || *m == Metric::IsoVertical);
+        // Bands: [0] 0.1 Hz to max_hz (the widest), then each ride metric's own, checked
+        // against the bins (a band beyond them would silently sum fewer bins).
+        let mut bands = vec![(0.1, max_hz)];
+        for m in &self.metrics {
+            if let Some((lo, hi)) = m.band_hz(max_hz) {
+                if lo < self.random.step_hz - 1e-9 || hi > max_hz + 1e-9 {
+                    return Err(format!(
+                        "metric {} needs the band {lo}..{hi} Hz within the bins {}..{max_hz} Hz",
+                        m.name(),
+                        self.random.step_hz
+                    ));
+                }
+                bands.push((lo, hi));
+            }
+        }
         let quality = if needs_ride {
             let spectrum = TerrainSpectrum::named(&case.terrain).map_err(|e| e.to_string())?;
-            Some(
-                ride_quality(&model, &spectrum, case.speed_kmh, &self.random, &[(0.1, self.random.max_hz)])
-                    .map_err(|e| e.to_string())?,
-            )
+            Some(ride_quality(&model, &spectrum, case.speed_kmh, &self.random, &bands).map_err(|e| e.to_string())?)
         } else {
             None
+        };
+        let band_power = |m: &Metric| {
+            let (lo, hi) = m.band_hz(max_hz)?;
+            quality.as_ref()?.bands.iter().find(|b| b.low_hz == lo && b.high_hz == hi)
         };
         let needs_modes = self.metrics.iter().any(|m| matches!(m, Metric::PitchHz | Metric::BounceHz));
         let modes = if needs_modes {
@@ -356,6 +449,12 @@ impl Sweep {
                 Metric::TotalW => quality.as_ref().map(|q| q.total_w),
                 Metric::VerticalW => quality.as_ref().map(|q| q.vertical_w),
                 Metric::HorizontalW => quality.as_ref().map(|q| q.horizontal_w),
+                Metric::Total10HzW => band_power(m).map(|b| b.total_w),
+                Metric::Band { axis, .. } => band_power(m).map(|b| match axis {
+                    BandAxis::Vertical => b.vertical_w,
+                    BandAxis::Horizontal => b.horizontal_w,
+                    BandAxis::Total => b.total_w,
+                }),
                 Metric::IsoVertical => quality.as_ref().map(|q| q.iso_vertical_wk_m_s2),
                 Metric::PitchHz => frequency(ModeLabel::Pitch),
                 Metric::BounceHz => frequency(ModeLabel::Bounce),

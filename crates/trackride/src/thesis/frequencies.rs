@@ -92,7 +92,8 @@ fn comparisons_4_5b(reading: LinkageReading) -> Result<Vec<Comparison>, String> 
     let mut cache: HashMap<(String, String), Vec<Option<f64>>> = HashMap::new();
     let mut entries = Vec::new();
     for row in t.rows() {
-        let (kind, damping, vehicle) = (row["model"].as_str(), row["damping_ns_per_m"].as_str(), row["vehicle"].as_str());
+        let (kind, damping, vehicle) =
+            (row["model"].as_str(), row["damping_ns_per_m"].as_str(), row["vehicle"].as_str());
         let c = t.number(&row, "damping_ns_per_m")?;
         let key = (kind.to_string(), damping.to_string());
         if !cache.contains_key(&key) {

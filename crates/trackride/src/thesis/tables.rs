@@ -102,7 +102,8 @@ mod tests {
 
     #[test]
     fn every_table_has_rows_with_all_columns() {
-        for t in [TABLE_4_5A, TABLE_4_5B, TABLE_4_6, TABLE_4_7, TABLE_4_8, TABLE_4_9, TABLE_4_10, TABLE_4_11, TABLE_4_17]
+        for t in
+            [TABLE_4_5A, TABLE_4_5B, TABLE_4_6, TABLE_4_7, TABLE_4_8, TABLE_4_9, TABLE_4_10, TABLE_4_11, TABLE_4_17]
         {
             let rows = t.rows();
             assert!(!rows.is_empty(), "{}", t.file);

@@ -33,13 +33,62 @@ pub struct PeakTable {
 
 /// The peak tables in thesis order.
 pub const PEAK_TABLES: [PeakTable; 7] = [
-    PeakTable { table: "4.6", title: "Table 4.6: transmissibility peaks, Model I, constant damping", reference: TABLE_4_6, linearized: false, tolerance: 0.01, frequency_tolerance_hz: 0.0 },
-    PeakTable { table: "4.7", title: "Table 4.7: transmissibility peaks, Model II, constant damping", reference: TABLE_4_7, linearized: false, tolerance: 0.01, frequency_tolerance_hz: 0.0 },
-    PeakTable { table: "4.8", title: "Table 4.8: transmissibility peaks, Model III, constant damping", reference: TABLE_4_8, linearized: false, tolerance: 0.10, frequency_tolerance_hz: 0.1 },
-    PeakTable { table: "4.9", title: "Table 4.9: transmissibility peaks, Model IV, constant damping", reference: TABLE_4_9, linearized: false, tolerance: 0.10, frequency_tolerance_hz: 0.1 },
-    PeakTable { table: "4.10", title: "Table 4.10: Model II, piecewise dampers and friction, locally linearized", reference: TABLE_4_10, linearized: true, tolerance: 0.05, frequency_tolerance_hz: 0.2 },
-    PeakTable { table: "4.11", title: "Table 4.11: Model IV, piecewise dampers and friction, locally linearized", reference: TABLE_4_11, linearized: true, tolerance: 0.05, frequency_tolerance_hz: 0.2 },
-    PeakTable { table: "4.17", title: "Table 4.17: nominal vehicles, all nonlinearities locally linearized (low peaks)", reference: TABLE_4_17, linearized: true, tolerance: 0.05, frequency_tolerance_hz: 0.2 },
+    PeakTable {
+        table: "4.6",
+        title: "Table 4.6: transmissibility peaks, Model I, constant damping",
+        reference: TABLE_4_6,
+        linearized: false,
+        tolerance: 0.01,
+        frequency_tolerance_hz: 0.0,
+    },
+    PeakTable {
+        table: "4.7",
+        title: "Table 4.7: transmissibility peaks, Model II, constant damping",
+        reference: TABLE_4_7,
+        linearized: false,
+        tolerance: 0.01,
+        frequency_tolerance_hz: 0.0,
+    },
+    PeakTable {
+        table: "4.8",
+        title: "Table 4.8: transmissibility peaks, Model III, constant damping",
+        reference: TABLE_4_8,
+        linearized: false,
+        tolerance: 0.10,
+        frequency_tolerance_hz: 0.1,
+    },
+    PeakTable {
+        table: "4.9",
+        title: "Table 4.9: transmissibility peaks, Model IV, constant damping",
+        reference: TABLE_4_9,
+        linearized: false,
+        tolerance: 0.10,
+        frequency_tolerance_hz: 0.1,
+    },
+    PeakTable {
+        table: "4.10",
+        title: "Table 4.10: Model II, piecewise dampers and friction, locally linearized",
+        reference: TABLE_4_10,
+        linearized: true,
+        tolerance: 0.05,
+        frequency_tolerance_hz: 0.2,
+    },
+    PeakTable {
+        table: "4.11",
+        title: "Table 4.11: Model IV, piecewise dampers and friction, locally linearized",
+        reference: TABLE_4_11,
+        linearized: true,
+        tolerance: 0.05,
+        frequency_tolerance_hz: 0.2,
+    },
+    PeakTable {
+        table: "4.17",
+        title: "Table 4.17: nominal vehicles, all nonlinearities locally linearized (low peaks)",
+        reference: TABLE_4_17,
+        linearized: true,
+        tolerance: 0.05,
+        frequency_tolerance_hz: 0.2,
+    },
 ];
 
 /// (response, low|high) → (peak value, peak frequency Hz).
@@ -144,7 +193,8 @@ pub fn peak_comparisons(spec: &PeakTable, reading: LinkageReading) -> Result<Vec
             let published = spec.reference.number(row, "transmissibility")?;
             let published_hz = spec.reference.number(row, "frequency_hz")?;
             let error = found.map(|(v, _)| (v - published) / published);
-            let frequency_ok = found.is_some_and(|(_, f)| (f - published_hz).abs() <= spec.frequency_tolerance_hz + 1e-6);
+            let frequency_ok =
+                found.is_some_and(|(_, f)| (f - published_hz).abs() <= spec.frequency_tolerance_hz + 1e-6);
             let within = error.is_some_and(|e| e.abs() <= spec.tolerance) && frequency_ok;
             let entry = format!("{key} {} {peak}", row["response"]);
             let (verdict, reason) = judge(spec.table, &entry, error, within);

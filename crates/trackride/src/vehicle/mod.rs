@@ -10,6 +10,18 @@
 //! from the hull c.g., positive ahead of it; vertical distances `b_*` are measured from the hull
 //! c.g., positive below it (the thesis's torsion bars are at b_t = +0.606 m, its driver at
 //! b_dr = −0.356 m).
+//!
+//! Clearances are measured from the **static equilibrium position**, not from the unloaded
+//! spring (eq 2.4, docs/thesis-reading.md#bump-stops): a bump stop acts when the suspension
+//! deflection *from static equilibrium* exceeds ± its clearance (bump and rebound), and the
+//! static geometry (θ0, the positions) is that of the vehicle standing under its own hull
+//! mass. The static deflection under gravity, from the unloaded spring, is a separate
+//! quantity (solved by the model, `RideModel::statics`); a description cannot put the static
+//! state inside a stop. A static deflection (or arm twist) beyond the clearance is physically
+//! possible only with re-indexed springs and means the stop is reached below twice the static
+//! spring load; it is what a heavier hull on the geometry of a lighter vehicle gives, so it is a
+//! plausibility warning (`trackride::plausibility`), not an error. A negative static wheel
+//! load is refused (`ModelError::Statics`).
 
 mod error;
 mod presets;
@@ -110,20 +122,33 @@ pub struct IdealizedSuspension {
 }
 
 /// Translational bump stop: a spring engaging beyond a clearance from the static position.
+///
+/// The clearance is measured from static equilibrium (eq 2.4), so a heavier hull does not
+/// move the wheel towards the stop; the static suspension deflection from the unloaded spring
+/// is compared with it only as a plausibility warning (see the [module docs](self)).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct TranslationalBumpStop {
-    /// Permissible wheel travel d_c from the static position, m.
+    /// Permissible wheel travel d_c from the static equilibrium position (not from the
+    /// unloaded spring), m; the stop acts on |δ| > d_c, δ the suspension deflection from
+    /// static equilibrium (bump and rebound).
     pub clearance_m: f64,
     /// Bump-stop stiffness K_b, N/m.
     pub stiffness_n_per_m: f64,
 }
 
 /// Torsional bump stop at the road-arm hinge (eqs 2.28–2.29).
+///
+/// The clearance is measured from the arm's static position θ0 (the M113's θ_c = θ0 = 0.401
+/// rad: the stop is reached with the arm level with the hull floor). The static twist of the
+/// torsion bar from its unloaded position, y_hs/(R cos θ0) (eq 2.22), is compared with it
+/// only as a plausibility warning (see the [module docs](self)).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct TorsionalBumpStop {
-    /// Permissible angular clearance θ_c of the road arm from its static position, rad.
+    /// Permissible angular clearance θ_c of the road arm from its static position θ0 (not
+    /// from the unloaded torsion bar), rad; the stop acts on an arm twist from static
+    /// equilibrium beyond ±θ_c.
     pub clearance_rad: f64,
     /// Equivalent torsional stiffness K_θb, N·m/rad.
     pub stiffness_nm_per_rad: f64,
@@ -145,7 +170,9 @@ pub struct TrailingArm {
     pub b_t_m: f64,
     /// Road-arm length R (hinge to wheel centre), m.
     pub arm_length_m: f64,
-    /// Static road-arm inclination θ0 to the hull floor, rad.
+    /// Static road-arm inclination θ0 to the hull floor, rad: the arm's angle at static
+    /// equilibrium under this description's hull mass (positive with the wheel centre below
+    /// the hinge).
     pub theta0_rad: f64,
     /// Torsion-bar spring rate K_θ, N·m/rad.
     pub k_theta_nm_per_rad: f64,
@@ -264,7 +291,7 @@ pub struct TrackSegment {
     pub length_m: f64,
     /// Inclination to the ground α_S or α_I, rad.
     pub inclination_rad: f64,
-    /// Clearance of the segment midpoint above the ground d_S or d_I, m.
+    /// Clearance of the segment midpoint above the ground d_S or d_I at static equilibrium, m.
     pub clearance_m: f64,
 }
 

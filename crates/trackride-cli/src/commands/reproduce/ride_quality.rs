@@ -2,8 +2,12 @@
 //! thesis's random terrains. Tables 5.2–5.5 (absorbed power at 15 km/h, with bar charts of
 //! thesis against trackride), absorbed power against speed (the quantities of Tables 5.6–5.13
 //! and Figs 5.5–5.13, for all four models) and the ride-limited speed (6 W), also against the
-//! terrain's roughness. Every random-terrain computation takes its options from
-//! [`super::ride_options`].
+//! terrain's roughness. The two readings of the random response are kept apart and every
+//! section names its own: Tables 5.2–5.5, compared with the published values, use the harmonic
+//! reading of [`super::ride_options`] (the one closest to those tables); the results without a
+//! published value (absorbed power against speed, the ride-limited speed) use the physical,
+//! statistical reading of [`physical_options`], the default of `trackride ride` and
+//! `trackride ride-limit`, so that they are what those commands print.
 
 use super::{ABSORBED_POWER_ID, Placed, Section, Status, VEHICLES, models_for, parse, pct, ride_options};
 use crate::fail::CliError;
@@ -28,17 +32,42 @@ pub(super) const LIMIT_ID: &str = "ride_limited_speed";
 const TERRAINS: [&str; 4] = ["belgian-pave", "pasture", "plowed-field", "mvee-random"];
 /// The band of Tables 5.6–5.13 and of the ride-limited speed, Hz.
 const BAND_HZ: (f64, f64) = (0.1, 10.0);
-/// The speeds of Tables 5.6–5.13, km/h; also the sweep of the ride-limited speed.
+/// The speeds of Tables 5.6–5.13, km/h.
 const SPEEDS_KMH: [f64; 8] = [5.0, 10.0, 15.0, 20.0, 25.0, 30.0, 35.0, 40.0];
+
+/// The speed sweep of the ride-limited speed, km/h: that of `trackride ride-limit` by default,
+/// so that the report's speeds and windows are the command's.
+fn limit_speeds() -> Result<Vec<f64>, CliError> {
+    crate::commands::parse_grid(crate::commands::study::DEFAULT_LIMIT_SPEEDS).map(|g| g.0).map_err(CliError::Failure)
+}
 /// The terrain whose roughness is scaled for the ride-limited speed against roughness.
 const ROUGHNESS_TERRAIN: &str = "pasture";
 
-/// The options of absorbed power in [`BAND_HZ`] only: [`ride_options`], with the bins ending at
-/// the band's top where that changes no value in the band. The per-bin readings (the thesis's,
-/// the linear model) compute each bin independently of the others; the statistical reading's
-/// coefficients depend on the whole spectrum, so it keeps every bin, as does any other reading.
+/// The options of the results without a published thesis value: the physical reading (the
+/// statistical linearization, which agrees with direct integration of the nonlinear model to
+/// 2 %), with the bins and element options of [`ride_options`]: the options of `trackride ride`
+/// and `trackride ride-limit` by default.
+fn physical_options() -> RandomOptions {
+    RandomOptions { linearization: RandomLinearization::Statistical, ..ride_options() }
+}
+
+/// The label of a section's reading, for titles and first notes.
+fn reading_label(o: &RandomOptions) -> &'static str {
+    match o.linearization {
+        RandomLinearization::Statistical => "statistical reading",
+        RandomLinearization::Harmonic { .. } => "harmonic reading",
+        RandomLinearization::Thesis => "thesis's eq 4.59 reading",
+        RandomLinearization::Linear(_) => "linear model",
+    }
+}
+
+/// The options of absorbed power in [`BAND_HZ`] only: [`physical_options`], with the bins
+/// ending at the band's top where that changes no value in the band. The per-bin readings (the
+/// harmonic and the thesis's, the linear model) compute each bin independently of the others;
+/// the statistical reading's coefficients depend on the whole spectrum, so it keeps every bin,
+/// as does any other reading.
 fn band_options() -> RandomOptions {
-    let o = ride_options();
+    let o = physical_options();
     match o.linearization {
         RandomLinearization::Thesis | RandomLinearization::Harmonic { .. } | RandomLinearization::Linear(_) => {
             RandomOptions { max_hz: BAND_HZ.1.min(o.max_hz), ..o }
@@ -215,7 +244,11 @@ pub(super) fn absorbed_power_tables() -> Result<(Section, Vec<Placed>), CliError
             status.as_str().into(),
         ]);
     }
-    let mut notes: Vec<String> = TABLES_5_2_TO_5_5.notes().iter().map(|s| s.to_string()).collect();
+    let mut notes = vec![format!(
+        "Reading: the {} (trackride_w), chosen because it reproduces these published tables best; the statistical_w column is the physical, statistical reading (the default of trackride ride, used by the sections without published values below) and linear_w the linear model.",
+        reading_label(&ride_options())
+    )];
+    notes.extend(TABLES_5_2_TO_5_5.notes().iter().map(|s| s.to_string()));
     notes.push(format!(
         "trackride: {}; 'linear' is the linear model with nominal damping; 'statistical' the Gaussian equivalent linearization from the total rms response (the reading that agrees with direct integration over a synthesized terrain, 2 % for the A1 Model IV on pasture, where the thesis's own value is 30 % higher). Tolerance {:.0} %, as in the tests; known deviations are the classes of tests/data/known_deviations_absorbed_power.csv:",
         reading(&ride_options()),
@@ -227,10 +260,30 @@ pub(super) fn absorbed_power_tables() -> Result<(Section, Vec<Placed>), CliError
             r["models"], r["vehicles"], r["terrains"], r["axes"], r["bands"], r["min_pct"], r["max_pct"], r["reason"]
         )
     }));
-    notes.push("Eq 4.59 as printed (per-bin rms amplitudes, sub-millimetre) gives medians of 31 / 27 / 59 / 54 %: friction's equivalent damping then dominates. The harmonic reading's fixed amplitude is a finding about the published numbers (the tracked models on the rough terrains match within 10 % below 10 Hz), not a derivation of eq 4.59.".into());
+    let within = statuses.iter().filter(|st| **st == Status::Within).count();
+    // The tracked models (II, IV) on the rough terrains below 10 Hz.
+    let tracked: Vec<bool> = rows
+        .iter()
+        .zip(&statuses)
+        .filter(|(r, _)| {
+            ["II", "IV"].contains(&r["model"]) && r["terrain"] != "belgian-pave" && r["band_upper_hz"] == "10"
+        })
+        .map(|(_, st)| *st == Status::Within)
+        .collect();
+    notes.push(format!(
+        "Within {:.0} %: {within} of {} entries; those of the tracked models (II, IV) on the rough terrains (pasture, plowed field, MVEE) below 10 Hz: {} of {}.",
+        100.0 * TOLERANCE,
+        statuses.len(),
+        tracked.iter().filter(|w| **w).count(),
+        tracked.len()
+    ));
+    notes.push("Eq 4.59 as printed (per-bin rms amplitudes, sub-millimetre) gives medians of 31 / 27 / 59 / 54 %: friction's equivalent damping then dominates. The harmonic reading's fixed amplitude is a finding about the published numbers (see the count of the tracked models above), not a derivation of eq 4.59.".into());
     let section = Section {
         id: ABSORBED_POWER_ID,
-        title: "Tables 5.2-5.5: absorbed power at the driver's seat, 15 km/h".into(),
+        title: format!(
+            "Tables 5.2-5.5: absorbed power at the driver's seat, 15 km/h ({})",
+            reading_label(&ride_options())
+        ),
         notes,
         table,
         statuses,
@@ -333,13 +386,20 @@ pub(super) fn absorbed_power_vs_speed() -> Result<(Section, Vec<Placed>), CliErr
         }
     }
     let notes = vec![
+        format!(
+            "Reading: the {}, the physical one (it agrees with direct integration of the nonlinear model over a synthesized terrain to 2 %) and the default of trackride ride: these values have no published counterpart here, so they are not computed with the harmonic reading that Tables 5.2-5.5 are compared in. `trackride ride --vehicle V --model M --terrain T --speeds 5:40:5` prints them (total_10hz_w).",
+            reading_label(&band_options())
+        ),
         "Absorbed power at the driver's seat over 0.1-10 Hz (vertical, fore-aft and their sum, eq 5.7) of every model and preset on the thesis's four terrains from 5 to 40 km/h: the quantities of the thesis's Tables 5.6-5.9 (Model III) and 5.10-5.13 (Model IV) and Figs 5.5-5.13.".into(),
         "The thesis's values of those tables are not part of this repository's reference data (docs/thesis-reading.md#tables-not-transcribed), so only trackride's values are shown, without verdicts.".into(),
         format!("Random response: {}.", reading(&band_options())),
     ];
     let section = Section {
         id: VS_SPEED_ID,
-        title: "Tables 5.6-5.13: absorbed power at the driver's seat against speed, 0.1-10 Hz".into(),
+        title: format!(
+            "Tables 5.6-5.13: absorbed power at the driver's seat against speed, 0.1-10 Hz ({})",
+            reading_label(&band_options())
+        ),
         notes,
         table,
         statuses: Vec::new(),
@@ -365,11 +425,15 @@ fn speed_figure(cases: &[SpeedCase], model: ModelKind, vehicle: &str) -> Figure 
     Figure {
         id: format!("absorbed_power_vs_speed_{vehicle}_model_{}", model.as_str().to_ascii_lowercase()),
         caption: format!(
-            "Total absorbed power (vertical + fore-aft, 0.1-10 Hz) at the driver's seat of the {vehicle}, Model {model}, against speed on the thesis's four terrains{}, log scale.",
-            thesis_reference(model)
+            "Total absorbed power (vertical + fore-aft, 0.1-10 Hz) at the driver's seat of the {vehicle}, Model {model}, against speed on the thesis's four terrains{}, log scale; {}.",
+            thesis_reference(model),
+            reading_label(&band_options())
         ),
         chart: Chart::new(
-            format!("{vehicle} Model {model}: total absorbed power at the driver's seat, 0.1-10 Hz"),
+            format!(
+                "{vehicle} Model {model}: total absorbed power at the driver's seat, 0.1-10 Hz ({})",
+                reading_label(&band_options())
+            ),
             Axis::linear("speed (km/h)"),
             Axis::log("total absorbed power (W)"),
             series,
@@ -404,6 +468,7 @@ fn limit_cases() -> Result<Vec<LimitCase>, CliError> {
         jobs.extend(roughness_scales().into_iter().map(|s| (ModelKind::IV, vehicle, ROUGHNESS_TERRAIN, s)));
     }
     let options = limit_options();
+    let speeds = limit_speeds()?;
     jobs.into_par_iter()
         .map(|(model, vehicle, terrain_name, scale)| {
             let m = models_for(vehicle, model)?;
@@ -413,7 +478,7 @@ fn limit_cases() -> Result<Vec<LimitCase>, CliError> {
                 &terrain(terrain_name)?,
                 &options,
                 &PowerLimit { limit_w: DEFAULT_LIMIT_W, band_hz: BAND_HZ },
-                &SPEEDS_KMH,
+                &speeds,
                 &[scale],
             )
             .map_err(|e| failed(e.to_string()))?;
@@ -423,8 +488,8 @@ fn limit_cases() -> Result<Vec<LimitCase>, CliError> {
         .collect()
 }
 
-/// The ride-limited speed of a case, km/h: `None` when the power is above the limit already at
-/// the lowest speed or stays below it up to the highest.
+/// The ride-limited speed of a case for the figure, km/h: `None` when the power is above the
+/// limit already at the lowest speed or stays below it up to the highest.
 fn limited_speed(point: &RoughnessPoint) -> Option<f64> {
     if point.limit.above_at_lowest { None } else { point.limit.speed_kmh }
 }
@@ -432,51 +497,56 @@ fn limited_speed(point: &RoughnessPoint) -> Option<f64> {
 /// The ride-limited speed (6 W total, 0.1–10 Hz) of every model, preset and terrain, and its
 /// curve against roughness for Model IV on the scaled pasture.
 pub(super) fn ride_limited_speed() -> Result<(Section, Vec<Placed>), CliError> {
+    let speeds = limit_speeds()?;
     let cases = limit_cases()?;
-    let mut notes = limit_notes();
-    let figure = roughness_figure(&cases);
+    let mut notes = limit_notes(&cases, &speeds);
+    let figure = roughness_figure(&cases, &speeds);
     if figure.is_none() {
         notes.push(format!("No scaled {ROUGHNESS_TERRAIN} reaches the limit within the speed range: no figure."));
     }
     let section = Section {
         id: LIMIT_ID,
-        title: format!("Ride-limited speed ({DEFAULT_LIMIT_W} W absorbed power, 0.1-10 Hz)"),
+        title: format!(
+            "Ride-limited speed ({DEFAULT_LIMIT_W} W absorbed power, 0.1-10 Hz, {})",
+            reading_label(&limit_options())
+        ),
         notes,
-        table: limit_table(&cases),
+        table: limit_table(&cases, &speeds),
         statuses: Vec::new(),
     };
     Ok((section, figure.map(|f| (LIMIT_ID, f)).into_iter().collect()))
 }
 
-/// The table of the ride-limited speeds, with the power at both ends of the sweep.
-fn limit_table(cases: &[LimitCase]) -> TextTable {
-    let (lowest, highest) = (SPEEDS_KMH[0], SPEEDS_KMH[SPEEDS_KMH.len() - 1]);
-    let mut table = TextTable::new(&[
+/// The table of the ride-limited speeds, as `trackride ride-limit` prints them (the speed, every
+/// window over the limit and the note), with the power at both ends of the sweep.
+fn limit_table(cases: &[LimitCase], speeds: &[f64]) -> TextTable {
+    use crate::commands::study::{limit_note, windows_text};
+    let (lowest, highest) = (speeds[0], speeds[speeds.len() - 1]);
+    let mut table = TextTable { header: Vec::new(), rows: Vec::new() };
+    table.header = [
         "model",
         "vehicle",
         "terrain",
         "roughness_scale",
         "rms_elevation_cm",
         "ride_limited_speed_kmh",
-        "total_w_at_5_kmh",
-        "total_w_at_40_kmh",
-        "result",
-    ]);
+        "windows_above_limit_kmh",
+    ]
+    .map(String::from)
+    .to_vec();
+    table.header.extend([format!("total_w_at_{lowest}_kmh"), format!("total_w_at_{highest}_kmh"), "result".into()]);
     for c in cases {
-        let power_at =
-            |v: f64| c.point.limit.sweep.iter().find(|(s, _)| *s == v).map_or("-".into(), |(_, p)| sig(*p, 4));
-        let result = match (c.point.limit.above_at_lowest, limited_speed(&c.point)) {
-            (true, _) => format!("above {DEFAULT_LIMIT_W} W already at {lowest} km/h"),
-            (false, Some(_)) => format!("reaches {DEFAULT_LIMIT_W} W"),
-            (false, None) => format!("below {DEFAULT_LIMIT_W} W up to {highest} km/h"),
-        };
+        let limit = &c.point.limit;
+        let power_at = |v: f64| limit.sweep.iter().find(|(s, _)| *s == v).map_or("-".into(), |(_, p)| sig(*p, 4));
+        let result = limit_note(limit, DEFAULT_LIMIT_W);
         table.push(vec![
             c.model.to_string(),
             c.vehicle.into(),
             c.terrain.into(),
             sig(c.point.scale, 3),
             sig(100.0 * c.point.rms_elevation_m, 3),
-            limited_speed(&c.point).map_or("-".into(), |v| format!("{v:.2}")),
+            limit.speed_kmh.map_or("-".into(), |v| format!("{v:.2}")),
+            windows_text(limit),
             power_at(lowest),
             power_at(highest),
             result,
@@ -485,13 +555,29 @@ fn limit_table(cases: &[LimitCase]) -> TextTable {
     table
 }
 
-/// The notes of the ride-limited-speed section.
-fn limit_notes() -> Vec<String> {
-    let (lowest, highest) = (SPEEDS_KMH[0], SPEEDS_KMH[SPEEDS_KMH.len() - 1]);
+/// The notes of the ride-limited-speed section, with the counts of the cases at roughness 1.
+fn limit_notes(cases: &[LimitCase], speeds: &[f64]) -> Vec<String> {
+    let (lowest, highest) = (speeds[0], speeds[speeds.len() - 1]);
+    let step = speeds.get(1).map_or(0.0, |v| v - lowest);
     let scales = roughness_scales();
+    let main: Vec<&LimitCase> = cases.iter().filter(|c| c.point.scale == 1.0).collect();
+    let count = |f: &dyn Fn(&LimitCase) -> bool| main.iter().filter(|c| f(c)).count();
+    let reached = count(&|c| c.point.limit.speed_kmh.is_some());
+    let at_lowest = count(&|c| c.point.limit.above_at_lowest);
+    let several = count(&|c| c.point.limit.windows.len() > 1);
+    let falls_back = count(&|c| c.point.limit.windows.iter().any(|w| !w.to_highest));
     vec![
-        format!("The ride-limited speed: the lowest speed at which the total absorbed power at the driver's seat (vertical + fore-aft, 0.1-10 Hz) reaches {DEFAULT_LIMIT_W} W, found by trackride's ride-limit (sweep {lowest}-{highest} km/h by 5 km/h, then bisection to 0.01 km/h), for every model, preset and terrain (roughness scale 1), then for Model IV of each preset on the {ROUGHNESS_TERRAIN} with its roughness coefficient scaled by {:.2}-{:.2} (rms elevation over 0.05-5 cycles/m).", scales[0], scales[scales.len() - 1]),
-        format!("'-' where the power is above {DEFAULT_LIMIT_W} W already at {lowest} km/h (ride-limited below the sweep, even where the power dips under the limit and crosses it again higher up) or stays below it up to {highest} km/h."),
+        format!(
+            "Reading: the {}, the physical one and the default of trackride ride-limit; the thesis publishes no ride-limited speed, so the harmonic reading of Tables 5.2-5.5 is not used here. Each row is what `trackride ride-limit --vehicle V --model M --terrain T [--roughness-scales S]` prints.",
+            reading_label(&limit_options())
+        ),
+        format!("The ride-limited speed: the lowest speed at which the total absorbed power at the driver's seat (vertical + fore-aft, 0.1-10 Hz) reaches {DEFAULT_LIMIT_W} W, found by trackride's ride-limit (its default sweep {lowest}-{highest} km/h by {step} km/h, then bisection to 0.01 km/h), for every model, preset and terrain (roughness scale 1), then for Model IV of each preset on the {ROUGHNESS_TERRAIN} with its roughness coefficient scaled by {:.2}-{:.2} (rms elevation over 0.05-5 cycles/m).", scales[0], scales[scales.len() - 1]),
+        format!("windows_above_limit_kmh lists every speed window of the sweep in which the power is at or above {DEFAULT_LIMIT_W} W ('<=' open at {lowest} km/h, '>=' still open at {highest} km/h); a power that falls back below the limit and crosses it again has several. A window narrower than the sweep's {step} km/h spacing can be missed."),
+        format!(
+            "Of the {} cases at roughness scale 1: {reached} reach {DEFAULT_LIMIT_W} W within the sweep ({at_lowest} of them already at {lowest} km/h, where the ride-limited speed is the sweep's lowest speed: the vehicle is limited at or below it), {} do not reach it up to {highest} km/h; {falls_back} fall back below the limit at a higher speed, {several} of them with more than one window above it.",
+            main.len(),
+            main.len() - reached
+        ),
         "The thesis cites the six-watt limit in its review (Hoogterp [7], Chapter 1) but computes no ride-limited speed; only trackride's values are shown.".into(),
         format!("Random response: {}.", reading(&limit_options())),
     ]
@@ -499,7 +585,7 @@ fn limit_notes() -> Vec<String> {
 
 /// Ride-limited speed against rms elevation, Model IV on the scaled pasture, a series per
 /// preset; `None` if no point reaches the limit within the sweep.
-fn roughness_figure(cases: &[LimitCase]) -> Option<Figure> {
+fn roughness_figure(cases: &[LimitCase], speeds: &[f64]) -> Option<Figure> {
     let series: Vec<Series> = VEHICLES
         .iter()
         .enumerate()
@@ -522,12 +608,16 @@ fn roughness_figure(cases: &[LimitCase]) -> Option<Figure> {
     Some(Figure {
         id: "ride_limited_speed_vs_roughness".into(),
         caption: format!(
-            "Ride-limited speed ({DEFAULT_LIMIT_W} W total absorbed power, 0.1-10 Hz) of the three presets in Model IV against the rms elevation of the {ROUGHNESS_TERRAIN} spectrum scaled in roughness; roughnesses at which the limit is exceeded already at {} km/h or not reached by {} km/h are left out.",
-            SPEEDS_KMH[0],
-            SPEEDS_KMH[SPEEDS_KMH.len() - 1]
+            "Ride-limited speed ({DEFAULT_LIMIT_W} W total absorbed power, 0.1-10 Hz, {}) of the three presets in Model IV against the rms elevation of the {ROUGHNESS_TERRAIN} spectrum scaled in roughness; roughnesses at which the limit is exceeded already at {} km/h or not reached by {} km/h are left out.",
+            reading_label(&limit_options()),
+            speeds[0],
+            speeds[speeds.len() - 1]
         ),
         chart: Chart::new(
-            format!("Model IV on scaled {ROUGHNESS_TERRAIN}: ride-limited speed ({DEFAULT_LIMIT_W} W)"),
+            format!(
+                "Model IV on scaled {ROUGHNESS_TERRAIN}: ride-limited speed ({DEFAULT_LIMIT_W} W, {})",
+                reading_label(&limit_options())
+            ),
             Axis::linear("rms elevation, 0.05-5 cycles/m (cm)"),
             Axis::linear_from_zero("ride-limited speed (km/h)"),
             series,
