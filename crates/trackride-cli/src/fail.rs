@@ -44,9 +44,58 @@ impl From<ModelError> for CliError {
     }
 }
 
+impl From<trackride::transient::TransientError> for CliError {
+    /// A failed solve (diverged, or stopped by the run limits: a stiff element, a collapsed
+    /// step, the wall clock) exits with 1; a refused option with 2.
+    fn from(e: trackride::transient::TransientError) -> Self {
+        if e.is_failed_solve() { CliError::Failure(e.to_string()) } else { CliError::BadInput(e.to_string()) }
+    }
+}
+
+impl From<trackride::frequency::SolveError> for CliError {
+    /// A frequency response that cannot be solved is a failed solve (exit 1); one whose matrix
+    /// is not finite comes from a value beyond the floating-point range: bad input (exit 2).
+    fn from(e: trackride::frequency::SolveError) -> Self {
+        match e.cause {
+            trackride::frequency::SolveCause::NonFinite => CliError::BadInput(e.to_string()),
+            trackride::frequency::SolveCause::Singular => CliError::Failure(e.to_string()),
+        }
+    }
+}
+
+impl From<trackride::random::RandomError> for CliError {
+    /// A frequency response that cannot be solved is a failed solve (exit 1); an impossible
+    /// option, speed or spectrum bad input (exit 2).
+    fn from(e: trackride::random::RandomError) -> Self {
+        match e {
+            trackride::random::RandomError::Solve(s) => s.into(),
+            _ => CliError::BadInput(e.to_string()),
+        }
+    }
+}
+
+impl From<trackride::ride::quality::QualityError> for CliError {
+    /// As the random response's errors; a non-finite result or a failed time-domain run is a
+    /// failed solve (exit 1), an impossible terrain or band bad input (exit 2).
+    fn from(e: trackride::ride::quality::QualityError) -> Self {
+        use trackride::ride::quality::QualityError as Q;
+        match e {
+            Q::Random(r) => r.into(),
+            Q::Simulation(t) => t.into(),
+            Q::Ride(_) | Q::Terrain(_) => CliError::BadInput(e.to_string()),
+            Q::Transient(_) | Q::NonFinite { .. } => CliError::Failure(e.to_string()),
+        }
+    }
+}
+
 impl From<ModalError> for CliError {
+    /// A non-finite matrix (a value beyond the floating-point range) is bad input, exit 2; any
+    /// other failure of the analysis (ill-conditioned, not converged) a failed solve, exit 1.
     fn from(e: ModalError) -> Self {
-        CliError::Failure(format!("modal analysis failed: {e}"))
+        match e {
+            ModalError::NonFinite { .. } => CliError::BadInput(format!("modal analysis refused: {e}")),
+            _ => CliError::Failure(format!("modal analysis failed: {e}")),
+        }
     }
 }
 

@@ -6,11 +6,16 @@
 mod commands;
 mod fail;
 mod html;
+mod inputs;
 mod output;
+mod output_dir;
 mod plot;
 mod reference;
+mod run_info;
 mod studies;
 mod sweep_file;
+mod sweep_stream;
+mod temp;
 mod warn;
 
 use clap::{Parser, Subcommand};
@@ -80,6 +85,7 @@ enum Command {
 
 fn main() {
     let cli = Cli::parse();
+    temp::install_handler();
     let result = match cli.command {
         Command::Vehicle { action } => commands::vehicle::run(action),
         Command::Modes(args) => commands::modes::run(&args),

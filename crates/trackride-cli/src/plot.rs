@@ -19,6 +19,8 @@ use std::sync::OnceLock;
 pub const WIDTH: u32 = 800;
 /// Height of a PNG or SVG chart, pixels.
 pub const HEIGHT: u32 = 500;
+/// Height of the footer line (what was run) under a chart, px.
+const FOOTER_HEIGHT: u32 = 18;
 
 const FONT_BYTES: &[u8] = include_bytes!("../assets/DejaVuSans.ttf");
 
@@ -157,6 +159,9 @@ pub struct Chart {
     pub y: Axis,
     /// Series in legend order.
     pub series: Vec<Series>,
+    /// A line under the plot saying what was run (trackride version, vehicle, model, input,
+    /// overrides), if any.
+    pub footer: Option<String>,
 }
 
 /// Output format, chosen by the file extension.
@@ -191,7 +196,13 @@ fn failure(e: impl std::fmt::Display) -> CliError {
 impl Chart {
     /// A line chart with the given axes and series.
     pub fn new(title: impl Into<String>, x: Axis, y: Axis, series: Vec<Series>) -> Self {
-        Chart { title: title.into(), x, y, series }
+        Chart { title: title.into(), x, y, series, footer: None }
+    }
+
+    /// The chart with `footer` drawn under it in small type (what was run).
+    pub fn with_footer(mut self, footer: impl Into<String>) -> Self {
+        self.footer = Some(footer.into());
+        self
     }
 
     /// A grouped bar chart: one group of bars per name in `groups` (the categories of the x
@@ -253,6 +264,20 @@ impl Chart {
         }
     }
 
+    /// The footer line, shrunk to fit the width.
+    fn draw_footer<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>, text: &str) -> Result<(), CliError> {
+        let mut size = 12.0;
+        loop {
+            let style = TextStyle::from(("sans-serif", size).into_font()).color(&RGBColor(90, 90, 90));
+            let (w, _) = area.estimate_text_size(text, &style).map_err(failure)?;
+            if w + 16 <= WIDTH || size <= 7.0 {
+                area.draw_text(text, &style, (8, 2)).map_err(failure)?;
+                return Ok(());
+            }
+            size -= 0.5;
+        }
+    }
+
     fn visible(&self, axis: &Axis, pick: fn(&(f64, f64)) -> f64) -> Vec<f64> {
         self.series
             .iter()
@@ -261,8 +286,16 @@ impl Chart {
             .collect()
     }
 
-    fn render<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), CliError> {
-        root.fill(&WHITE).map_err(failure)?;
+    fn render<DB: DrawingBackend>(&self, whole: &DrawingArea<DB, Shift>) -> Result<(), CliError> {
+        whole.fill(&WHITE).map_err(failure)?;
+        let (root, footer_area) = match &self.footer {
+            Some(_) => whole.split_vertically(HEIGHT - FOOTER_HEIGHT),
+            None => whole.split_vertically(HEIGHT),
+        };
+        if let Some(footer) = &self.footer {
+            self.draw_footer(&footer_area, footer)?;
+        }
+        let root = &root;
         let legend_style = TextStyle::from(("sans-serif", 14).into_font());
         let widest = self
             .series

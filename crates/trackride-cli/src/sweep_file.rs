@@ -3,10 +3,20 @@
 //!
 //! Both forms hold the same columns, `case`, `configuration`, the varied fields, `terrain`,
 //! `speed_kmh`, the metrics and `error`, and the same identity: the sweep's case count and
-//! fingerprint and the shard's `i/N`. CSV keeps the identity in its first line
-//! (`# trackride sweep cases=… shards=… shard=… spec=…`), Parquet in the file's key-value
-//! metadata (`trackride.sweep.cases`, `…shards`, `…shard`, `…spec`). The output format follows
-//! the file name (`.parquet`, else CSV); an input's format is recognized from its content.
+//! fingerprint (the SHA-256 of everything its results depend on) and the shard's `i/N`; and
+//! the run line saying what was run ([`crate::run_info::RunInfo::line`]). CSV keeps the
+//! identity in its first line (`# trackride sweep cases=… shards=… shard=… spec=…`), the run
+//! line in the second (`# run: …`) and, once complete, ends with the line
+//! `# trackride sweep end rows=N sha256=…`: the row count and the SHA-256 of every byte above
+//! that line. Parquet keeps them in the file's key-value metadata (`trackride.sweep.cases`,
+//! `…shards`, `…shard`, `…spec`, `…run`, `…rows`, `…sha256`: the SHA-256 of the table's exact
+//! content, see [`SweepTable::digest`]). The plain CSV form ([`FileFormat::PlainCsv`]) holds
+//! only the header and the rows, and the rest in the sidecar `OUT.meta.json`. Reading checks
+//! them all: a file changed after trackride wrote it (a value edited, a row deleted or
+//! repeated, a cell emptied) is refused, naming the file and the line. Files of earlier
+//! trackride versions (a 16-digit fingerprint, no end line) are still read, with a warning
+//! that they cannot be checked. The output format follows the file name (`.parquet`, else
+//! CSV) and `--plain-csv`; an input's format is recognized from its content.
 
 use crate::fail::CliError;
 use crate::output::{TextTable, write_atomic};
@@ -32,6 +42,10 @@ pub enum FileFormat {
     Csv,
     /// Apache Parquet with the identity in the key-value metadata (feature `parquet`).
     Parquet,
+    /// CSV with only the header and the rows (readable by any CSV reader); the identity, the
+    /// run line and the SHA-256 of the CSV are in the sidecar `OUT.meta.json`
+    /// ([`meta_path`]).
+    PlainCsv,
 }
 
 impl FileFormat {
@@ -54,7 +68,7 @@ impl FileFormat {
     /// Where row `at` (see [`Row::at`]) of `file` in this format is, for messages.
     pub fn place(self, file: &Path, at: usize) -> String {
         match self {
-            FileFormat::Csv => format!("{}:{at}", file.display()),
+            FileFormat::Csv | FileFormat::PlainCsv => format!("{}:{at}", file.display()),
             FileFormat::Parquet => format!("{} (row {at})", file.display()),
         }
     }
@@ -109,6 +123,84 @@ pub struct Identity {
     pub spec: String,
 }
 
+/// Prefix of the CSV identity line.
+const IDENTITY_PREFIX: &str = "# trackride sweep ";
+
+/// Prefix of the CSV run line, the second line.
+pub const RUN_PREFIX: &str = "# run: ";
+
+/// Prefix of the CSV end line, the last line of a complete file.
+pub const END_PREFIX: &str = "# trackride sweep end ";
+
+/// SHA-256 of `data`, lower-case hex.
+pub fn sha256_hex(data: &[u8]) -> String {
+    use sha2::Digest;
+    hex(&sha2::Sha256::digest(data))
+}
+
+/// Lower-case hex of `bytes`.
+pub fn hex(bytes: &[u8]) -> String {
+    bytes.iter().map(|b| format!("{b:02x}")).collect()
+}
+
+/// The end line of a CSV result of `rows` rows whose bytes above the line have the SHA-256
+/// `sha256` (hex).
+pub fn end_line(rows: usize, sha256: &str) -> String {
+    format!("{END_PREFIX}rows={rows} sha256={sha256}\n")
+}
+
+/// The `# run: ` line of `run` (line breaks turned into spaces).
+fn run_line(run: &str) -> String {
+    format!("{RUN_PREFIX}{}\n", run.replace(['\r', '\n'], " "))
+}
+
+/// Whether `spec` is a fingerprint of this trackride (SHA-256, 64 hex digits): its files carry
+/// an end line (CSV) or a digest (Parquet, plain CSV) that reading checks. Earlier versions
+/// wrote a 16-digit FNV hash and no end line.
+pub fn checked_spec(spec: &str) -> bool {
+    spec.len() == 64 && spec.bytes().all(|b| b.is_ascii_digit() || (b'a'..=b'f').contains(&b))
+}
+
+/// The sidecar of a plain-CSV result `out`: `OUT.meta.json`.
+pub fn meta_path(out: &Path) -> std::path::PathBuf {
+    let mut name = out.file_name().map(|n| n.to_os_string()).unwrap_or_default();
+    name.push(".meta.json");
+    out.with_file_name(name)
+}
+
+/// Refuses (before any work) a plain-CSV output `out` whose sidecar name would be longer than a
+/// file name may be, or whose sidecar is an input or not a regular file.
+pub fn check_plain_output(out: &Path) -> Result<(), CliError> {
+    let meta = meta_path(out);
+    let len = meta.file_name().map_or(0, |n| n.len());
+    if len > crate::temp::NAME_MAX {
+        return Err(bad(format!(
+            "--plain-csv: the sidecar of {} would be named with {len} bytes, more than the {} a file name may have; shorten the name",
+            out.display(),
+            crate::temp::NAME_MAX
+        )));
+    }
+    crate::inputs::check_file(&meta)?;
+    crate::output::replaceable(&meta).map(|_| ())
+}
+
+/// Most bytes of a plain-CSV sidecar read.
+const META_CAP_BYTES: u64 = 1 << 24;
+
+/// The sidecar JSON of a plain-CSV result: the identity, the run line, the row count and the
+/// SHA-256 of the CSV file's bytes (`csv` its file name).
+pub fn plain_meta(identity: &Identity, run: Option<&str>, rows: usize, sha256: &str, csv: &str) -> String {
+    let doc = serde_json::json!({
+        "format": "trackride sweep, plain CSV",
+        "csv": csv,
+        "sweep": {"cases": identity.cases, "shards": identity.shards, "shard": identity.shard, "spec": identity.spec},
+        "run": run,
+        "rows": rows,
+        "sha256": sha256,
+    });
+    serde_json::to_string_pretty(&doc).unwrap_or_default() + "\n"
+}
+
 /// One row of a result table.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Row {
@@ -129,6 +221,8 @@ pub struct SweepTable {
     pub rows: Vec<Row>,
     /// The format the table was read from (CSV for a table built in memory).
     pub source: FileFormat,
+    /// What was run ([`crate::run_info::RunInfo::line`]); `None` in files of earlier versions.
+    pub run: Option<String>,
 }
 
 /// The kinds of the columns of a result file, from their names: `case`, `configuration`,
@@ -148,63 +242,204 @@ pub fn column_kinds(names: &[String]) -> Option<Vec<Kind>> {
 }
 
 impl SweepTable {
-    /// The CSV text: the identity line, the header and one line per row.
+    /// The CSV text of the complete file: [`SweepTable::csv_body`] and the end line.
     pub fn to_csv(&self) -> String {
+        let body = self.csv_body();
+        let end = end_line(self.rows.len(), &sha256_hex(body.as_bytes()));
+        body + &end
+    }
+
+    /// The CSV text without the end line: the identity line, the run line, the header and one
+    /// line per row (what a partial file holds).
+    pub fn csv_body(&self) -> String {
         let id = &self.identity;
         let mut text =
-            format!("# trackride sweep cases={} shards={} shard={} spec={}\n", id.cases, id.shards, id.shard, id.spec);
+            format!("{IDENTITY_PREFIX}cases={} shards={} shard={} spec={}\n", id.cases, id.shards, id.shard, id.spec);
+        if let Some(run) = &self.run {
+            text.push_str(&run_line(run));
+        }
+        text.push_str(&self.plain_csv());
+        text
+    }
+
+    /// The plain CSV: the header and one line per row.
+    pub fn plain_csv(&self) -> String {
         let mut table =
             TextTable { header: self.columns.iter().map(|(name, _)| name.clone()).collect(), rows: Vec::new() };
         for row in &self.rows {
             table.push(self.columns.iter().zip(&row.cells).map(|((_, kind), cell)| csv_cell(*kind, cell)).collect());
         }
-        text.push_str(&table.to_csv());
-        text
+        table.to_csv()
     }
 
-    /// Parses the CSV text of a result file; `file` names it in messages.
+    /// Parses the CSV text of a complete result file; `file` names it in messages. Its end
+    /// line must match the rows and the bytes above it (a file of an earlier version without
+    /// one is read as it is).
     pub fn from_csv(text: &str, file: &Path) -> Result<SweepTable, CliError> {
+        SweepTable::parse_csv(text, file, true)
+    }
+
+    /// Parses the first part of a CSV result file (a partial file, for `--resume`): no end
+    /// line needed, none checked.
+    pub fn from_csv_prefix(text: &str, file: &Path) -> Result<SweepTable, CliError> {
+        SweepTable::parse_csv(text, file, false)
+    }
+
+    fn parse_csv(text: &str, file: &Path, complete: bool) -> Result<SweepTable, CliError> {
+        let shown = file.display();
         let first = text.lines().next().unwrap_or_default();
-        let not_ours = || bad(format!("{}: not a trackride sweep file (first line `{first}`)", file.display()));
+        let not_ours = || bad(format!("{shown}: not a trackride sweep file (first line `{first}`)"));
+        if !first.starts_with(IDENTITY_PREFIX) {
+            return Err(not_ours());
+        }
         let field = |key: &str| first.split_whitespace().find_map(|w| w.strip_prefix(key)).map(str::to_string);
         let number = |key: &str| field(key).and_then(|c| c.parse::<usize>().ok());
         let (Some(cases), Some(spec)) = (number("cases="), field("spec=")) else { return Err(not_ours()) };
         let identity =
             Identity { cases, shards: number("shards=").unwrap_or(1), shard: number("shard=").unwrap_or(1), spec };
-        let body = text.split_once('\n').map_or("", |(_, rest)| rest);
+        if !(1..=identity.shards).contains(&identity.shard) {
+            return Err(not_ours());
+        }
+        let mut rest = text.split_once('\n').map_or("", |(_, rest)| rest);
+        let mut first_line = 2;
+        let mut run = None;
+        if let Some(line) = rest.strip_prefix(RUN_PREFIX) {
+            let (line, after) = line.split_once('\n').unwrap_or((line, ""));
+            run = Some(line.trim_end_matches('\r').to_string());
+            rest = after;
+            first_line = 3;
+        }
+        // The end line: the last line, if it is one.
+        let trimmed = rest.strip_suffix('\n').unwrap_or(rest);
+        let last_start = trimmed.rfind('\n').map_or(0, |i| i + 1);
+        let (body, end) = if trimmed[last_start..].starts_with(END_PREFIX) {
+            (&rest[..last_start], Some(&trimmed[last_start..]))
+        } else {
+            (rest, None)
+        };
         let mut records =
-            csv_records(body, 2).map_err(|line| bad(format!("{}:{line}: unclosed quote", file.display())))?;
+            csv_records(body, first_line).map_err(|line| bad(format!("{shown}:{line}: unclosed quote")))?;
         if records.is_empty() {
-            return Err(bad(format!("{}: no header line", file.display())));
+            return Err(bad(format!("{shown}: no header line")));
         }
-        let (_, names) = records.remove(0);
-        let kinds = column_kinds(&names)
-            .ok_or_else(|| bad(format!("{}:2: not the columns of a trackride sweep", file.display())))?;
-        let mut rows = Vec::with_capacity(records.len());
-        for (line, cells) in records {
-            if cells.len() != names.len() {
-                return Err(bad(format!("{}:{line}: {} cells, expected {}", file.display(), cells.len(), names.len())));
+        let (header_line, names) = records.remove(0);
+        let (kinds, rows) = parse_records(records, &names, header_line, file)?;
+        let table = SweepTable {
+            identity,
+            columns: names.into_iter().zip(kinds).collect(),
+            rows,
+            source: FileFormat::Csv,
+            run,
+        };
+        if !complete {
+            return Ok(table);
+        }
+        table.check_rows(file)?;
+        let Some(end) = end else {
+            if checked_spec(&table.identity.spec) {
+                return Err(bad(format!(
+                    "{shown}: no end line (`{END_PREFIX}rows=… sha256=…`): not a complete result as trackride writes it: a partial file of an interrupted run (complete it with the same command and --resume), a cut copy or an edited file"
+                )));
             }
-            let cells = cells
-                .into_iter()
-                .zip(&kinds)
-                .zip(&names)
-                .map(|((cell, kind), name)| {
-                    parse_cell(*kind, cell).ok_or_else(|| match kind {
-                        Kind::Case => bad(format!("{}:{line}: no case number", file.display())),
-                        _ => bad(format!("{}:{line}: column {name}: not a number", file.display())),
-                    })
-                })
-                .collect::<Result<Vec<_>, _>>()?;
-            rows.push(Row { at: line, cells });
+            return Ok(table);
+        };
+        let above = text.len() - (rest.len() - last_start);
+        let line = text[..above].matches('\n').count() + 1;
+        let end = end.trim_end_matches('\r');
+        let value = |key: &str| end.split_whitespace().find_map(|w| w.strip_prefix(key));
+        let (Some(rows), Some(sha256)) = (value("rows=").and_then(|r| r.parse::<usize>().ok()), value("sha256="))
+        else {
+            return Err(bad(format!("{shown}:{line}: a damaged end line `{end}`")));
+        };
+        if rows != table.rows.len() {
+            return Err(bad(format!(
+                "{shown}:{line}: the end line counts {rows} rows, the file holds {}: rows were deleted or added after trackride wrote it",
+                table.rows.len()
+            )));
         }
-        Ok(SweepTable { identity, columns: names.into_iter().zip(kinds).collect(), rows, source: FileFormat::Csv })
+        if sha256_hex(&text.as_bytes()[..above]) != sha256 {
+            return Err(bad(format!(
+                "{shown}:{line}: the content above the end line does not match its SHA-256: the file was changed after trackride wrote it (a value edited, a cell emptied, its line endings converted?); rerun the sweep or its shard"
+            )));
+        }
+        Ok(table)
     }
 
-    /// The table as `format` bytes.
+    /// The SHA-256 (hex) of the table's exact content: identity, run line, columns and every
+    /// cell (numbers by their bits), as the Parquet form's metadata holds it.
+    #[cfg_attr(not(feature = "parquet"), allow(dead_code))]
+    pub fn digest(&self) -> String {
+        use sha2::Digest;
+        let mut h = sha2::Sha256::new();
+        let id = &self.identity;
+        h.update(format!("trackride sweep {} {} {} {}\n", id.cases, id.shards, id.shard, id.spec));
+        match &self.run {
+            Some(run) => h.update(format!("run {}:{run}\n", run.len())),
+            None => h.update("no run\n"),
+        }
+        for (name, kind) in &self.columns {
+            h.update(format!("column {}:{name} {kind:?}\n", name.len()));
+        }
+        for row in &self.rows {
+            for cell in &row.cells {
+                match cell {
+                    Cell::Index(i) => h.update(format!("i{i},")),
+                    Cell::Number(v) => h.update(format!("n{:016x},", v.to_bits())),
+                    Cell::Text(t) => h.update(format!("t{}:{t},", t.len())),
+                    Cell::Empty => h.update("e,"),
+                }
+            }
+            h.update("\n");
+        }
+        hex(&h.finalize())
+    }
+
+    /// Checks that a complete file holds every case of its shard once, in order (as trackride
+    /// writes them: shard i of N the cases i−1, i−1+N, …), naming the line of the first row
+    /// that is not.
+    pub fn check_rows(&self, file: &Path) -> Result<(), CliError> {
+        let Identity { cases, shards, shard, .. } = self.identity;
+        if !(1..=shards).contains(&shard) {
+            return Err(bad(format!("{}: shard {shard}/{shards}: not a shard trackride writes", file.display())));
+        }
+        let mut expected = (shard - 1..cases).step_by(shards.max(1));
+        let mut previous: Option<usize> = None;
+        for row in &self.rows {
+            let place = self.source.place(file, row.at);
+            let Some(&Cell::Index(index)) = row.cells.first() else {
+                return Err(bad(format!("{place}: no case number")));
+            };
+            let why = match expected.next() {
+                Some(e) if e == index => {
+                    previous = Some(index);
+                    continue;
+                }
+                _ if previous == Some(index) => format!("case {index} again: a repeated row"),
+                Some(e) => format!(
+                    "case {index} where case {e} comes (shard {shard}/{shards} holds the cases {}, {}, … in order): a row deleted or added, or a case number edited",
+                    shard - 1,
+                    shard - 1 + shards
+                ),
+                None => format!("case {index} after the shard's last case: a row added"),
+            };
+            return Err(bad(format!("{place}: {why}")));
+        }
+        if let Some(e) = expected.next() {
+            let after = previous.map_or("no row".to_string(), |p| format!("case {p}"));
+            return Err(bad(format!(
+                "{}: ends after {after}, without case {e} and the shard's later cases: rows deleted, or a cut file",
+                file.display()
+            )));
+        }
+        Ok(())
+    }
+
+    /// The table as `format` bytes (for [`FileFormat::PlainCsv`] the CSV file, without its
+    /// sidecar).
     pub fn to_bytes(&self, format: FileFormat) -> Result<Vec<u8>, CliError> {
         match format {
             FileFormat::Csv => Ok(self.to_csv().into_bytes()),
+            FileFormat::PlainCsv => Ok(self.plain_csv().into_bytes()),
             #[cfg(feature = "parquet")]
             FileFormat::Parquet => parquet_form::to_parquet(self),
             #[cfg(not(feature = "parquet"))]
@@ -214,26 +449,154 @@ impl SweepTable {
 }
 
 /// Writes `table` to `path` completely or not at all, in `format` (see
-/// [`FileFormat::for_output`]).
+/// [`FileFormat::for_output`]); a plain CSV's sidecar ([`meta_path`]) first, then the CSV.
 pub fn write(path: &Path, table: &SweepTable, format: FileFormat) -> Result<(), CliError> {
     match format {
         FileFormat::Csv => write_atomic(path, &table.to_csv()),
         FileFormat::Parquet => crate::output::write_atomic_bytes(path, &table.to_bytes(format)?),
+        FileFormat::PlainCsv => {
+            let data = table.plain_csv();
+            let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+            let meta = plain_meta(
+                &table.identity,
+                table.run.as_deref(),
+                table.rows.len(),
+                &sha256_hex(data.as_bytes()),
+                &name,
+            );
+            write_atomic(&meta_path(path), &meta)?;
+            write_atomic(path, &data)
+        }
     }
 }
 
-/// Reads a result file, CSV or Parquet (recognized by its first bytes).
+/// Reads a complete result file, CSV, plain CSV with its sidecar or Parquet (recognized by
+/// their content), at most [`trackride::io::SWEEP_RESULT_CAP_BYTES`] (1 GiB) of a regular file;
+/// a UTF-8 byte-order mark before a CSV is ignored. Refuses a file changed after trackride
+/// wrote it (see the module documentation); warns that a file of an earlier version cannot be
+/// checked.
 pub fn read(path: &Path) -> Result<SweepTable, CliError> {
-    let data = std::fs::read(path).map_err(|e| bad(format!("cannot read {}: {e}", path.display())))?;
-    if data.starts_with(PARQUET_MAGIC) {
-        #[cfg(feature = "parquet")]
-        return parquet_form::from_parquet(data, path);
-        #[cfg(not(feature = "parquet"))]
-        return Err(without_parquet(&format!("cannot read {}", path.display())));
+    crate::inputs::register(path);
+    let data = trackride::io::read_capped(path, trackride::io::SWEEP_RESULT_CAP_BYTES, "a sweep result file")
+        .map_err(|e| bad(format!("cannot read {}: {e}", path.display())))?;
+    let table = if data.starts_with(PARQUET_MAGIC) {
+        read_parquet(data, path)?
+    } else {
+        let text = String::from_utf8(data).map_err(|_| {
+            bad(format!("{}: not a trackride sweep file (neither UTF-8 CSV nor Parquet)", path.display()))
+        })?;
+        let text = text.strip_prefix('\u{feff}').unwrap_or(&text);
+        if text.starts_with(IDENTITY_PREFIX) { SweepTable::from_csv(text, path)? } else { read_plain(text, path)? }
+    };
+    if !checked_spec(&table.identity.spec) {
+        eprintln!(
+            "warning: {}: written by an earlier trackride (a 16-digit fingerprint, no end line): it cannot be checked for edits, and its fingerprint covers the vehicle's name, not its content",
+            path.display()
+        );
     }
-    let text = String::from_utf8(data)
-        .map_err(|_| bad(format!("{}: not a trackride sweep file (neither UTF-8 CSV nor Parquet)", path.display())))?;
-    SweepTable::from_csv(&text, path)
+    Ok(table)
+}
+
+#[cfg(feature = "parquet")]
+fn read_parquet(data: Vec<u8>, path: &Path) -> Result<SweepTable, CliError> {
+    parquet_form::from_parquet(data, path)
+}
+
+#[cfg(not(feature = "parquet"))]
+fn read_parquet(_data: Vec<u8>, path: &Path) -> Result<SweepTable, CliError> {
+    Err(without_parquet(&format!("cannot read {}", path.display())))
+}
+
+/// Reads the plain CSV `text` of `path` with its sidecar [`meta_path`]: the identity and run
+/// line from the sidecar, whose SHA-256 and row count the CSV must match.
+fn read_plain(text: &str, path: &Path) -> Result<SweepTable, CliError> {
+    let shown = path.display();
+    let first = text.lines().next().unwrap_or_default();
+    let meta = meta_path(path);
+    if std::fs::symlink_metadata(&meta).is_err() {
+        let hint = if first.starts_with("case,configuration,") {
+            format!(": a plain-CSV result (--plain-csv) is read with its sidecar {}, which is absent", meta.display())
+        } else {
+            String::new()
+        };
+        return Err(bad(format!("{shown}: not a trackride sweep file (first line `{first}`){hint}")));
+    }
+    crate::inputs::register(&meta);
+    let sidecar = meta.display();
+    let json = trackride::io::read_capped(&meta, META_CAP_BYTES, "a sweep result's sidecar")
+        .map_err(|e| bad(format!("cannot read {sidecar}: {e}")))?;
+    let doc: serde_json::Value = serde_json::from_slice(&json)
+        .map_err(|e| bad(format!("{sidecar}: not the sidecar of a trackride sweep result: {e}")))?;
+    let number = |v: &serde_json::Value| v.as_u64().and_then(|n| usize::try_from(n).ok());
+    let sweep = &doc["sweep"];
+    let (Some(cases), Some(shards), Some(shard), Some(spec), Some(rows), Some(sha256)) = (
+        number(&sweep["cases"]),
+        number(&sweep["shards"]),
+        number(&sweep["shard"]),
+        sweep["spec"].as_str(),
+        number(&doc["rows"]),
+        doc["sha256"].as_str(),
+    ) else {
+        return Err(bad(format!(
+            "{sidecar}: not the sidecar of a trackride sweep result (no sweep.cases, sweep.shards, sweep.shard, sweep.spec, rows and sha256)"
+        )));
+    };
+    let mut records = csv_records(text, 1).map_err(|line| bad(format!("{shown}:{line}: unclosed quote")))?;
+    if records.is_empty() {
+        return Err(bad(format!("{shown}: no header line")));
+    }
+    let (header_line, names) = records.remove(0);
+    let (kinds, parsed) = parse_records(records, &names, header_line, path)?;
+    let table = SweepTable {
+        identity: Identity { cases, shards, shard, spec: spec.to_string() },
+        columns: names.into_iter().zip(kinds).collect(),
+        rows: parsed,
+        source: FileFormat::PlainCsv,
+        run: doc["run"].as_str().map(str::to_string),
+    };
+    table.check_rows(path)?;
+    if rows != table.rows.len() {
+        return Err(bad(format!(
+            "{shown}: {} rows, its sidecar {sidecar} counts {rows}: rows were deleted or added after trackride wrote it",
+            table.rows.len()
+        )));
+    }
+    if sha256_hex(text.as_bytes()) != sha256 {
+        return Err(bad(format!(
+            "{shown}: its content does not match the SHA-256 in its sidecar {sidecar}: the file was changed after trackride wrote it (a value edited, a cell emptied, its line endings converted?), or the sidecar is another file's"
+        )));
+    }
+    Ok(table)
+}
+
+/// The column kinds of the header `names` (on line `header_line`) and the rows of `records`.
+fn parse_records(
+    records: Vec<(usize, Vec<String>)>,
+    names: &[String],
+    header_line: usize,
+    file: &Path,
+) -> Result<(Vec<Kind>, Vec<Row>), CliError> {
+    let kinds = column_kinds(names)
+        .ok_or_else(|| bad(format!("{}:{header_line}: not the columns of a trackride sweep", file.display())))?;
+    let mut rows = Vec::with_capacity(records.len());
+    for (line, cells) in records {
+        if cells.len() != names.len() {
+            return Err(bad(format!("{}:{line}: {} cells, expected {}", file.display(), cells.len(), names.len())));
+        }
+        let cells = cells
+            .into_iter()
+            .zip(&kinds)
+            .zip(names)
+            .map(|((cell, kind), name)| {
+                parse_cell(*kind, cell).ok_or_else(|| match kind {
+                    Kind::Case => bad(format!("{}:{line}: no case number", file.display())),
+                    _ => bad(format!("{}:{line}: column {name}: not a finite number", file.display())),
+                })
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        rows.push(Row { at: line, cells });
+    }
+    Ok((kinds, rows))
 }
 
 fn csv_cell(kind: Kind, cell: &Cell) -> String {
@@ -250,9 +613,10 @@ fn parse_cell(kind: Kind, text: String) -> Option<Cell> {
     match kind {
         Kind::Case => text.trim().parse().ok().map(Cell::Index),
         Kind::Label => Some(Cell::Text(text)),
-        Kind::Parameter => text.trim().parse().ok().map(Cell::Number),
+        // NaN, inf and numbers beyond f64 (1e999) are never results.
+        Kind::Parameter => text.trim().parse::<f64>().ok().filter(|v| v.is_finite()).map(Cell::Number),
         Kind::Metric if text.is_empty() => Some(Cell::Empty),
-        Kind::Metric => text.trim().parse().ok().map(Cell::Number),
+        Kind::Metric => text.trim().parse::<f64>().ok().filter(|v| v.is_finite()).map(Cell::Number),
         Kind::Error if text.is_empty() => Some(Cell::Empty),
         Kind::Error => Some(Cell::Text(text)),
     }
@@ -342,10 +706,11 @@ mod tests {
             ],
         };
         SweepTable {
-            identity: Identity { cases: 3, shards: 2, shard: 1, spec: "0123456789abcdef".into() },
+            identity: Identity { cases: 3, shards: 1, shard: 1, spec: "ab".repeat(32) },
             columns,
             rows: vec![ok(0, 1.0 / 3.0), ok(1, 2.5e-7), failed],
             source: FileFormat::Csv,
+            run: Some("trackride 0.1.0 sweep | vehicle m113a1 (preset)".into()),
         }
     }
 
@@ -376,14 +741,63 @@ mod tests {
     fn csv_round_trip_keeps_text_and_quoted_cells() {
         let t = table();
         let text = t.to_csv();
-        assert!(text.starts_with("# trackride sweep cases=3 shards=2 shard=1 spec=0123456789abcdef\n"), "{text}");
+        let identity = format!("# trackride sweep cases=3 shards=1 shard=1 spec={}\n", "ab".repeat(32));
+        assert!(text.starts_with(&format!("{identity}# run: trackride 0.1.0 sweep | vehicle")), "{text}");
         assert!(text.contains("\n0,,9000.5,pasture,15,3.333333333e-1,\n"), "{text}");
+        let body = t.csv_body();
+        assert_eq!(text, format!("{body}# trackride sweep end rows=3 sha256={}\n", sha256_hex(body.as_bytes())));
         let back = SweepTable::from_csv(&text, Path::new("t.csv")).unwrap();
         assert_eq!(back.identity, t.identity);
+        assert_eq!(back.run, t.run);
         assert_eq!(back.columns, t.columns);
-        assert_eq!(back.rows.iter().map(|r| r.at).collect::<Vec<_>>(), [3, 4, 5]);
+        assert_eq!(back.rows.iter().map(|r| r.at).collect::<Vec<_>>(), [4, 5, 6]);
         assert_eq!(back.to_csv(), text);
         assert_eq!(back.rows[2].cells, t.rows[2].cells);
+        // The plain form: the header and the rows only.
+        assert!(t.plain_csv().starts_with("case,configuration,hull.mass_kg,") && body.ends_with(&t.plain_csv()));
+    }
+
+    #[test]
+    fn the_end_line_is_checked() {
+        let text = table().to_csv();
+        let err = |text: &str| SweepTable::from_csv(text, Path::new("t.csv")).unwrap_err().to_string();
+        // Without it (a partial file): refused as a complete file, read as a prefix.
+        let body = table().csv_body();
+        assert!(err(&body).contains("t.csv: no end line"), "{}", err(&body));
+        assert_eq!(SweepTable::from_csv_prefix(&body, Path::new("t.csv")).unwrap().rows.len(), 3);
+        // A value changed, a row count changed.
+        let edited = text.replace("2.5e-7", "2.6e-7").replace("2.500000000e-7", "2.600000000e-7");
+        assert_ne!(edited, text);
+        assert!(err(&edited).contains("t.csv:8: the content above the end line does not match"), "{}", err(&edited));
+        let recounted = text.replace("end rows=3", "end rows=4");
+        assert!(
+            err(&recounted).contains("t.csv:8: the end line counts 4 rows, the file holds 3"),
+            "{}",
+            err(&recounted)
+        );
+        // A file of an earlier version (16-digit fingerprint, no run or end line) is read.
+        let legacy = "# trackride sweep cases=1 shards=1 shard=1 spec=0123456789abcdef\ncase,configuration,terrain,speed_kmh,error\n0,base,pasture,5,\n";
+        assert_eq!(SweepTable::from_csv(legacy, Path::new("old.csv")).unwrap().rows.len(), 1);
+    }
+
+    #[test]
+    fn a_complete_file_holds_its_shards_cases_in_order() {
+        let mut t = table();
+        t.identity.cases = 6;
+        t.identity.shards = 2;
+        let index = |t: &mut SweepTable, k: usize, i: usize| t.rows[k].cells[0] = Cell::Index(i);
+        index(&mut t, 1, 2);
+        index(&mut t, 2, 4);
+        assert!(t.check_rows(Path::new("t.csv")).is_ok());
+        index(&mut t, 2, 2);
+        let e = t.check_rows(Path::new("t.csv")).unwrap_err().to_string();
+        assert!(e.contains("case 2 again"), "{e}");
+        index(&mut t, 2, 5);
+        let e = t.check_rows(Path::new("t.csv")).unwrap_err().to_string();
+        assert!(e.contains("case 5 where case 4 comes"), "{e}");
+        t.rows.pop();
+        let e = t.check_rows(Path::new("t.csv")).unwrap_err().to_string();
+        assert!(e.contains("ends after case 2, without case 4"), "{e}");
     }
 
     #[test]
@@ -392,7 +806,11 @@ mod tests {
         let err =
             |body: &str| SweepTable::from_csv(&format!("{head}{body}"), Path::new("x.csv")).unwrap_err().to_string();
         assert!(err("0,,pasture,5,\nx,,pasture,5,\n").contains("x.csv:4: no case number"));
-        assert!(err("0,,pasture,fast,\n").contains("x.csv:3: column speed_kmh: not a number"));
+        assert!(err("0,,pasture,fast,\n").contains("x.csv:3: column speed_kmh: not a finite number"));
+        for number in ["NaN", "inf", "-inf", "1e999"] {
+            let e = err(&format!("0,,pasture,{number},\n"));
+            assert!(e.contains("x.csv:3: column speed_kmh: not a finite number"), "{number}: {e}");
+        }
         assert!(err("0,,pasture\n").contains("x.csv:3: 3 cells, expected 5"));
         assert!(err("0,\"open,pasture,5,\n").contains("x.csv:3: unclosed quote"));
         let e = SweepTable::from_csv("case,configuration\n", Path::new("y.csv")).unwrap_err().to_string();
@@ -421,6 +839,7 @@ mod tests {
         let back = parquet_form::from_parquet(bytes, Path::new("t.parquet")).unwrap();
         assert_eq!(back.source, FileFormat::Parquet);
         assert_eq!(back.identity, t.identity);
+        assert_eq!(back.run, t.run);
         assert_eq!(back.columns, t.columns);
         assert_eq!(back.rows.iter().map(|r| r.at).collect::<Vec<_>>(), [1, 2, 3]);
         // Full precision, empty cells and awkward text survive.
@@ -429,7 +848,7 @@ mod tests {
             t.rows.iter().map(|r| &r.cells).collect::<Vec<_>>()
         );
         // A table without rows is a valid file too.
-        let empty = SweepTable { rows: Vec::new(), ..t };
+        let empty = SweepTable { rows: Vec::new(), identity: Identity { cases: 0, ..t.identity.clone() }, ..t };
         let back = parquet_form::from_parquet(empty.to_bytes(FileFormat::Parquet).unwrap(), Path::new("e")).unwrap();
         assert!(back.rows.is_empty());
         assert_eq!(back.columns, empty.columns);
@@ -444,5 +863,11 @@ mod tests {
         assert!(e.to_string().contains("cut.parquet"), "{e}");
         bytes.truncate(4);
         assert!(parquet_form::from_parquet(bytes, Path::new("magic.parquet")).is_err());
+        // A value edited (the metadata kept) does not match the digest.
+        let mut edited = t.clone();
+        edited.rows[1].cells[5] = Cell::Number(2.6e-7);
+        let forged = parquet_form::encode_with_metadata_of(&edited, &t).unwrap();
+        let e = parquet_form::from_parquet(forged, Path::new("edited.parquet")).unwrap_err().to_string();
+        assert!(e.contains("edited.parquet: the content does not match its metadata trackride.sweep.sha256"), "{e}");
     }
 }

@@ -1,9 +1,10 @@
 //! Plausibility warnings (`trackride::plausibility`) on stderr, one `warning: ...` line each.
 //! They never change the exit code. Vehicle-level warnings are printed where a vehicle is loaded
-//! (`commands::load_vehicle`), model-level ones where a model is built ([`build_model`]),
-//! spectrum ones where a terrain spectrum is read (`commands::ride::terrain`).
+//! (`commands::load_vehicle`), model-level ones where a model is built (`ModelArgs::build`),
+//! spectrum ones where a terrain spectrum is read (`commands::ride::terrain`), and a tabulated
+//! spectrum's coverage of the analysed bins where the speeds are known
+//! (`commands::ride::check_coverage`).
 
-use crate::fail::CliError;
 use trackride::model::{ModelKind, RideModel};
 use trackride::plausibility::Warning;
 use trackride::terrain::spectrum::TerrainSpectrum;
@@ -24,13 +25,6 @@ pub fn vehicle(vehicle: &Vehicle) {
 /// Prints the model-level warnings of `model` ([`RideModel::warnings`]).
 pub fn model(model: &RideModel) {
     print(&format!("vehicle `{}`, ", model.vehicle.name), &model.warnings());
-}
-
-/// Builds `kind` for `vehicle` (as [`RideModel::new`]) and prints its model-level warnings.
-pub fn build_model(vehicle: &Vehicle, kind: ModelKind) -> Result<RideModel, CliError> {
-    let built = RideModel::new(vehicle, kind)?;
-    model(&built);
-    Ok(built)
 }
 
 /// Prints the model-level warnings of `kind` for `vehicle` if the model can be built (a sweep's

@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{SMALL_SWEEP, ok, scratch, stderr, trackride};
+use common::{SMALL_SWEEP, ok, scratch, stderr, trackride, without_run};
 use std::path::Path;
 use std::process::Command;
 
@@ -70,8 +70,9 @@ fn modes_table_and_json() {
     let wheel: Vec<f64> = modes[2..].iter().map(|m| m["undamped_hz"].as_f64().unwrap()).collect();
     assert!(wheel.windows(2).all(|w| w[0] >= w[1]), "{wheel:?}");
     let csv = ok(&["modes", "--vehicle", "m113a1", "--model", "2", "--format", "csv"]);
-    assert!(csv.starts_with("index,label,undamped_hz,damped_label,damped_hz,damping_ratio\n"));
-    assert_eq!(csv.lines().count(), 8);
+    assert!(csv.starts_with("# trackride "), "{csv}");
+    assert!(csv.lines().nth(1) == Some("index,label,undamped_hz,damped_label,damped_hz,damping_ratio"), "{csv}");
+    assert_eq!(csv.lines().count(), 9, "the run line, the header, 7 modes");
 }
 
 #[test]
@@ -107,7 +108,10 @@ fn bad_input_exits_2_with_a_message_and_no_backtrace() {
     let cases: Vec<(Vec<&str>, &str)> = vec![
         (vec!["modes", "--vehicle", "no-such-vehicle", "--model", "I"], "unknown vehicle `no-such-vehicle`"),
         (vec!["modes", "--vehicle", "m113a1", "--model", "V"], "unknown model"),
-        (vec!["modes", "--vehicle", "m113a1", "--model", "I", "--damping=-3"], "non-negative damping"),
+        (
+            vec!["modes", "--vehicle", "m113a1", "--model", "I", "--damping=-3"],
+            "a damping coefficient must not be negative",
+        ),
         (vec!["vehicle", "check", bad.to_str().unwrap()], "shock_absorbers[1].stations"),
         (vec!["vehicle", "check", "missing/file.toml"], "cannot read vehicle file"),
     ];
@@ -128,8 +132,8 @@ fn models_without_their_parts_are_refused() {
     let path = dir.join("wheeled.toml");
     let block = readme_vehicle_block()
         .replace(&readme_track_section(), "")
-        .replace("mass_tracked_kg = 8869.0", "")
-        .replace("pitch_inertia_tracked_kg_m2 = 18437.0", "");
+        .replace("track_share_kg = 518.0", "")
+        .replace("track_share_pitch_inertia_kg_m2 = 1077.0", "");
     std::fs::write(&path, block).unwrap();
     ok(&["modes", "--vehicle", path.to_str().unwrap(), "--model", "I"]);
     for model in ["II", "III", "IV"] {
@@ -152,34 +156,102 @@ fn readme_track_section() -> String {
     block[start..].to_string()
 }
 
+/// The `trackride` command lines of every ```sh block of the README, with `#` comments cut.
+fn readme_commands() -> Vec<String> {
+    let text = readme();
+    let mut commands = Vec::new();
+    let mut in_sh = false;
+    for line in text.lines() {
+        match line.trim_start() {
+            l if l.starts_with("```sh") => in_sh = true,
+            l if l.starts_with("```") => in_sh = false,
+            l if in_sh && l.starts_with("trackride ") => {
+                // A `#` outside quotes starts a comment.
+                let (mut quote, mut cut) = (None, l.len());
+                for (i, c) in l.char_indices() {
+                    match (quote, c) {
+                        (None, '\'' | '"') => quote = Some(c),
+                        (Some(q), c) if c == q => quote = None,
+                        (None, '#') => {
+                            cut = i;
+                            break;
+                        }
+                        _ => {}
+                    }
+                }
+                commands.push(l[..cut].trim().to_string());
+            }
+            _ => {}
+        }
+    }
+    commands
+}
+
+/// Characters a shell (zsh above all) expands outside quotes: `[`, `]`, `*`.
+fn unquoted_glob(command: &str) -> Option<char> {
+    let mut quote = None;
+    for c in command.chars() {
+        match (quote, c) {
+            (None, '\'' | '"') => quote = Some(c),
+            (Some(q), c) if c == q => quote = None,
+            (None, '[' | ']' | '*') => return Some(c),
+            _ => {}
+        }
+    }
+    None
+}
+
+/// Every command of the README runs as written, through a shell, in a scratch directory (with
+/// the README's vehicle as `my_tank.toml` and the workspace's `studies/`), and quotes what a
+/// shell would expand. Placeholders (`...`) and the Parquet lines (a cargo feature) are only
+/// checked for quoting.
 #[test]
 fn readme_commands_and_example_run() {
     let dir = scratch("readme");
-    let path = dir.join("my_apc.toml");
-    std::fs::write(&path, readme_vehicle_block()).unwrap();
+    std::fs::write(dir.join("my_tank.toml"), readme_vehicle_block()).unwrap();
+    let studies = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../studies");
+    std::os::unix::fs::symlink(&studies, dir.join("studies")).unwrap();
     for model in ["I", "II"] {
-        ok(&["modes", "--vehicle", path.to_str().unwrap(), "--model", model]);
+        ok(&["modes", "--vehicle", dir.join("my_tank.toml").to_str().unwrap(), "--model", model]);
     }
-    let text = readme();
-    let start = text.find("## Commands").unwrap();
-    let end = start + text[start..].find("```\n\n").unwrap();
+    let bin_dir = Path::new(env!("CARGO_BIN_EXE_trackride")).parent().unwrap().to_path_buf();
+    let path = format!("{}:{}", bin_dir.display(), std::env::var("PATH").unwrap_or_default());
     let mut ran = 0;
-    for line in text[start..end].lines().filter(|l| l.starts_with("trackride ")) {
-        let studies = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../studies");
-        let command = line
-            .split('#')
-            .next()
-            .unwrap()
-            .trim()
-            .replace("my_tank.toml", path.to_str().unwrap())
-            .replace(" studies/", &format!(" {}/", studies.display()));
-        let args: Vec<&str> = command.split_whitespace().skip(1).collect();
-        // Relative paths (outputs, shard files) resolve in the scratch directory.
-        let out = Command::new(env!("CARGO_BIN_EXE_trackride")).args(&args).current_dir(&dir).output().unwrap();
+    for command in readme_commands() {
+        assert_eq!(
+            unquoted_glob(&command),
+            None,
+            "README command `{command}`: quote `[`, `]` and `*` (zsh expands them)"
+        );
+        if command.contains("...") || command.contains(".parquet") {
+            continue;
+        }
+        let out = Command::new("sh").args(["-c", &command]).env("PATH", &path).current_dir(&dir).output().unwrap();
         assert!(out.status.success(), "README command `{command}` failed: {}", stderr(&out));
         ran += 1;
     }
-    assert_eq!(ran, 32, "README command list changed");
+    assert!(ran >= 32, "only {ran} README commands ran");
+}
+
+/// Each README example output (`Example, `trackride ...`:` above a text block) shows the
+/// columns the command prints.
+#[test]
+fn readme_example_outputs_show_the_real_columns() {
+    let text = readme();
+    let mut checked = 0;
+    for (i, _) in text.match_indices("Example, `trackride ") {
+        let rest = &text[i + "Example, `".len()..];
+        let command = &rest[..rest.find('`').unwrap()];
+        let block_start = rest.find("```text\n").unwrap() + "```text\n".len();
+        let block = &rest[block_start..block_start + rest[block_start..].find("```").unwrap()];
+        let args: Vec<&str> = command.split_whitespace().skip(1).collect();
+        let real = ok(&args);
+        // The table's header line (the second: the first says what was run).
+        let header = |t: &str| t.lines().nth(1).map(|l| l.split_whitespace().collect::<Vec<_>>().join(" "));
+        assert_eq!(header(block), header(&real), "README example of `{command}`");
+        checked += 1;
+    }
+    assert!(checked >= 1);
 }
 
 #[test]
@@ -205,7 +277,8 @@ fn transient_writes_channels_and_summary() {
     ]);
     assert!(text.contains("driver_vertical_acc_m_s2"), "{text}");
     let csv = std::fs::read_to_string(out.join("transient.csv")).unwrap();
-    assert!(csv.starts_with("time_s,driver_vertical_acc_m_s2,tire_force_1_n\n"));
+    assert!(csv.starts_with("# trackride "), "the run line first");
+    assert!(without_run(&csv).starts_with("time_s,driver_vertical_acc_m_s2,tire_force_1_n\n"));
     let summary: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
     let channels = summary["channels"].as_array().unwrap();
@@ -364,7 +437,8 @@ fn sweep_obstacle_metrics_match_the_transient_command() {
     let more = ["--terrains", "pasture", "--speeds", "15", "--metrics", "peak_driver_acc,driver_vdv"];
     ok(&[&sweep[..], &more[..], &["--out", csv.to_str().unwrap()]].concat());
     let text = std::fs::read_to_string(&csv).unwrap();
-    let row: Vec<f64> = text.lines().nth(2).unwrap().split(',').skip(5).take(2).map(|v| v.parse().unwrap()).collect();
+    // Lines: identity, run line, header, the row.
+    let row: Vec<f64> = text.lines().nth(3).unwrap().split(',').skip(5).take(2).map(|v| v.parse().unwrap()).collect();
     let run = dir.join("run");
     let transient = ["transient", "--vehicle", "m113a1", "--model", "IV", "--obstacle", "semicircle"];
     let more = ["--height", "0.2032", "--speed-kmh", "15", "--contact", "bilateral", "--out", run.to_str().unwrap()];
@@ -497,12 +571,12 @@ fn ride_and_terrain_commands() {
         assert!(list.contains(name), "{list}");
     }
     let psd = ok(&["psd", "--vehicle", "m113a1", "--model", "IV", "--terrain", "plowed-field", "--format", "csv"]);
-    assert_eq!(psd.lines().count(), 201);
+    assert_eq!(without_run(&psd).lines().count(), 201);
     for (args, phrase) in [
         (vec!["ride", "--vehicle", "m113a1", "--model", "I", "--terrain", "moon"], "unknown terrain spectrum `moon`"),
         (
             vec!["ride", "--vehicle", "m113a1", "--model", "I", "--terrain", "pasture", "--speed-kmh=-3"],
-            "speeds must be positive",
+            "--speed-kmh must be positive, got -3 km/h",
         ),
     ] {
         let r = trackride(&args);
@@ -528,7 +602,9 @@ fn ride_reports_requested_bands() {
     }
     let mut csv = base.to_vec();
     csv.extend(["--band", "4:8", "--format", "csv"]);
-    assert!(ok(&csv).lines().next().unwrap().ends_with("vertical_4_8hz_w,horizontal_4_8hz_w,total_4_8hz_w"));
+    assert!(
+        without_run(&ok(&csv)).lines().next().unwrap().ends_with("vertical_4_8hz_w,horizontal_4_8hz_w,total_4_8hz_w")
+    );
     for (extra, phrase) in [
         (vec!["--band", "8:4"], "0 < LO < HI"),
         (vec!["--band", "1:30"], "outside the computed bins"),
@@ -580,8 +656,14 @@ fn sweep_shards_merge_to_the_whole() {
     args.extend(shards.iter().map(String::as_str));
     args.extend(["--out", merged.to_str().unwrap()]);
     ok(&args);
+    // The rows: the lines after the header that are not `#` lines (identity, run, end).
     let body = |p: &Path| {
-        std::fs::read_to_string(p).unwrap().lines().skip(2).map(String::from).collect::<std::collections::BTreeSet<_>>()
+        let text = std::fs::read_to_string(p).unwrap();
+        text.lines()
+            .filter(|l| !l.starts_with('#'))
+            .skip(1)
+            .map(String::from)
+            .collect::<std::collections::BTreeSet<_>>()
     };
     assert_eq!(body(&whole), body(&merged));
     assert_eq!(body(&whole).len(), 32);
@@ -608,7 +690,7 @@ fn sweep_shards_merge_to_the_whole() {
         failing.to_str().unwrap(),
     ]);
     let text = std::fs::read_to_string(&failing).unwrap();
-    assert!(text.lines().nth(3).unwrap().contains("must be positive"), "{text}");
+    assert!(text.lines().nth(4).unwrap().contains("must be positive"), "{text}");
 }
 
 #[test]
@@ -687,7 +769,7 @@ fn ride_says_which_band_each_number_covers() {
     assert_eq!(bands["total_w"], serde_json::json!([0.1, 15.0]));
     assert_eq!(bands["iso_vertical_wk_m_s2"], serde_json::json!([0.1, 15.0]));
 
-    let csv = run(&["--format", "csv"]);
+    let csv = without_run(&run(&["--format", "csv"]));
     let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
     let row: Vec<f64> = csv.lines().nth(1).unwrap().split(',').take(7).map(|c| c.parse().unwrap()).collect();
     let col = |name: &str| row[header.iter().position(|h| *h == name).unwrap_or_else(|| panic!("no {name}"))];
@@ -695,7 +777,7 @@ fn ride_says_which_band_each_number_covers() {
     assert!((col("vertical_10hz_w") + col("horizontal_10hz_w") - ten).abs() < 2e-3 * ten);
     let table = run(&[]);
     let head = "*_10hz_w 0.1-10 Hz, vertical_w/horizontal_w/total_w and the ISO rms 0.1-20 Hz";
-    assert!(table.lines().next().unwrap().contains(head), "{table}");
+    assert!(table.lines().nth(1).unwrap().contains(head), "{table}");
 
     let dir = scratch("ride_band_plot");
     let (speeds, bins) = (dir.join("speeds.svg"), dir.join("bins.svg"));
@@ -720,10 +802,10 @@ fn sweep_takes_max_hz_bands_and_the_10hz_total() {
     args.extend(["linear", "--max-hz", "15", "--band", "4:8", "--out", out.to_str().unwrap()]);
     ok(&args);
     let text = std::fs::read_to_string(&out).unwrap();
-    let header: Vec<&str> = text.lines().nth(1).unwrap().split(',').collect();
+    let header: Vec<&str> = text.lines().nth(2).unwrap().split(',').collect();
     let names = ["total_w", "total_10hz_w", "vertical_4_8hz_w", "horizontal_4_8hz_w", "total_4_8hz_w"];
     assert_eq!(&header[5..10], names, "{text}");
-    let row: Vec<&str> = text.lines().nth(2).unwrap().split(',').collect();
+    let row: Vec<&str> = text.lines().nth(3).unwrap().split(',').collect();
     let swept = |k: usize| row[5 + k].parse::<f64>().unwrap();
     let json = ok(&[
         "ride",
@@ -797,10 +879,10 @@ fn ride_limit_reports_every_window_over_the_limit() {
     assert!(point["not_reached_up_to_kmh"].is_null());
     assert!(point["note"].as_str().unwrap().contains("back below it from"), "{point}");
 
-    let table = with(&[]);
+    let table = without_run(&with(&[]));
     assert!(table.lines().next().unwrap().contains("windows_above_limit_kmh"), "{table}");
     assert!(table.contains(" to >=60.00") && table.contains("speed windows"), "{table}");
-    let csv = with(&["--format", "csv"]);
+    let csv = without_run(&with(&["--format", "csv"]));
     let row = csv.lines().nth(1).unwrap();
     assert!(row.contains(&format!("{:.2} to {:.2}; ", edge(0, "from_kmh"), edge(0, "to_kmh"))), "{csv}");
 
@@ -881,7 +963,6 @@ fn a_hull_too_heavy_for_its_bump_travel_is_warned_about() {
     let dir = scratch("heavy");
     let mut heavy = trackride::vehicle::Vehicle::load("m113a1").unwrap();
     heavy.hull.mass_kg = 30_000.0;
-    heavy.hull.mass_tracked_kg = Some(30_000.0);
     let path = vehicle_file(&dir, "heavy.toml", &heavy);
     let out = trackride(&["vehicle", "check", &path]);
     assert!(out.status.success(), "{}", stderr(&out));
@@ -944,19 +1025,12 @@ fn vehicle_check_refuses_a_negative_static_wheel_load() {
     let track = v.track.as_mut().unwrap();
     track.front_wheel.a_m -= 2.5;
     track.rear_wheel.a_m -= 2.5;
-    v.hull.mass_tracked_kg = Some(300.0);
     let path = vehicle_file(&dir, "nose_heavy.toml", &v);
     let out = trackride(&["vehicle", "check", &path]);
     assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
     let err = stderr(&out);
-    assert!(err.contains("Models I, III have no physical static equilibrium"), "{err}");
-    assert!(
-        err.contains(
-            "Model I: vehicle `m113a1`, Model I: no physical static equilibrium: station 4 carries a static load of -"
-        ),
-        "{err}"
-    );
-    assert_eq!(stdout_of(&out).lines().filter(|l| l.contains(" ok ")).count(), 2, "{}", stdout_of(&out));
+    assert!(err.contains("Model I: vehicle `m113a1`, Model I: no physical static equilibrium: station "), "{err}");
+    assert!(err.contains("carries a static load of -"), "{err}");
 }
 
 /// Unit mistakes warn on stderr (`warning:`) and change no exit code: a mass in tonnes,
@@ -1023,4 +1097,477 @@ fn unit_mistakes_are_warned_about() {
             "{err}"
         );
     }
+}
+
+/// One hull mass for every model: `hull.mass_kg` changes the tracked models too (it used to
+/// change only Models I/III, the tracked ones reading a second mass), and a field the chosen
+/// model never reads is refused, naming what it reads.
+#[test]
+fn overrides_act_on_every_model_or_are_refused() {
+    let modes = |model: &str, sets: &[&str]| {
+        let mut args = vec!["modes", "--vehicle", "m113a1", "--model", model, "--format", "json"];
+        for s in sets {
+            args.extend(["--set", s]);
+        }
+        let doc: serde_json::Value = serde_json::from_str(&ok(&args)).unwrap();
+        doc["modes"][1]["undamped_hz"].as_f64().unwrap()
+    };
+    for model in ["I", "II", "III", "IV"] {
+        let (nominal, heavy) = (modes(model, &[]), modes(model, &["hull.mass_kg=12000"]));
+        assert!(heavy < 0.95 * nominal, "Model {model}: bounce {nominal} -> {heavy} Hz");
+    }
+    let cases: [(&str, &[&str], &str); 4] = [
+        ("I", &["hull.track_share_kg=600"], "read by Models II and IV"),
+        ("II", &["stations[1].trailing_arm.damper_mount.beta0_rad=0.8"], "read by Models III and IV"),
+        ("IV", &["stations[3].trailing_arm.damper_mount.a_s_m=0.5"], "no shock absorber is fitted"),
+        ("IV", &["track.leading.length_m=0.7"], "descriptive"),
+    ];
+    for (model, sets, says) in cases {
+        let mut args = vec!["modes", "--vehicle", "m113a1", "--model", model];
+        for s in sets {
+            args.extend(["--set", s]);
+        }
+        let out = trackride(&args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {}", stderr(&out));
+        let err = stderr(&out);
+        assert!(err.contains(sets[0].split('=').next().unwrap()) && err.contains(says), "{err}");
+    }
+    // A sweep over a field its model does not read is refused before it runs.
+    let dir = scratch("unread_sweep");
+    let out = trackride(&[
+        "sweep",
+        "--vehicle",
+        "m113a1",
+        "--model",
+        "II",
+        "--vary",
+        "hull.track_share_kg=400:600:2",
+        "--speeds",
+        "10",
+        "--terrains",
+        "pasture",
+        "--metrics",
+        "total_w",
+        "--out",
+        dir.join("s.csv").to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "a tracked model reads the share: {}", stderr(&out));
+    let out = trackride(&[
+        "sweep",
+        "--vehicle",
+        "m113a1",
+        "--model",
+        "I",
+        "--vary",
+        "hull.track_share_kg=400:600:2",
+        "--speeds",
+        "10",
+        "--terrains",
+        "pasture",
+        "--metrics",
+        "total_w",
+        "--out",
+        dir.join("t.csv").to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert!(!dir.join("t.csv").exists());
+}
+
+/// `--linkage-reading thesis` changes the linkage models' damped response and nothing else.
+#[test]
+fn the_thesis_linkage_reading_is_selectable() {
+    let peaks = |model: &str, reading: &str| {
+        ok(&[
+            "peaks",
+            "--vehicle",
+            "m113a1",
+            "--model",
+            model,
+            "--damping",
+            "12500",
+            "--linkage-reading",
+            reading,
+            "--format",
+            "csv",
+        ])
+    };
+    assert_ne!(peaks("IV", "physical"), peaks("IV", "thesis"));
+    assert_eq!(peaks("II", "physical"), peaks("II", "thesis"));
+    let out = trackride(&["peaks", "--vehicle", "m113a1", "--model", "IV", "--linkage-reading", "bogus"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(stderr(&out).contains("physical"), "{}", stderr(&out));
+}
+
+/// The A1, Model IV, over the 20.32 cm semicircle at 15 km/h (unless `extra` gives
+/// `--speed-kmh`), into a fresh `--out` directory.
+fn semicircle_run(dir: &Path, extra: &[&str]) -> std::process::Output {
+    static RUNS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let out = dir.join(format!("run{}", RUNS.fetch_add(1, std::sync::atomic::Ordering::Relaxed)));
+    let mut args = vec![
+        "transient",
+        "--vehicle",
+        "m113a1",
+        "--model",
+        "IV",
+        "--obstacle",
+        "semicircle",
+        "--height",
+        "0.2032",
+        "--out",
+        out.to_str().unwrap(),
+    ];
+    if !extra.contains(&"--speed-kmh") {
+        args.extend(["--speed-kmh", "15"]);
+    }
+    args.extend_from_slice(extra);
+    trackride(&args)
+}
+
+/// Runs that cannot finish (issue "Reliability", item 13) stop promptly with exit 1 and the
+/// cause: a too-stiff damper, near-massless wheels, a vanishing friction band.
+#[test]
+fn runs_that_cannot_finish_stop_with_the_cause() {
+    let dir = scratch("run-limits");
+    let cases: [(&[&str], &[&str]); 3] = [
+        (
+            &["--set", "shock_absorbers[1].c1_ns_per_m=1e12"],
+            &[
+                "stalled",
+                "the shock absorber at station",
+                "c = C1 = 1e12 N·s/m",
+                "reduce shock_absorbers[1].c1_ns_per_m",
+            ],
+        ),
+        (&["--set", "stations[*].wheel_mass_kg=1e-9"], &["collapsed below", "check stations[*].wheel_mass_kg"]),
+        (
+            &["--friction-band", "1e-12"],
+            &["stalled", "friction", "regularized over ±1e-12 m/s", "widen the friction band"],
+        ),
+    ];
+    for (extra, parts) in cases {
+        let started = std::time::Instant::now();
+        let out = semicircle_run(&dir, extra);
+        let elapsed = started.elapsed();
+        let err = stderr(&out);
+        assert_eq!(out.status.code(), Some(1), "{extra:?}: {err}");
+        assert!(elapsed.as_secs_f64() < 20.0, "{extra:?} took {elapsed:?}");
+        for part in parts {
+            assert!(err.contains(part), "{extra:?}: `{part}` missing from {err}");
+        }
+        assert!(!err.contains("panicked"), "{err}");
+    }
+    // The wall-clock limit.
+    let out = semicircle_run(&dir, &["--duration", "50000", "--output-interval", "0.1", "--max-seconds", "0.5"]);
+    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+    assert!(stderr(&out).contains("wall-clock limit of 0.5 s (--max-seconds)"), "{}", stderr(&out));
+    let out = semicircle_run(&dir, &["--max-seconds", "0"]);
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+}
+
+/// The harmonic steady state and the Monte Carlo check stop too, with exit 1.
+#[test]
+fn harmonic_and_monte_carlo_stop_on_a_too_stiff_damper() {
+    let stiff = "shock_absorbers[1].c1_ns_per_m=1e12";
+    let out = trackride(&[
+        "harmonic",
+        "--vehicle",
+        "m113a1",
+        "--model",
+        "IV",
+        "--set",
+        stiff,
+        "--freqs",
+        "2,8",
+        "--outputs",
+        "hull-bounce",
+    ]);
+    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+    assert!(stderr(&out).contains("steps below") && stderr(&out).contains("shock_absorbers[1]"), "{}", stderr(&out));
+    let started = std::time::Instant::now();
+    let out = trackride(&[
+        "monte-carlo",
+        "--vehicle",
+        "m113a1",
+        "--model",
+        "IV",
+        "--set",
+        stiff,
+        "--terrain",
+        "pasture",
+        "--length",
+        "100",
+    ]);
+    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+    assert!(started.elapsed().as_secs_f64() < 20.0, "took {:?}", started.elapsed());
+    assert!(stderr(&out).contains("the adaptive integrator stalled"), "{}", stderr(&out));
+}
+
+/// A long run prints a progress line on stderr every few seconds when stderr is not a terminal
+/// (here every report: `TRACKRIDE_PROGRESS_INTERVAL_S=0`); a short one prints none.
+#[test]
+fn long_runs_report_progress_when_stderr_is_not_a_terminal() {
+    let dir = scratch("progress");
+    let out = Command::new(env!("CARGO_BIN_EXE_trackride"))
+        .args([
+            "transient",
+            "--vehicle",
+            "m113a1",
+            "--model",
+            "IV",
+            "--obstacle",
+            "semicircle",
+            "--height",
+            "0.2032",
+            "--speed-kmh",
+            "15",
+            "--duration",
+            "10",
+            "--out",
+            dir.join("long").to_str().unwrap(),
+        ])
+        .env("TRACKRIDE_PROGRESS_INTERVAL_S", "0")
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", stderr(&out));
+    let lines: Vec<String> =
+        stderr(&out).lines().filter(|l| l.starts_with("transient: t = ")).map(String::from).collect();
+    assert!(lines.len() >= 3, "{}", stderr(&out));
+    for line in &lines {
+        let rest = line.strip_prefix("transient: t = ").unwrap();
+        let (t, rest) = rest.split_once(" of ").unwrap();
+        assert!(t.parse::<f64>().unwrap() <= 10.0, "{line}");
+        assert!(rest.starts_with("10.00 s simulated, ") && rest.ends_with(" s elapsed"), "{line}");
+        assert!(rest.contains(" steps, "), "{line}");
+    }
+    let short = semicircle_run(&dir, &[]);
+    assert!(short.status.success());
+    assert!(!stderr(&short).contains("transient: t = "), "{}", stderr(&short));
+}
+
+/// Huge grids are refused before any work unless `--force`: a frequency grid over 100 000
+/// points, a sweep over 1 000 000 cases, a transient record over 1 000 000 samples (naming what
+/// makes it long); the library's 5 000 000 samples hold even with `--force`.
+#[test]
+fn huge_grids_are_refused_unless_forced() {
+    let grid = ["frf", "--vehicle", "m113a1", "--model", "IV", "--grid", "0.001:100.001:0.001", "--format", "csv"];
+    let out = trackride(&grid);
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert!(stderr(&out).contains("100,001 frequencies, more than the 100,000"), "{}", stderr(&out));
+    let forced = ok(&[&grid[..], &["--force"]].concat());
+    assert_eq!(without_run(&forced).lines().count(), 100_002);
+    let out = trackride(&["validate-linearization", "--vehicle", "m113a1", "--model", "IV", "--grid", "1:20:0.005"]);
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+
+    let dir = scratch("huge");
+    let csv = dir.join("sweep.csv");
+    let sweep = [
+        "sweep",
+        "--vehicle",
+        "m113a2",
+        "--model",
+        "II",
+        "--vary",
+        "shock_absorbers[1].c1_ns_per_m=30000:60000:1000",
+        "--vary",
+        "track.inter_wheel_stiffness_n_per_m=40000:90000:1000",
+        "--vary",
+        "hull.mass_kg=9000:10000:2",
+        "--metrics",
+        "pitch_hz",
+        "--shard",
+        "1/1000000",
+        "--out",
+        csv.to_str().unwrap(),
+    ];
+    let out = trackride(&sweep);
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert!(stderr(&out).contains("2,000,000 cases") && stderr(&out).contains("--force"), "{}", stderr(&out));
+    assert!(!csv.exists());
+    // Forced, the shard's two cases run.
+    let out = trackride(&[&sweep[..], &["--force"]].concat());
+    assert!(out.status.success(), "{}", stderr(&out));
+    let text = format!("{}{}", common::stdout(&out), stderr(&out));
+    assert!(text.contains("2 of 2000000 cases"), "{text}");
+
+    // 0.01 km/h: 1705 s to cross, 1.7 million samples at 1 ms; the message names the speed.
+    let out = semicircle_run(&dir, &["--speed-kmh", "0.01"]);
+    let err = stderr(&out);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    for part in [
+        "1.7e6 samples per channel",
+        "more than the 1,000,000 allowed without --force",
+        "/ 2.78e-3 m/s (--speed-kmh 0.01)",
+        "3 s to settle",
+    ] {
+        assert!(err.contains(part), "`{part}` missing from {err}");
+    }
+    // Forced it passes the check (and here stops at the wall-clock limit instead).
+    let out = semicircle_run(&dir, &["--speed-kmh", "0.01", "--force", "--max-seconds", "0.5"]);
+    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+    assert!(stderr(&out).contains("wall-clock limit"), "{}", stderr(&out));
+    // 0.001 km/h: beyond what a record may hold even with --force.
+    let out = semicircle_run(&dir, &["--speed-kmh", "0.001", "--force"]);
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert!(stderr(&out).contains("more than the 5,000,000 a record may hold"), "{}", stderr(&out));
+}
+
+/// Every output says what was run: the table's first line, the CSV's `#` line, the JSON's
+/// `run` object and the plot's footer name the trackride version, the vehicle, the model, the
+/// analysis's own settings and every override.
+#[test]
+fn every_output_says_what_was_run() {
+    let version = env!("CARGO_PKG_VERSION");
+    let set = "hull.mass_kg=9000";
+    let commands: [(&[&str], &str); 7] = [
+        (&["modes", "--vehicle", "m113a1", "--model", "IV"], "damping: nominal"),
+        (&["peaks", "--vehicle", "m113a1", "--model", "III", "--damping", "5000"], "input: in-phase"),
+        (&["frf", "--vehicle", "m113a1", "--model", "II", "--grid", "1:3:1"], "treatment: linear"),
+        (
+            &["harmonic", "--vehicle", "m113a1", "--model", "I", "--freqs", "2", "--amplitude", "0.01"],
+            "amplitude 0.01 m",
+        ),
+        (&["ride", "--vehicle", "m113a1", "--model", "IV", "--terrain", "pasture"], "terrain: pasture"),
+        (
+            &["psd", "--vehicle", "m113a1", "--model", "II", "--terrain", "pasture", "--speed-kmh", "20"],
+            "speed: 20 km/h",
+        ),
+        (
+            &["ride-limit", "--vehicle", "m113a1", "--model", "I", "--terrain", "pasture", "--speeds", "5:15:5"],
+            "limit: 6 W",
+        ),
+    ];
+    let dir = scratch("provenance");
+    for (args, setting) in commands {
+        let with = |extra: &[&str]| ok(&[args, &["--set", set], extra].concat());
+        let table = with(&[]);
+        let first = table.lines().next().unwrap();
+        for needle in [
+            format!("trackride {version} {}", args[0]),
+            "vehicle m113a1 (preset)".into(),
+            format!("Model {}", args[4]),
+            set.to_string(),
+            setting.to_string(),
+        ] {
+            assert!(first.contains(&needle), "{args:?}: `{needle}` not in `{first}`");
+        }
+        let csv = with(&["--format", "csv"]);
+        assert!(
+            csv.starts_with(&format!("# trackride {version} ")) && csv.lines().next().unwrap().contains(set),
+            "{csv}"
+        );
+        let doc: serde_json::Value = serde_json::from_str(&with(&["--format", "json"])).unwrap();
+        assert_eq!(doc["run"]["trackride"], version, "{args:?}");
+        assert_eq!(doc["run"]["overrides"][0], set, "{args:?}");
+        assert_eq!(doc["run"]["model"], args[4], "{args:?}");
+        let plot = dir.join(format!("{}.svg", args[0]));
+        with(&["--plot", plot.to_str().unwrap()]);
+        let svg = std::fs::read_to_string(&plot).unwrap();
+        assert!(
+            svg.contains(&format!("trackride {version} {}", args[0])) && svg.contains(set),
+            "{args:?}: no footer in the plot"
+        );
+    }
+    // The transient's files and summary name the obstacle and the speed.
+    let out = dir.join("run");
+    ok(&[
+        "transient",
+        "--vehicle",
+        "m113a1",
+        "--model",
+        "IV",
+        "--obstacle",
+        "semicircle",
+        "--height",
+        "0.1",
+        "--speed-kmh",
+        "12",
+        "--set",
+        set,
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(summary["run"]["settings"]["excitation"], "semicircle, height 0.1 m");
+    assert_eq!(summary["run"]["settings"]["speed"], "12 km/h");
+    assert_eq!(summary["run"]["overrides"][0], set);
+    let csv = std::fs::read_to_string(out.join("transient.csv")).unwrap();
+    assert!(csv.lines().next().unwrap().contains("excitation: semicircle, height 0.1 m"), "{}", &csv[..200]);
+}
+
+/// The small traps: `--vary` takes a count (refused where a step or a fraction is written),
+/// `--lhs` takes ranges only (a count would be ignored), `transient --format` names a file
+/// (csv or json, not table), and a study file's relative vehicle path is relative to it.
+#[test]
+fn small_traps_are_refused_or_resolved() {
+    let dir = scratch("traps");
+    let out = dir.join("s.csv");
+    let sweep = |vary: &str, extra: &[&str]| {
+        let base = [
+            "sweep",
+            "--vehicle",
+            "m113a1",
+            "--model",
+            "I",
+            "--vary",
+            vary,
+            "--speeds",
+            "10",
+            "--terrains",
+            "pasture",
+            "--metrics",
+            "total_w",
+            "--out",
+            out.to_str().unwrap(),
+        ];
+        trackride(&[&base[..], extra].concat())
+    };
+    for (vary, extra, says) in [
+        ("shock_absorbers[1].c1_ns_per_m=20000:60000:2.5", &[][..], "not a whole number of values"),
+        ("shock_absorbers[1].c1_ns_per_m=20000:60000:5000", &[][..], "was a step meant"),
+        ("shock_absorbers[1].c1_ns_per_m=20000:60000", &[][..], "a grid needs FROM:TO:COUNT"),
+        ("shock_absorbers[1].c1_ns_per_m=20000:60000:3", &["--lhs", "4"][..], "give the range only"),
+    ] {
+        let r = sweep(vary, extra);
+        assert_eq!(r.status.code(), Some(2), "{vary}: {}", stderr(&r));
+        assert!(stderr(&r).contains(says), "{vary}: {}", stderr(&r));
+    }
+    let r = sweep("shock_absorbers[1].c1_ns_per_m=20000:60000", &["--lhs", "4"]);
+    assert!(r.status.success(), "{}", stderr(&r));
+
+    let r = trackride(&[
+        "transient",
+        "--vehicle",
+        "m113a1",
+        "--model",
+        "I",
+        "--obstacle",
+        "semicircle",
+        "--height",
+        "0.1",
+        "--speed-kmh",
+        "10",
+        "--out",
+        dir.join("t").to_str().unwrap(),
+        "--format",
+        "table",
+    ]);
+    assert_eq!(r.status.code(), Some(2), "{}", stderr(&r));
+
+    // A study file and its vehicle in one directory, run from elsewhere.
+    let sub = dir.join("study");
+    std::fs::create_dir_all(&sub).unwrap();
+    std::fs::write(sub.join("mine.toml"), trackride::vehicle::PRESETS[0].toml).unwrap();
+    std::fs::write(
+        sub.join("s.toml"),
+        "name = \"rel\"\nvehicle = \"mine.toml\"\nmodel = \"I\"\nmetrics = [\"bounce_hz\"]\n[[vary]]\nfield = \"hull.mass_kg\"\nfrom = 8000.0\nto = 9000.0\ncount = 2\n",
+    )
+    .unwrap();
+    let r = trackride(&[
+        "sweep-study",
+        sub.join("s.toml").to_str().unwrap(),
+        "--out",
+        dir.join("rel.csv").to_str().unwrap(),
+    ]);
+    assert!(r.status.success(), "{}", stderr(&r));
 }

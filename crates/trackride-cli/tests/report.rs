@@ -372,6 +372,7 @@ fn ride_quality_sections_name_their_reading_and_match_the_commands() {
             "--format",
             "csv",
         ]);
+        let out = common::without_run(&out);
         let cli = csv_fields(out.lines().nth(1).unwrap());
         let case = format!("{vehicle} Model {model} {terrain}");
         assert_eq!(row[col("ride_limited_speed_kmh")], cli[2], "{case}: ride-limited speed, report vs ride-limit");
@@ -386,7 +387,7 @@ fn ride_quality_sections_name_their_reading_and_match_the_commands() {
         .map(|l| l.rsplit(',').next().unwrap().to_string())
         .collect();
     let args = ["ride", "--vehicle", "m113a1", "--model", "IV", "--terrain", "pasture", "--speeds", "5:40:5"];
-    let out = common::ok(&[&args[..], &["--format", "csv"]].concat());
+    let out = common::without_run(&common::ok(&[&args[..], &["--format", "csv"]].concat()));
     let header = csv_fields(out.lines().next().unwrap());
     let k = header.iter().position(|h| h == "total_10hz_w").unwrap();
     let cli: Vec<String> = out.lines().skip(1).map(|l| csv_fields(l)[k].clone()).collect();

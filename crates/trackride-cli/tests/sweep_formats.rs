@@ -63,12 +63,13 @@ fn parquet_shards_merge_to_the_csv_sweep() {
     assert!(r.status.success(), "{}", stderr(&r));
     let text = |p: &Path| std::fs::read_to_string(p).unwrap();
     let lines = |p: &Path| text(p).lines().map(String::from).collect::<Vec<_>>();
+    // The rows: after the identity line, the run line and the header, without the end line.
     let sorted_body = |p: &Path| {
-        let mut body: Vec<String> = lines(p).into_iter().skip(2).collect();
+        let mut body: Vec<String> = lines(p).into_iter().skip(3).filter(|l| !l.starts_with('#')).collect();
         body.sort();
         body
     };
-    assert_eq!(lines(&merged_csv)[..2], lines(&whole)[..2], "identity line and header");
+    assert_eq!(lines(&merged_csv)[..3], lines(&whole)[..3], "identity line, run line and header");
     assert_eq!(sorted_body(&merged_csv), sorted_body(&whole));
     assert_eq!(sorted_body(&whole).len(), 32);
     // Parquet shards to Parquet, read back through a one-file merge to CSV.

@@ -80,7 +80,7 @@ fn powers(model: &RideModel, terrain: &TerrainSpectrum, v: f64) -> [f64; 4] {
                 "ptail" => (f.powf(envf("PEXP", 0.0))).min(1e9),
                 _ => panic!("AMP"),
             } * k;
-            lin.at_amplitude_for(f, &ul, &um, a.max(1e-12)).response
+            lin.at_amplitude_for(f, &ul, &um, a.max(1e-12)).unwrap().response
         })
         .collect();
     let rv = model.output_row(OutputKind::DriverVertical).unwrap();

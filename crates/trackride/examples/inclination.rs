@@ -15,7 +15,8 @@ fn peaks(v: &Vehicle, reading: LinkageReading) -> [f64; 3] {
     let grid = frequency::thesis_grid();
     let n = m.station_count();
     let points = Linearizer::new(&m, LinearizationOptions::default())
-        .over(&grid, &|f| frequency::input_vector(InputPattern::InPhase, &vec![0.0; n], f));
+        .over(&grid, &|f| frequency::input_vector(InputPattern::InPhase, &vec![0.0; n], f))
+        .unwrap();
     let curve = |k| {
         let row = m.output_row(k).unwrap();
         points.iter().map(|p| amplitude(&row, p)).collect::<Vec<f64>>()

@@ -18,9 +18,11 @@
 //! ```
 
 pub mod frequency;
+pub mod io;
 pub mod linalg;
 pub mod modal;
 pub mod model;
+pub mod numbers;
 pub mod plausibility;
 pub mod random;
 pub mod ride;

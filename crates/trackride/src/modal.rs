@@ -11,6 +11,7 @@
 
 use crate::linalg::{self, C64, Matrix};
 use crate::model::LinearModel;
+use crate::numbers::compact;
 use serde::{Serialize, Serializer};
 use std::fmt;
 use thiserror::Error;
@@ -30,6 +31,88 @@ pub enum ModalError {
     /// The eigenvalue iteration did not converge.
     #[error("the eigenvalue iteration did not converge")]
     NoConvergence,
+    /// A matrix of the model holds a non-finite entry (a mass, stiffness or damping beyond the
+    /// floating-point range).
+    #[error("the {matrix} matrix holds a non-finite entry ({}): a {matrix} beyond the floating-point range", compact(*.value))]
+    NonFinite {
+        /// `mass`, `stiffness` or `damping`.
+        matrix: &'static str,
+        /// The entry.
+        value: f64,
+    },
+    /// The eigenvalues cannot be resolved in double precision: the matrices' entries are so
+    /// far out of proportion that the round-off of the eigen-analysis swamps the slowest mode
+    /// (or it gave a growing mode, ζ < 0, impossible for a passive system).
+    #[error("{}", ill_conditioned_message(*.damped, .matrix, *.largest, *.slowest, *.round_off, *.growing))]
+    IllConditioned {
+        /// Whether the damped (state-space) analysis failed, else the undamped one.
+        damped: bool,
+        /// The matrix whose size causes it: `damping`, `stiffness` or `mass`.
+        matrix: &'static str,
+        /// The largest magnitude of the problem: the Frobenius norm of the state matrix, 1/s
+        /// (damped), or the largest ω², rad²/s² (undamped).
+        largest: f64,
+        /// Magnitude of the slowest mode: its undamped ω, rad/s (damped), or its ω², rad²/s².
+        slowest: f64,
+        /// Estimated round-off of the eigenvalues, rad/s (damped) or rad²/s² (undamped).
+        round_off: f64,
+        /// The (negative) damping ratio of a growing mode, if the analysis gave one.
+        growing: Option<f64>,
+    },
+}
+
+/// The message of [`ModalError::IllConditioned`].
+fn ill_conditioned_message(
+    damped: bool,
+    matrix: &str,
+    largest: f64,
+    slowest: f64,
+    round_off: f64,
+    growing: Option<f64>,
+) -> String {
+    let growing = growing
+        .map(|z| format!(" (it gave a growing mode, damping ratio {}, impossible for a passive system)", compact(z)))
+        .unwrap_or_default();
+    if damped {
+        format!(
+            "the damped eigenvalues cannot be resolved in double precision: the {matrix} matrix makes the state matrix \
+             reach {} 1/s against {} rad/s for the slowest mode, so the round-off (about {} rad/s) swamps the \
+             modes{growing}; bring the extreme {matrix} value back towards the physical range",
+            compact(largest),
+            compact(slowest),
+            compact(round_off)
+        )
+    } else {
+        format!(
+            "the undamped eigenvalues cannot be resolved in double precision: the {matrix} matrix's entries are so \
+             far out of proportion that ω² reaches {} rad²/s² against {} rad²/s² for the slowest mode, below the \
+             round-off (about {} rad²/s²); bring the extreme {matrix} value (or the geometry that sets it) back \
+             towards the physical range",
+            compact(largest),
+            compact(slowest),
+            compact(round_off)
+        )
+    }
+}
+
+/// Round-off of a dense eigen-analysis of an order-n problem whose largest magnitude is
+/// `largest`: 2n ε `largest` (the backward error of the QR algorithm, a little pessimistic).
+fn round_off(n: usize, largest: f64) -> f64 {
+    2.0 * n as f64 * f64::EPSILON * largest
+}
+
+/// Share of the slowest mode's magnitude that the round-off may reach before the analysis is
+/// refused as unresolved ([`ModalError::IllConditioned`]).
+const RESOLVED_SHARE: f64 = 0.1;
+
+/// Refuses a model with a non-finite matrix entry.
+fn check_finite(model: &LinearModel) -> Result<(), ModalError> {
+    for (matrix, m) in [("mass", &model.mass), ("stiffness", &model.stiffness), ("damping", &model.damping)] {
+        if let Some(value) = m.iter().copied().find(|x| !x.is_finite()) {
+            return Err(ModalError::NonFinite { matrix, value });
+        }
+    }
+    Ok(())
 }
 
 /// What a mode shape moves, read from the shape itself.
@@ -146,11 +229,27 @@ pub struct Mode {
 /// Undamped modes of M q̈ + K q = 0, in Table 4.5 order, each labelled from its own shape and
 /// (nearly) coincident wheel modes labelled as one degenerate group.
 pub fn undamped_modes(model: &LinearModel) -> Result<Vec<Mode>, ModalError> {
+    check_finite(model)?;
     let (values, vectors) = linalg::symmetric_generalized_eigen(&model.stiffness, &model.mass)
         .ok_or(ModalError::MassNotPositiveDefinite)?;
     let scale = values.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
     if let Some(&worst) = values.iter().find(|&&v| v < -1e-9 * scale) {
         return Err(ModalError::Unstable { eigenvalue: worst });
+    }
+    // A supported model has no zero frequency: the slowest ω² must stand clear of the round-off.
+    let slowest = values.iter().fold(f64::INFINITY, |m, v| m.min(v.abs()));
+    let noise = round_off(values.len(), scale);
+    if !values.is_empty() && (noise.is_nan() || noise > RESOLVED_SHARE * slowest) {
+        let stiff = model.stiffness.amax() / model.stiffness.diagonal().amin().max(f64::MIN_POSITIVE);
+        let heavy = model.mass.amax() / model.mass.diagonal().amin().max(f64::MIN_POSITIVE);
+        return Err(ModalError::IllConditioned {
+            damped: false,
+            matrix: if heavy > stiff { "mass" } else { "stiffness" },
+            largest: scale,
+            slowest,
+            round_off: noise,
+            growing: None,
+        });
     }
     let raw = vectors.clone();
     let mut modes: Vec<Mode> = values
@@ -193,6 +292,23 @@ pub fn modes(model: &LinearModel) -> Result<Vec<Mode>, ModalError> {
     let state = state_matrix(model).ok_or(ModalError::MassNotPositiveDefinite)?;
     let eigenvalues = linalg::general_eigenvalues(&state).ok_or(ModalError::NoConvergence)?;
     let n = model.mass.nrows();
+    // A passive system has no eigenvalue with a positive real part, and the slowest one must
+    // stand clear of the round-off of the analysis (‖A‖ grows with the damping).
+    let noise = round_off(2 * n, state.norm());
+    let slowest = modes.iter().fold(f64::INFINITY, |m, mode| m.min(std::f64::consts::TAU * mode.undamped_hz));
+    let growing = eigenvalues.iter().filter(|l| l.re > noise).map(|l| -l.re / l.norm()).reduce(f64::min);
+    if !eigenvalues.is_empty() && (growing.is_some() || (noise.is_nan() || noise > RESOLVED_SHARE * slowest)) {
+        let damping = (-&state.view((n, n), (n, n))).norm();
+        let stiffness = state.view((n, 0), (n, n)).norm();
+        return Err(ModalError::IllConditioned {
+            damped: true,
+            matrix: if damping > stiffness { "damping" } else { "stiffness" },
+            largest: state.norm(),
+            slowest,
+            round_off: noise,
+            growing,
+        });
+    }
     let oscillating = |l: &C64| l.im > 1e-7 * l.norm().max(1e-12);
     let mut candidates: Vec<(C64, Vec<C64>)> = Vec::new();
     let mut real_modes: Vec<(C64, Vec<C64>)> = Vec::new();
@@ -218,7 +334,12 @@ pub fn modes(model: &LinearModel) -> Result<Vec<Mode>, ModalError> {
                 DampedMode {
                     label: Some(labels[c].clone()),
                     damped_hz: Some(lambda.im / std::f64::consts::TAU),
-                    damping_ratio: Some(clean_ratio(-lambda.re / lambda.norm())),
+                    // Within the round-off of zero (an undamped mode) the ratio is 0, never negative.
+                    damping_ratio: Some(if lambda.re.abs() <= noise {
+                        0.0
+                    } else {
+                        clean_ratio(-lambda.re / lambda.norm())
+                    }),
                     overdamped: false,
                 }
             }

@@ -30,6 +30,11 @@
 //!   vehicle's ride) within [`RMS_ELEVATION_M`] = 0.01 mm–0.5 m (ISO 8608 class A has 0.45 mm,
 //!   class H 57 mm, the thesis's roughest terrain, the MVEE course, 0.11 m).
 //!
+//! - a tabulated terrain spectrum against an analysis, [`TerrainSpectrum::coverage_warnings`]:
+//!   at some speed V, some analysed bins f lie outside the table (f/V outside its range in
+//!   cycles/m), where the spectrum is zero; a table with no bin inside is refused instead
+//!   ([`crate::random::RandomError::OutsideSpectrum`]).
+//!
 //! The presets pass every check with every model they support (test `plausibility.rs`).
 //!
 //! # Static deflection and bump-stop clearance
@@ -49,6 +54,7 @@
 
 use crate::modal;
 use crate::model::{LinearDamping, ModelKind, RideModel, Suspension};
+use crate::random::{RandomOptions, spectrum_coverage};
 use crate::terrain::spectrum::TerrainSpectrum;
 use crate::vehicle::{Station, Vehicle};
 use serde::Serialize;
@@ -112,6 +118,11 @@ pub enum WarningKind {
     WheelLoad,
     /// Terrain rms elevation out of range (PSD in cm³ for m³?).
     TerrainRoughness,
+    /// A tabulated spectrum covers only part of the analysed bins at some speed (zero outside).
+    SpectrumCoverage,
+    /// A given value contradicts the one the positions imply (the damper's inclination, a
+    /// track segment's length, inclination or clearance; `vehicle::geometry`).
+    Geometry,
 }
 
 /// One plausibility warning.
@@ -141,7 +152,7 @@ impl fmt::Display for Warning {
 }
 
 /// `x` with 4 significant digits (plain or scientific).
-fn num(x: f64) -> String {
+pub(crate) fn num(x: f64) -> String {
     if x == 0.0 || !x.is_finite() {
         return format!("{x}");
     }
@@ -176,17 +187,90 @@ impl Vehicle {
         let mut out = Vec::new();
         hull_warnings(self, &mut out);
         length_warnings(self, &mut out);
+        damper_geometry_warnings(self, &mut out);
+        segment_geometry_warnings(self, &mut out);
         out
+    }
+}
+
+/// A given β0 against the inclination of the line through the two mounts (beyond
+/// `geometry::ANGLE_TOLERANCE_RAD`): the physical linkage uses B and β0, so the arm mount A is
+/// then not where the description puts it.
+fn damper_geometry_warnings(v: &Vehicle, out: &mut Vec<Warning>) {
+    use crate::vehicle::geometry::{ANGLE_TOLERANCE_RAD, implied_beta0};
+    for (i, s) in v.stations.iter().enumerate() {
+        let Some(arm) = &s.trailing_arm else { continue };
+        let Some(m) = &arm.damper_mount else { continue };
+        let Some(given) = m.beta0_rad else { continue };
+        if v.shock_absorber_at(i).is_none() {
+            continue;
+        }
+        let implied = implied_beta0(arm, m);
+        if (given - implied).abs() > ANGLE_TOLERANCE_RAD {
+            let k = i + 1;
+            out.push(warning(
+                WarningKind::Geometry,
+                format!("stations[{k}].trailing_arm.damper_mount.beta0_rad"),
+                Some(k),
+                format!(
+                    "station {k}: beta0_rad = {} rad ({:.1}°) but the mounts B (a_s_m, b_s_m) and A (s_l_m, s_p_m on the arm) lie on a line at {} rad ({:.1}°); the models use B and beta0, so A is not where the file puts it: correct the mounts or omit beta0_rad to take the line through them",
+                    num(given),
+                    given.to_degrees(),
+                    num(implied),
+                    implied.to_degrees()
+                ),
+            ));
+        }
+    }
+}
+
+/// A track segment's given length, inclination or clearance against the positions of its guide
+/// wheel and outer road wheel (`geometry::implied_segment`).
+fn segment_geometry_warnings(v: &Vehicle, out: &mut Vec<Warning>) {
+    use crate::vehicle::geometry::{
+        ANGLE_TOLERANCE_RAD, CLEARANCE_TOLERANCE, LENGTH_TOLERANCE, SegmentEnd, implied_segment,
+    };
+    let Some(track) = &v.track else { return };
+    for (end, given) in [(SegmentEnd::Leading, &track.leading), (SegmentEnd::Trailing, &track.trailing)] {
+        let Some(implied) = implied_segment(v, end) else { continue };
+        let name = end.name();
+        let mut check = |key: &str,
+                         given: Option<f64>,
+                         implied: Option<f64>,
+                         off: &dyn Fn(f64, f64) -> bool,
+                         unit: &str| {
+            if let (Some(g), Some(i)) = (given, implied) {
+                if off(g, i) {
+                    out.push(warning(
+                        WarningKind::Geometry,
+                        format!("track.{name}.{key}"),
+                        None,
+                        format!(
+                            "track.{name}.{key} = {} {unit} but the guide wheel and road wheel positions imply {} {unit}: moved wheels do not move the segment's given values; correct it or omit it to have it computed",
+                            num(g),
+                            num(i)
+                        ),
+                    ));
+                }
+            }
+        };
+        let relative = |tolerance: f64| move |g: f64, i: f64| (g - i).abs() > tolerance * i.abs().max(1e-9);
+        check("length_m", given.length_m, Some(implied.length_m), &relative(LENGTH_TOLERANCE), "m");
+        check(
+            "inclination_rad",
+            given.inclination_rad,
+            implied.inclination_rad,
+            &|g, i| (g - i).abs() > ANGLE_TOLERANCE_RAD,
+            "rad",
+        );
+        check("clearance_m", given.clearance_m, implied.clearance_m, &relative(CLEARANCE_TOLERANCE), "m");
     }
 }
 
 fn hull_warnings(v: &Vehicle, out: &mut Vec<Warning>) {
     let wheels = 2.0 * v.stations.len() as f64;
     let heaviest_wheel = v.stations.iter().map(|s| s.wheel_mass_kg).fold(0.0, f64::max);
-    let pairs = [
-        ("mass_kg", Some(v.hull.mass_kg), "pitch_inertia_kg_m2", Some(v.hull.pitch_inertia_kg_m2)),
-        ("mass_tracked_kg", v.hull.mass_tracked_kg, "pitch_inertia_tracked_kg_m2", v.hull.pitch_inertia_tracked_kg_m2),
-    ];
+    let pairs = [("mass_kg", Some(v.hull.mass_kg), "pitch_inertia_kg_m2", Some(v.hull.pitch_inertia_kg_m2))];
     for (mass_key, mass, inertia_key, inertia) in pairs {
         let Some(mass) = mass else { continue };
         let per_wheel = mass / wheels;
@@ -287,8 +371,12 @@ fn length_warnings(v: &Vehicle, out: &mut Vec<Warning>) {
             fields.push(("track.inter_wheel_length_m".into(), l, TRACK_LENGTH_M, None));
         }
         for (name, seg) in [("leading", &t.leading), ("trailing", &t.trailing)] {
-            fields.push((format!("track.{name}.length_m"), seg.length_m, TRACK_LENGTH_M, None));
-            fields.push((format!("track.{name}.clearance_m"), seg.clearance_m, CLEARANCE_M, None));
+            if let Some(length) = seg.length_m {
+                fields.push((format!("track.{name}.length_m"), length, TRACK_LENGTH_M, None));
+            }
+            if let Some(clearance) = seg.clearance_m {
+                fields.push((format!("track.{name}.clearance_m"), clearance, CLEARANCE_M, None));
+            }
         }
         for (name, wheel) in [("front_wheel", &t.front_wheel), ("rear_wheel", &t.rear_wheel)] {
             fields.push((format!("track.{name}.a_m"), wheel.a_m, HORIZONTAL_DISTANCE_M, None));
@@ -345,7 +433,7 @@ impl RideModel {
     }
 
     fn mass_field(&self) -> &'static str {
-        if self.kind.tracked() { "hull.mass_tracked_kg" } else { "hull.mass_kg" }
+        "hull.mass_kg"
     }
 
     fn frequency_warnings(&self, out: &mut Vec<Warning>) {
@@ -374,12 +462,17 @@ impl RideModel {
                 mass.into(),
                 None,
                 format!(
-                    "hull mode{} {} {} outside the {} Hz of a ground vehicle's hull: check {mass} = {} kg ({hint}), the pitch inertia and the suspension rates",
+                    "hull mode{} {} {} outside the {} Hz of a ground vehicle's hull: check {mass} = {} kg{} ({hint}), the pitch inertia and the suspension rates",
                     if hull.len() > 1 { "s" } else { "" },
                     list(&hull),
                     if hull.len() > 1 { "lie" } else { "lies" },
                     range(HULL_FREQUENCY_HZ),
-                    num(self.hull_mass)
+                    num(self.vehicle.hull.mass_kg),
+                    if self.kind.tracked() {
+                        format!(" (the model's hull with the tracks' share: {} kg)", num(self.hull_mass))
+                    } else {
+                        String::new()
+                    }
                 ),
             ));
         }
@@ -599,6 +692,46 @@ impl TerrainSpectrum {
                 num(rms),
                 range(ROUGHNESS_BAND_CPM),
                 range(RMS_ELEVATION_M)
+            ),
+        )]
+    }
+
+    /// One warning if, at some of `speeds_m_per_s` (m/s), a tabulated spectrum covers only part
+    /// of the bins of `options`: it names the speed with the smallest covered share, the table's
+    /// range (cycles/m), the spatial band the bins need (f/V) and the bins that get input (Hz),
+    /// and counts the other speeds. Empty for a power law, for complete coverage, and for speeds
+    /// without any coverage (refused by [`crate::random::random_response`]).
+    pub fn coverage_warnings(&self, speeds_m_per_s: &[f64], options: &RandomOptions) -> Vec<Warning> {
+        let partial: Vec<_> = speeds_m_per_s
+            .iter()
+            .filter_map(|&v| spectrum_coverage(self, v, options))
+            .filter(|c| c.covered_hz.is_some() && !c.is_complete())
+            .collect();
+        let Some(worst) = partial.iter().min_by(|a, b| a.covered_share.total_cmp(&b.covered_share)) else {
+            return Vec::new();
+        };
+        let Some((from, to)) = worst.covered_hz else { return Vec::new() };
+        let others = match partial.len() - 1 {
+            0 => String::new(),
+            1 => " (and at 1 other speed)".to_string(),
+            n => format!(" (and at {n} other speeds)"),
+        };
+        vec![warning(
+            WarningKind::SpectrumCoverage,
+            "spatial_frequency_cpm".into(),
+            None,
+            format!(
+                "the spectrum is tabulated over {}–{} cycles/m; at {} km/h the analysed {}–{} Hz need {}–{} cycles/m (n = f/V), so only {}–{} Hz ({:.0} % of the bins) get terrain input, zero outside the table{others}",
+                num(worst.table_cpm.0),
+                num(worst.table_cpm.1),
+                num(worst.speed_m_per_s * 3.6),
+                num(worst.band_hz.0),
+                num(worst.band_hz.1),
+                num(worst.needed_cpm.0),
+                num(worst.needed_cpm.1),
+                num(from),
+                num(to),
+                100.0 * worst.covered_share
             ),
         )]
     }

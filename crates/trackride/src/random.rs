@@ -28,6 +28,7 @@
 use crate::frequency::linearize::{LinearizationOptions, Linearizer};
 use crate::frequency::{self, C64, InputPattern};
 use crate::model::{LinearDamping, RideModel};
+use crate::numbers::compact;
 use crate::terrain::spectrum::TerrainSpectrum;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -125,37 +126,168 @@ pub enum RandomError {
         /// Why.
         reason: String,
     },
+    /// A tabulated spectrum gives no terrain input in any analysed bin at this speed: its
+    /// range lies entirely outside the spatial frequencies the bins need.
+    #[error("{}", .0.outside_message())]
+    OutsideSpectrum(SpectrumCoverage),
+    /// The (linearized) frequency response cannot be solved at some bin: a failed solve,
+    /// never replaced by a zero response.
+    #[error(transparent)]
+    Solve(#[from] crate::frequency::SolveError),
+    /// A computed quantity is not a finite number (a spectrum or speed far beyond the
+    /// physical range): refused rather than reported.
+    #[error("the {what} at {} Hz is not a finite number ({}): {hint}", compact(*.frequency_hz), compact(*.value))]
+    NonFinite {
+        /// What (e.g. "terrain input PSD").
+        what: &'static str,
+        /// Bin centre, Hz.
+        frequency_hz: f64,
+        /// The value.
+        value: f64,
+        /// What to check.
+        hint: &'static str,
+    },
 }
 
-/// The response of `model` driving over `spectrum` at `speed_m_per_s`.
+/// Highest speed any analysis takes, km/h: every speed V must satisfy 0 < V ≤ this (a ground
+/// vehicle's speed; far beyond, the terrain's temporal spectrum Φ(f/V)/V leaves the
+/// floating-point range).
+pub const MAX_SPEED_KMH: f64 = 1000.0;
+
+/// Checks a speed in km/h: finite, positive and at most [`MAX_SPEED_KMH`]; the reason otherwise
+/// (e.g. "must be positive, got -5 km/h").
+pub fn check_speed_kmh(speed_kmh: f64) -> Result<(), String> {
+    if !speed_kmh.is_finite() {
+        Err(format!("must be a finite number, got {} km/h", compact(speed_kmh)))
+    } else if speed_kmh <= 0.0 {
+        Err(format!("must be positive, got {} km/h", compact(speed_kmh)))
+    } else if speed_kmh > MAX_SPEED_KMH {
+        Err(format!(
+            "must be at most {} km/h (0 < V <= {} km/h), got {} km/h",
+            compact(MAX_SPEED_KMH),
+            compact(MAX_SPEED_KMH),
+            compact(speed_kmh)
+        ))
+    } else {
+        Ok(())
+    }
+}
+
+/// Which of an analysis's frequency bins a tabulated spectrum gives terrain input to at one
+/// speed V: the bin centre f (Hz) meets the spatial frequency n = f/V (cycles/m, eq 3.3), and a
+/// table is zero outside its range.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct SpectrumCoverage {
+    /// Speed V, m/s.
+    pub speed_m_per_s: f64,
+    /// The analysed bins, lowest and highest centre, Hz.
+    pub band_hz: (f64, f64),
+    /// The spatial frequencies those bins need at this speed, f/V, cycles/m.
+    pub needed_cpm: (f64, f64),
+    /// The table's range, cycles/m.
+    pub table_cpm: (f64, f64),
+    /// The lowest and highest bin centre whose f/V lies in the table, Hz; `None` if none does.
+    pub covered_hz: Option<(f64, f64)>,
+    /// Share of the bins whose f/V lies in the table (0 to 1).
+    pub covered_share: f64,
+}
+
+impl SpectrumCoverage {
+    /// Whether every analysed bin lies in the table.
+    pub fn is_complete(&self) -> bool {
+        self.covered_share >= 1.0
+    }
+
+    /// The message of [`RandomError::OutsideSpectrum`].
+    fn outside_message(&self) -> String {
+        use crate::plausibility::num;
+        format!(
+            "the spectrum is tabulated over {}–{} cycles/m (spatial_frequency_cpm), entirely outside the {}–{} cycles/m \
+             that the analysed {}–{} Hz need at {} km/h (n = f/V): it gives no terrain input (0 W). Extend the table \
+             over that range, or check the unit of its frequencies (cycles/m, not rad/m or cycles/km)",
+            num(self.table_cpm.0),
+            num(self.table_cpm.1),
+            num(self.needed_cpm.0),
+            num(self.needed_cpm.1),
+            num(self.band_hz.0),
+            num(self.band_hz.1),
+            num(self.speed_m_per_s * 3.6)
+        )
+    }
+}
+
+/// The coverage of the bins of `options` (0.1 Hz steps from `step_hz` to `max_hz`) by
+/// `spectrum` at `speed_m_per_s` (m/s); `None` for a power law, which covers every bin, or for
+/// options or a speed [`random_response`] refuses.
+pub fn spectrum_coverage(
+    spectrum: &TerrainSpectrum,
+    speed_m_per_s: f64,
+    options: &RandomOptions,
+) -> Option<SpectrumCoverage> {
+    let (lo, hi) = spectrum.tabulated_range()?;
+    let valid = speed_m_per_s.is_finite()
+        && speed_m_per_s > 0.0
+        && options.step_hz > 0.0
+        && options.max_hz >= options.step_hz
+        && options.max_hz / options.step_hz < 1e6;
+    if !valid {
+        return None;
+    }
+    let bins = frequency::linear_grid(options.step_hz, options.max_hz, options.step_hz);
+    let (first, last) = (*bins.first()?, *bins.last()?);
+    let inside: Vec<f64> = bins.iter().copied().filter(|f| (lo..=hi).contains(&(f / speed_m_per_s))).collect();
+    Some(SpectrumCoverage {
+        speed_m_per_s,
+        band_hz: (first, last),
+        needed_cpm: (first / speed_m_per_s, last / speed_m_per_s),
+        table_cpm: (lo, hi),
+        covered_hz: inside.first().zip(inside.last()).map(|(a, b)| (*a, *b)),
+        covered_share: inside.len() as f64 / bins.len() as f64,
+    })
+}
+
+/// The response of `model` driving over `spectrum` at `speed_m_per_s` (m/s). A tabulated
+/// spectrum that gives no input in any bin at this speed is refused
+/// ([`RandomError::OutsideSpectrum`]); one that covers only some bins is computed as given (zero
+/// outside the table), and [`TerrainSpectrum::coverage_warnings`] says so.
 pub fn random_response(
     model: &RideModel,
     spectrum: &TerrainSpectrum,
     speed_m_per_s: f64,
     options: &RandomOptions,
 ) -> Result<RandomResponse, RandomError> {
-    if !(speed_m_per_s.is_finite() && speed_m_per_s > 0.0) {
-        return Err(RandomError::Invalid {
-            option: "speed",
-            reason: format!("must be positive, got {} km/h", speed_m_per_s * 3.6),
-        });
+    if let Err(reason) = check_speed_kmh(speed_m_per_s * 3.6) {
+        return Err(RandomError::Invalid { option: "speed", reason });
     }
     if let RandomLinearization::Harmonic { amplitude_m } = options.linearization
         && !(amplitude_m.is_finite() && amplitude_m > 0.0)
     {
         return Err(RandomError::Invalid {
             option: "harmonic amplitude",
-            reason: format!("must be positive, got {amplitude_m} m"),
+            reason: format!("must be positive, got {} m", compact(amplitude_m)),
         });
     }
     if !(options.step_hz > 0.0 && options.max_hz >= options.step_hz && options.max_hz / options.step_hz < 1e6) {
         return Err(RandomError::Invalid {
             option: "frequency bins",
-            reason: format!("step {} Hz up to {} Hz", options.step_hz, options.max_hz),
+            reason: format!("step {} Hz up to {} Hz", compact(options.step_hz), compact(options.max_hz)),
         });
+    }
+    if let Some(coverage) = spectrum_coverage(spectrum, speed_m_per_s, options)
+        && coverage.covered_hz.is_none()
+    {
+        return Err(RandomError::OutsideSpectrum(coverage));
     }
     let frequencies = frequency::linear_grid(options.step_hz, options.max_hz, options.step_hz);
     let input_psd: Vec<f64> = frequencies.iter().map(|&f| spectrum.temporal_psd(f, speed_m_per_s)).collect();
+    if let Some((f, s)) = frequencies.iter().zip(&input_psd).find(|(_, s)| !s.is_finite()) {
+        return Err(RandomError::NonFinite {
+            what: "terrain input PSD",
+            frequency_hz: *f,
+            value: *s,
+            hint: "check the spectrum's values and the speed",
+        });
+    }
     let wheels: Vec<f64> = model.contact_points()[..model.station_count()].to_vec();
     let pattern = |f: f64| frequency::input_vector(InputPattern::Moving { speed_m_per_s }, &wheels, f);
     let mut out = RandomResponse {
@@ -172,11 +304,8 @@ pub fn random_response(
             let lin = model.linear(damping);
             out.responses = frequencies
                 .iter()
-                .map(|&f| {
-                    frequency::coordinate_response(&lin, f, &pattern(f))
-                        .unwrap_or_else(|| vec![C64::new(0.0, 0.0); model.dof()])
-                })
-                .collect();
+                .map(|&f| frequency::coordinate_response(&lin, f, &pattern(f)))
+                .collect::<Result<_, _>>()?;
             out.converged = vec![true; frequencies.len()];
         }
         RandomLinearization::Thesis | RandomLinearization::Harmonic { .. } => {
@@ -190,6 +319,7 @@ pub fn random_response(
                 .zip(&input_psd)
                 .map(|(&f, s)| lin.at_amplitude(f, &pattern(f), amplitude(*s)))
                 .collect();
+            let points = points.into_iter().collect::<Result<Vec<_>, _>>()?;
             let any = |pick: fn(&crate::frequency::linearize::LinearizedPoint) -> &Vec<bool>| -> Vec<bool> {
                 let len = points.first().map_or(0, |p| pick(p).len());
                 (0..len).map(|k| points.iter().any(|p| pick(p)[k])).collect()
@@ -201,7 +331,7 @@ pub fn random_response(
         }
         RandomLinearization::Statistical => {
             let lin = Linearizer::new(model, options.elements);
-            let result = lin.statistical(&frequencies, options.step_hz, &input_psd, &pattern);
+            let result = lin.statistical(&frequencies, options.step_hz, &input_psd, &pattern)?;
             out.converged = vec![result.converged; frequencies.len()];
             out.beyond_break = result.beyond_break;
             out.bump_contact = result.bump_contact;

@@ -45,7 +45,7 @@ pub enum SignalError {
         segment: usize,
     },
     /// The sample rate is not positive and finite.
-    #[error("sample rate must be positive and finite, got {value}")]
+    #[error("sample rate must be positive and finite, got {}", crate::numbers::compact(*.value))]
     SampleRate {
         /// The value given.
         value: f64,

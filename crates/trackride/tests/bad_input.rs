@@ -121,10 +121,19 @@ fn negative_hull_mass() {
 }
 
 #[test]
-fn zero_tracked_hull_mass() {
-    let b = bad("hull_mass_zero.toml");
-    b.invalid("hull.mass_tracked_kg", b.line("mass_tracked_kg = 0.0"), &["must be positive, got 0"]);
-    b.fixed_by("mass_tracked_kg = 0.0", "mass_tracked_kg = 2200.0");
+fn negative_track_share() {
+    let b = bad("hull_track_share_negative.toml");
+    b.invalid("hull.track_share_kg", b.line("track_share_kg = -200.0"), &["must not be negative", "-200"]);
+    b.fixed_by("track_share_kg = -200.0", "track_share_kg = 200.0");
+}
+
+/// The earlier schema gave the tracked models' hull mass (with the tracks' share); it is
+/// refused with the share to give instead, so no file silently keeps the old meaning.
+#[test]
+fn earlier_form_of_the_tracked_hull_mass() {
+    let b = bad("hull_mass_tracked_earlier_form.toml");
+    b.invalid("hull.mass_tracked_kg", b.line("mass_tracked_kg = 2200.0"), &["track_share_kg = 200", "earlier form"]);
+    b.fixed_by("mass_tracked_kg = 2200.0", "track_share_kg = 200.0");
 }
 
 #[test]
@@ -135,11 +144,11 @@ fn zero_pitch_inertia() {
 }
 
 #[test]
-fn track_without_tracked_hull_mass() {
-    let b = bad("track_without_mass_tracked.toml");
+fn track_without_track_share() {
+    let b = bad("track_without_track_share.toml");
     // A missing field points at the table that should hold it.
-    b.invalid("hull.mass_tracked_kg", b.line("[hull]"), &["is required when the vehicle has a [track]"]);
-    b.fixed_by("[hull]\n", "[hull]\nmass_tracked_kg = 2200.0\n");
+    b.invalid("hull.track_share_kg", b.line("[hull]"), &["is required when the vehicle has a [track]"]);
+    b.fixed_by("[hull]\n", "[hull]\ntrack_share_kg = 200.0\n");
 }
 
 #[test]

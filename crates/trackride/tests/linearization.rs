@@ -152,8 +152,9 @@ fn linearization_equals_direct_integration_in_the_linear_range() {
             .unwrap();
     let n = m.station_count();
     for p in &direct {
-        let point =
-            lin.at(p.frequency_hz, &frequency::input_vector(InputPattern::InPhase, &vec![0.0; n], p.frequency_hz));
+        let point = lin
+            .at(p.frequency_hz, &frequency::input_vector(InputPattern::InPhase, &vec![0.0; n], p.frequency_hz))
+            .unwrap();
         assert!(point.beyond_break.iter().all(|b| !b), "{} Hz: a damper passes its break velocity", p.frequency_hz);
         for (row, a) in rows.iter().zip(&p.amplitude) {
             let l = amplitude(row, &point);
@@ -200,8 +201,9 @@ fn linearization_tracks_direct_integration_of_the_nonlinear_model() {
         let n = m.station_count();
         let mut errors = vec![Vec::new(), Vec::new()];
         for p in &direct {
-            let point =
-                lin.at(p.frequency_hz, &frequency::input_vector(InputPattern::InPhase, &vec![0.0; n], p.frequency_hz));
+            let point = lin
+                .at(p.frequency_hz, &frequency::input_vector(InputPattern::InPhase, &vec![0.0; n], p.frequency_hz))
+                .unwrap();
             for (j, (row, a)) in rows.iter().zip(&p.amplitude).enumerate() {
                 errors[j].push(((amplitude(row, &point) - a / y0) / (a / y0)).abs());
             }
@@ -223,7 +225,8 @@ fn linearization_converges_everywhere_on_the_thesis_grid() {
             let lin = Linearizer::new(&m, LinearizationOptions::default());
             let n = m.station_count();
             let points = lin
-                .over(&frequency::thesis_grid(), &|f| frequency::input_vector(InputPattern::InPhase, &vec![0.0; n], f));
+                .over(&frequency::thesis_grid(), &|f| frequency::input_vector(InputPattern::InPhase, &vec![0.0; n], f))
+                .unwrap();
             let total: usize = points.iter().map(|p| p.iterations).sum();
             let worst = points.iter().map(|p| p.iterations).max().unwrap();
             eprintln!(

@@ -91,7 +91,7 @@ fn with_consistent_mounts_the_row_is_the_thesis_row() {
                 b_t + m.s_l_m * theta0.sin() + m.s_p_m * theta0.cos(),
             );
             // Keep B's depth and slide it along the line through A at β0.
-            let run = (ay - m.b_s_m) / m.beta0_rad.tan();
+            let run = (ay - m.b_s_m) / m.beta0_rad.unwrap().tan();
             m.a_s_m = ax - run;
         }
         for kind in [ModelKind::III, ModelKind::IV] {
@@ -102,9 +102,10 @@ fn with_consistent_mounts_the_row_is_the_thesis_row() {
                 }
                 let arm = st.trailing_arm.as_ref().unwrap();
                 let m = arm.damper_mount.as_ref().unwrap();
-                let gamma0 = m.beta0_rad + arm.theta0_rad + m.zeta0() - std::f64::consts::FRAC_PI_2;
+                let beta0 = m.beta0_rad.unwrap();
+                let gamma0 = beta0 + arm.theta0_rad + m.zeta0() - std::f64::consts::FRAC_PI_2;
                 let lambda = m.overhang_m() * gamma0.cos() / (arm.arm_length_m * arm.theta0_rad.cos());
-                let kappa = (arm.a_t_m - m.a_s_m) * m.beta0_rad.sin() + (m.b_s_m - arm.b_t_m) * m.beta0_rad.cos();
+                let kappa = (arm.a_t_m - m.a_s_m) * beta0.sin() + (m.b_s_m - arm.b_t_m) * beta0.cos();
                 let row = model.output_row(OutputKind::DamperStroke(i + 1)).unwrap();
                 let expected = [lambda, kappa - lambda * arm.a_t_m, -lambda];
                 let got = [row[0], row[1], row[2 + i]];

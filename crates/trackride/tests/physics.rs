@@ -178,7 +178,12 @@ impl Arm {
 }
 
 fn track(pad: f64, mu_w: f64, front_a: f64, rear_a: f64) -> Track {
-    let segment = TrackSegment { stiffness_n_per_m: 5.0e4, length_m: 0.6, inclination_rad: 0.3, clearance_m: 0.1 };
+    let segment = TrackSegment {
+        stiffness_n_per_m: 5.0e4,
+        length_m: Some(0.6),
+        inclination_rad: Some(0.3),
+        clearance_m: Some(0.1),
+    };
     Track {
         pad_stiffness_n_per_m: pad,
         inter_wheel_stiffness_n_per_m: mu_w,
@@ -200,8 +205,10 @@ fn vehicle(name: &str, mass: f64, inertia: f64, stations: Vec<Station>, track: O
         hull: Hull {
             mass_kg: mass,
             pitch_inertia_kg_m2: inertia,
-            mass_tracked_kg: tracked.then_some(1.04 * mass),
-            pitch_inertia_tracked_kg_m2: tracked.then_some(1.05 * inertia),
+            track_share_kg: tracked.then_some(0.04 * mass),
+            track_share_pitch_inertia_kg_m2: tracked.then_some(0.05 * inertia),
+            mass_tracked_kg: None,
+            pitch_inertia_tracked_kg_m2: None,
         },
         driver: Driver { a_m: 0.9, b_m: -0.35 },
         stations,
@@ -998,7 +1005,7 @@ fn trailing_arm_damper_row_is_the_geometric_damper_compression() {
     front.trailing_arm.as_mut().unwrap().damper_mount = Some(trackride::vehicle::DamperMount {
         a_s_m: a_s,
         b_s_m: b_s,
-        beta0_rad: beta0,
+        beta0_rad: Some(beta0),
         s_l_m: s_l,
         s_p_m: s_p,
         zeta0_rad: None,

@@ -45,7 +45,6 @@ fn presets_and_built_in_spectra_give_no_warning() {
 fn a_hull_too_heavy_for_its_bump_travel_is_named_in_both_forms() {
     let mut v = a1();
     v.hull.mass_kg = 30_000.0;
-    v.hull.mass_tracked_kg = Some(30_000.0);
     assert!(v.warnings().is_empty(), "30 t is a plausible mass: {:?}", v.warnings());
     for kind in ModelKind::ALL {
         let m = RideModel::new(&v, kind).unwrap();
@@ -93,9 +92,16 @@ fn a_mass_in_tonnes_is_named() {
     assert_eq!(hull.len(), 1, "{found:?}");
     assert!(hull[0].message.contains("hull.mass_kg = 8.351 kg (given in tonnes instead of kg"), "{}", hull[0]);
     assert_eq!(of_kind(&found, WarningKind::StaticDeflection).len(), 1, "one for all stations: {found:?}");
-    // The tracked mass is still in kg: Model II has no hull-frequency warning.
+    // The tracked models add the tracks' share (518 kg) to the same hull mass: Model II warns
+    // too, naming hull.mass_kg and the model's total.
     let tracked = RideModel::new(&v, ModelKind::II).unwrap().warnings();
-    assert!(of_kind(&tracked, WarningKind::HullFrequency).is_empty(), "{tracked:?}");
+    let hull = of_kind(&tracked, WarningKind::HullFrequency);
+    assert_eq!(hull.len(), 1, "{tracked:?}");
+    assert!(
+        hull[0].message.contains("hull.mass_kg = 8.351 kg (the model's hull with the tracks' share: 526.4 kg)"),
+        "{}",
+        hull[0]
+    );
 }
 
 #[test]
@@ -169,4 +175,46 @@ fn a_negative_static_wheel_load_is_refused() {
         let text = RideModel::new(&v, kind).unwrap_err().to_string();
         assert!(text.contains("no physical static equilibrium: station 4 carries a static load of -"), "{text}");
     }
+}
+
+/// Geometry that contradicts itself is named: a hull mount moved off the damper's line, an
+/// idler moved without its segment's values. Omitted values are derived from the positions
+/// and then agree with the thesis's tables (Tables 4.3/4.4, the A1).
+#[test]
+fn self_contradicting_geometry_warns_and_omitted_values_are_derived() {
+    use trackride::vehicle::geometry::{SegmentEnd, implied_beta0, implied_segment};
+    let mut v = a1();
+    v.stations[0].trailing_arm.as_mut().unwrap().damper_mount.as_mut().unwrap().a_s_m = 2.5;
+    let w = v.warnings();
+    let geometry = of_kind(&w, WarningKind::Geometry);
+    assert_eq!(geometry.len(), 1, "{w:?}");
+    assert_eq!(geometry[0].field, "stations[1].trailing_arm.damper_mount.beta0_rad");
+    assert!(geometry[0].message.contains("omit beta0_rad"), "{}", geometry[0]);
+
+    let mut v = a1();
+    v.track.as_mut().unwrap().rear_wheel.a_m = -2.6;
+    let w = v.warnings();
+    let fields: Vec<&str> = of_kind(&w, WarningKind::Geometry).iter().map(|w| w.field.as_str()).collect();
+    assert_eq!(fields, ["track.trailing.length_m", "track.trailing.inclination_rad"], "{w:?}");
+
+    // Derived values: β0 of the A1's mounts 39.2° (Table 4.3: 40°); trailing segment length
+    // 0.656 m, inclination 0.206 rad, clearance 0.0695 m (Table 4.4: 0.655, 0.209, 0.0696).
+    let v = a1();
+    let arm = v.stations[0].trailing_arm.as_ref().unwrap();
+    let beta = implied_beta0(arm, arm.damper_mount.as_ref().unwrap());
+    assert!((beta.to_degrees() - 39.19).abs() < 0.01, "{}", beta.to_degrees());
+    let mut bare = a1();
+    let t = bare.track.as_mut().unwrap();
+    t.trailing = trackride::vehicle::TrackSegment {
+        length_m: None,
+        inclination_rad: None,
+        clearance_m: None,
+        ..t.trailing.clone()
+    };
+    let g = implied_segment(&bare, SegmentEnd::Trailing).unwrap();
+    assert!((g.length_m - 0.6557).abs() < 1e-3 && (g.inclination_rad.unwrap() - 0.2062).abs() < 1e-3, "{g:?}");
+    let d = bare.segment_clearance(SegmentEnd::Trailing).unwrap();
+    assert!((d - 0.0696).abs() / 0.0696 < 0.05, "{d}");
+    assert!(bare.warnings().is_empty(), "{:?}", bare.warnings());
+    RideModel::new(&bare, ModelKind::IV).unwrap();
 }

@@ -334,3 +334,95 @@ fn power_law_validation() {
         }
     }
 }
+
+/// The user spectrum of tests/data without its comment lines: header, then the points.
+fn user_spectrum_text() -> String {
+    let text = std::fs::read_to_string(data_path("terrain_user_spectrum.csv")).unwrap();
+    text.lines().filter(|l| !l.starts_with('#')).map(|l| format!("{l}\n")).collect()
+}
+
+/// A damaged first data row (a letter O for a zero) is an error naming its line and cell, not
+/// a header skipped (which lost the lowest point: 6.97 W instead of 8.95 W). A byte-order mark,
+/// CRLF line ends and quoted cells read the same spectrum; a unit in a cell says so.
+#[test]
+fn damaged_first_row_is_refused_not_skipped() {
+    let clean = user_spectrum_text();
+    let body = clean.split_once('\n').unwrap().1; // the points without the header
+    let damaged = body.replacen("0.01,0.4", "0.01,O.4", 1);
+    assert_ne!(damaged, body);
+    match TerrainSpectrum::from_csv_str(&damaged, "o.csv") {
+        Err(SpectrumError::Invalid { file, line, reason }) => {
+            assert_eq!((file.as_str(), line), ("o.csv", 1));
+            assert!(reason.starts_with("psd_m3 (cell 2) `O.475467957738` is not a number"), "{reason}");
+        }
+        other => panic!("unexpected {other:?}"),
+    }
+    let want = TerrainSpectrum::from_csv_str(&clean, "clean.csv").unwrap();
+    assert_eq!(TerrainSpectrum::from_csv_str(body, "no_header.csv").unwrap(), want);
+    assert_eq!(TerrainSpectrum::from_csv_str(&format!("\u{feff}{body}"), "bom.csv").unwrap(), want);
+    assert_eq!(TerrainSpectrum::from_csv_str(&format!("\u{feff}{clean}"), "bom.csv").unwrap(), want);
+    assert_eq!(TerrainSpectrum::from_csv_str(&clean.replace('\n', "\r\n"), "crlf.csv").unwrap(), want);
+    let quoted: String = clean.lines().map(|l| format!("\"{}\"\n", l.replace(',', "\",\""))).collect();
+    assert_eq!(TerrainSpectrum::from_csv_str(&quoted, "quoted.csv").unwrap(), want);
+    let units: String = body.lines().map(|l| format!("{} m^3\n", l)).collect();
+    let err = TerrainSpectrum::from_csv_str(&units, "units.csv").unwrap_err().to_string();
+    assert!(
+        err.starts_with("units.csv:1: psd_m3 (cell 2) `0.475467957738 m^3`: units are not allowed in cells: the columns are in cycles/m and m³"),
+        "{err}"
+    );
+}
+
+/// A tabulated spectrum entirely outside the spatial band the analysed bins need at a speed
+/// (f = V n) is refused with both ranges, instead of giving 0 W; one that covers part of it
+/// gives a warning with the overlap; a power law or a covering table gives neither.
+#[test]
+fn a_spectrum_outside_the_analysed_band_is_refused() {
+    use trackride::model::{LinearDamping, ModelKind, RideModel};
+    use trackride::plausibility::WarningKind;
+    use trackride::random::{RandomError, RandomLinearization, RandomOptions, random_response, spectrum_coverage};
+    use trackride::ride::quality::{QualityError, ride_quality};
+    let model = RideModel::new(&trackride::vehicle::Vehicle::load("m113a1").unwrap(), ModelKind::IV).unwrap();
+    let options = RandomOptions {
+        linearization: RandomLinearization::Linear(LinearDamping::Nominal),
+        ..RandomOptions::default()
+    };
+    let v = 15.0 / 3.6;
+    let outside = TerrainSpectrum::from_csv_str("100,1e-8\n1000,1e-10\n", "far.csv").unwrap();
+    match random_response(&model, &outside, v, &options) {
+        Err(RandomError::OutsideSpectrum(c)) => {
+            assert_eq!(c.table_cpm, (100.0, 1000.0));
+            assert!(rel(c.needed_cpm.0, 0.1 / v) < 1e-12 && rel(c.needed_cpm.1, 20.0 / v) < 1e-12, "{c:?}");
+            assert_eq!(c.covered_hz, None);
+            let text = RandomError::OutsideSpectrum(c).to_string();
+            assert!(text.contains("100–1000 cycles/m") && text.contains("0.024–4.8 cycles/m"), "{text}");
+            assert!(text.contains("0.1–20 Hz") && text.contains("15 km/h"), "{text}");
+        }
+        other => panic!("unexpected {:?}", other.map(|r| r.input_psd.iter().sum::<f64>())),
+    }
+    assert!(matches!(
+        ride_quality(&model, &outside, 15.0, &options, &[(0.1, 10.0)]),
+        Err(QualityError::Random(RandomError::OutsideSpectrum(_)))
+    ));
+    assert!(outside.coverage_warnings(&[v], &options).is_empty(), "refused, not warned");
+
+    // 0.06–1.1 cycles/m: at 15 km/h the bins 0.3–4.5 Hz get input.
+    let part = TerrainSpectrum::from_csv_str("0.06,0.027\n1.1,2.6e-4\n", "part.csv").unwrap();
+    let c = spectrum_coverage(&part, v, &options).unwrap();
+    let (from, to) = c.covered_hz.unwrap();
+    assert!(rel(from, 0.3) < 1e-9 && rel(to, 4.5) < 1e-9, "{c:?}");
+    assert!(!c.is_complete() && c.covered_share > 0.2 && c.covered_share < 0.25, "{c:?}");
+    assert!(ride_quality(&model, &part, 15.0, &options, &[(0.1, 10.0)]).unwrap().total_w > 0.0);
+    let found = part.coverage_warnings(&[v, 2.0 * v], &options);
+    assert_eq!(found.len(), 1, "{found:?}");
+    assert_eq!((found[0].kind, found[0].field.as_str()), (WarningKind::SpectrumCoverage, "spatial_frequency_cpm"));
+    assert!(
+        found[0].message.contains("0.06–1.1 cycles/m") && found[0].message.contains("(and at 1 other speed)"),
+        "{}",
+        found[0]
+    );
+
+    let user = TerrainSpectrum::from_file(&data_path("terrain_user_spectrum.csv")).unwrap();
+    assert!(spectrum_coverage(&user, v, &options).unwrap().is_complete());
+    assert!(user.coverage_warnings(&[v], &options).is_empty());
+    assert!(spectrum_coverage(&TerrainSpectrum::named("pasture").unwrap(), v, &options).is_none());
+}

@@ -56,6 +56,29 @@ fn identical_with_one_and_two_threads_and_in_three_shards() {
 }
 
 #[test]
+fn run_in_order_emits_the_results_of_run_in_case_order() {
+    use std::ops::ControlFlow;
+    let s = sweep(Design::Grid);
+    let all = run_with_threads(&s, 1, 0, 1);
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(2).build().unwrap();
+    let collect = |shard: usize, shards: usize, skip: usize, stop_after: usize| {
+        let mut got = Vec::new();
+        pool.install(|| {
+            s.run_in_order(shard, shards, skip, &mut |r| {
+                got.push(r);
+                if got.len() == stop_after { ControlFlow::Break(()) } else { ControlFlow::Continue(()) }
+            })
+        });
+        got
+    };
+    assert_eq!(collect(0, 1, 0, usize::MAX), all);
+    // Skipping the first cases of a shard, and stopping early.
+    let shard: Vec<_> = all.iter().filter(|r| r.case.index % 3 == 1).cloned().collect();
+    assert_eq!(collect(1, 3, 4, usize::MAX), shard[4..]);
+    assert_eq!(collect(0, 1, 5, 3), all[5..8]);
+}
+
+#[test]
 fn latin_hypercube_is_stratified_and_seeded() {
     let s = sweep(Design::LatinHypercube { samples: 5, seed: 7 });
     let points = s.points();

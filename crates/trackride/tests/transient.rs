@@ -98,7 +98,7 @@ fn linear_time_domain_matches_the_frequency_response() {
         let points = steady_state(&m, &rows, &freqs, &options).unwrap();
         let lin = m.linear(LinearDamping::Nominal);
         for p in &points {
-            let h = frequency::in_phase_response(&lin, p.frequency_hz);
+            let h = frequency::in_phase_response(&lin, p.frequency_hz).unwrap();
             for (row, amp) in rows.iter().zip(&p.amplitude) {
                 let expected = row.iter().zip(&h).map(|(r, hj)| hj * *r).sum::<trackride::linalg::C64>().norm() * 0.01;
                 let err = (amp - expected) / expected;

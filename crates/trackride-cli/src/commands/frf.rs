@@ -1,10 +1,11 @@
 //! `trackride frf`, `trackride peaks`, `trackride validate-linearization`: frequency response
 //! of the linear(ized) models (thesis §4.2.2, §4.6).
 
-use crate::commands::{Grid, ModelArgs, damping_label, json, load_vehicle, parse_damping, parse_grid, progress};
+use crate::commands::{Grid, ModelArgs, Number, damping_label, json, parse_damping, parse_grid, progress};
 use crate::fail::{CliError, CliResult};
-use crate::output::{Format, TextTable, print, sig};
+use crate::output::{Format, TextTable, print, sig, table_with_run};
 use crate::plot::{Axis, Chart, Series, Style};
+use crate::run_info::RunInfo;
 use trackride::frequency::linearize::{BumpStopTreatment, LinearizationOptions, Linearizer};
 use trackride::frequency::{self, C64, InputPattern};
 use trackride::model::forces::{Contact, DamperLaw, ForceLaws, FrictionLaw};
@@ -35,26 +36,26 @@ pub struct FrequencyArgs {
     /// Input: in-phase (all wheels), wheel:K (one wheel), moving (delays at --speed-kmh).
     #[arg(long, default_value = "in-phase")]
     pub input: String,
-    /// Speed for `--input moving`, km/h.
-    #[arg(long)]
+    /// Speed for `--input moving`, km/h (0 < V <= 1000).
+    #[arg(long, allow_hyphen_values = true, value_parser = Number::speed())]
     pub speed_kmh: Option<f64>,
     /// Frequencies, Hz: start:stop:step or a list (default: the thesis's 0.1:20:0.1).
-    #[arg(long, value_parser = parse_grid)]
+    #[arg(long, allow_hyphen_values = true, value_parser = parse_grid)]
     pub grid: Option<Grid>,
     /// Logarithmic grid start:stop:count instead of --grid.
-    #[arg(long, conflicts_with = "grid")]
+    #[arg(long, allow_hyphen_values = true, conflicts_with = "grid")]
     pub log_grid: Option<String>,
     /// Linear damping when not linearizing: nominal, none, or a constant N·s/m.
-    #[arg(long, default_value = "nominal", value_parser = parse_damping)]
+    #[arg(long, default_value = "nominal", allow_hyphen_values = true, value_parser = parse_damping)]
     pub damping: LinearDamping,
     /// Linearize the shock absorbers, friction and bump stops locally (eqs 4.35–4.54).
     #[arg(long)]
     pub linearize: bool,
     /// Harmonic input amplitude for the linearization, m.
-    #[arg(long, default_value_t = 0.0267)]
+    #[arg(long, default_value_t = 0.0267, allow_hyphen_values = true, value_parser = Number::positive("m"))]
     pub amplitude: f64,
     /// Friction velocity band v_f of the linearization, m/s.
-    #[arg(long, default_value_t = 0.01)]
+    #[arg(long, default_value_t = 0.01, allow_hyphen_values = true, value_parser = Number::positive("m/s"))]
     pub friction_band: f64,
     /// Leave out Coulomb friction in the linearization.
     #[arg(long)]
@@ -68,6 +69,34 @@ pub struct FrequencyArgs {
     /// Also draw each output's magnitude against frequency to FILE.png or FILE.svg (800×500).
     #[arg(long, value_name = "FILE")]
     pub plot: Option<std::path::PathBuf>,
+    /// Allow a grid beyond the caps: 100,000 frequencies (2,000 for validate-linearization),
+    /// up to 1,000,000.
+    #[arg(long)]
+    pub force: bool,
+}
+
+/// Most frequencies `frf` and `peaks` compute without `--force` (with `--linearize` measured at
+/// 3.2 s on 2 cores and 78 MB for 100 000; 1 000 000 took 724 MB).
+pub const GRID_POINTS_WITHOUT_FORCE: usize = 100_000;
+
+/// Most frequencies `validate-linearization` integrates without `--force` (each a nonlinear
+/// steady state of up to 60 s simulated: about 0.16 s of computing).
+pub const VALIDATE_POINTS_WITHOUT_FORCE: usize = 2_000;
+
+/// Refuses a grid of `points` frequencies beyond `cap` unless `--force`, with an estimate of
+/// the work (`seconds_per_point` of computing) and of the memory (`bytes_per_point`).
+fn check_grid_size(points: usize, cap: usize, force: bool, seconds_per_point: f64, bytes_per_point: f64) -> CliResult {
+    if force || points <= cap {
+        return Ok(());
+    }
+    let threads = rayon::current_num_threads().max(1) as f64;
+    Err(bad(format!(
+        "the grid has {} frequencies, more than the {} computed without --force: estimated {:.0} s on {threads} threads and {:.0} MB; use a coarser grid, or give --force",
+        trackride::transient::stiffness::count(points),
+        trackride::transient::stiffness::count(cap),
+        points as f64 * seconds_per_point / threads,
+        points as f64 * bytes_per_point / 1e6
+    )))
 }
 
 /// One computed curve per output.
@@ -112,7 +141,7 @@ impl FrequencyArgs {
             (None, None) => frequency::thesis_grid(),
         };
         if let Some(f) = grid.iter().find(|f| !(f.is_finite() && **f > 0.0)) {
-            return Err(bad(format!("frequencies must be positive, got {f} Hz")));
+            return Err(bad(format!("frequencies must be positive, got {} Hz", trackride::numbers::compact(*f))));
         }
         Ok(grid)
     }
@@ -134,10 +163,16 @@ impl FrequencyArgs {
     /// The linearization options these arguments ask for.
     pub fn linearization(&self) -> Result<LinearizationOptions, CliError> {
         if !(self.amplitude.is_finite() && self.amplitude > 0.0) {
-            return Err(bad(format!("--amplitude must be positive, got {} m", self.amplitude)));
+            return Err(bad(format!(
+                "--amplitude must be positive, got {} m",
+                trackride::numbers::compact(self.amplitude)
+            )));
         }
         if !(self.friction_band.is_finite() && self.friction_band > 0.0) {
-            return Err(bad(format!("--friction-band must be positive, got {} m/s", self.friction_band)));
+            return Err(bad(format!(
+                "--friction-band must be positive, got {} m/s",
+                trackride::numbers::compact(self.friction_band)
+            )));
         }
         Ok(LinearizationOptions {
             amplitude_m: self.amplitude,
@@ -155,13 +190,16 @@ impl FrequencyArgs {
 
     /// Builds the model and computes every output's response over the grid.
     pub fn curves(&self) -> Result<(RideModel, Curves), CliError> {
-        let vehicle = load_vehicle(&self.target.vehicle, &self.target.sets)?;
-        let model = crate::warn::build_model(&vehicle, self.target.model)?;
+        let vehicle = self.target.load_vehicle()?;
+        self.target.warn_frequency_domain(self.linearize);
+        let model = self.target.build(&vehicle)?;
         let outputs: Vec<OutputKind> =
             self.outputs.iter().map(|s| s.parse()).collect::<Result<_, _>>().map_err(CliError::BadInput)?;
         let rows: Vec<Vec<f64>> =
             outputs.iter().map(|k| model.output_row(*k)).collect::<Result<_, _>>().map_err(CliError::BadInput)?;
         let grid = self.grid()?;
+        // Measured with --linearize (2 outputs): 64 µs of computing and 0.75 kB per frequency.
+        check_grid_size(grid.len(), GRID_POINTS_WITHOUT_FORCE, self.force, 6.4e-5, 750.0)?;
         let pattern = self.pattern()?;
         if let InputPattern::Wheel(k) = pattern {
             if k == 0 || k > model.station_count() {
@@ -172,17 +210,25 @@ impl FrequencyArgs {
         let u = |f: f64| frequency::input_vector(pattern, &wheels, f);
         let (responses, converged): (Vec<Vec<C64>>, Vec<bool>) = if self.linearize {
             let lin = Linearizer::new(&model, self.linearization()?);
-            lin.over(&grid, &u).into_iter().map(|p| (p.response, p.converged)).unzip()
+            lin.over(&grid, &u)?.into_iter().map(|p| (p.response, p.converged)).unzip()
         } else {
-            let lin = model.linear(self.damping);
-            grid.iter()
-                .map(|&f| match frequency::coordinate_response(&lin, f, &u(f)) {
-                    Some(q) => (q, true),
-                    None => (vec![C64::new(f64::INFINITY, 0.0); model.dof()], true),
-                })
-                .unzip()
+            let lin = crate::commands::linear_model(&model, self.damping)?;
+            let solved: Vec<Vec<C64>> =
+                grid.iter().map(|&f| frequency::coordinate_response(&lin, f, &u(f))).collect::<Result<_, _>>()?;
+            let n = solved.len();
+            (solved, vec![true; n])
         };
-        let values = rows.iter().map(|row| responses.iter().map(|q| frequency::output(row, q)).collect()).collect();
+        let values: Vec<Vec<C64>> =
+            rows.iter().map(|row| responses.iter().map(|q| frequency::output(row, q)).collect()).collect();
+        // A result that is not finite is a failed solve, never printed as a number.
+        for (k, v) in outputs.iter().zip(&values) {
+            if let Some(i) = v.iter().position(|z| !(z.re.is_finite() && z.im.is_finite())) {
+                return Err(CliError::Failure(format!(
+                    "the response `{k}` is not finite at {} Hz: the solve failed (an extreme parameter?)",
+                    trackride::numbers::compact(grid[i])
+                )));
+            }
+        }
         Ok((model, Curves { vehicle: vehicle.name.clone(), frequencies: grid, outputs, values, converged }))
     }
 
@@ -192,7 +238,7 @@ impl FrequencyArgs {
     }
 
     /// Draws the magnitude of every curve to `--plot`, if given.
-    fn plot_curves(&self, c: &Curves) -> Result<(), CliError> {
+    fn plot_curves(&self, c: &Curves, command: &str) -> Result<(), CliError> {
         let Some(path) = &self.plot else { return Ok(()) };
         let series = c
             .outputs
@@ -206,11 +252,30 @@ impl FrequencyArgs {
             .collect();
         let title = format!("{} Model {}: {} input, {}", c.vehicle, self.target.model, self.input, self.describe());
         Chart::new(title, self.frequency_axis(), Axis::linear_from_zero("magnitude per metre of input"), series)
+            .with_footer(self.run_info(command, &c.vehicle).line())
             .write(path)
     }
 
     fn frequency_axis(&self) -> Axis {
         if self.log_grid.is_some() { Axis::log("frequency (Hz)") } else { Axis::linear("frequency (Hz)") }
+    }
+
+    /// What `command` ran with these arguments, for the outputs' headers.
+    fn run_info(&self, command: &str, vehicle: &str) -> RunInfo {
+        let run = RunInfo::for_model(command, &self.target, vehicle).with("input", &self.input);
+        let run = match self.speed_kmh {
+            Some(v) if self.input == "moving" => run.with("speed", format!("{v} km/h")),
+            _ => run,
+        };
+        let run = run.with("treatment", self.describe());
+        if self.linearize {
+            run.with("bump stops", format!("{:?}", self.bump_stops).to_lowercase()).with(
+                "friction",
+                if self.no_friction { "off".to_string() } else { format!("band {} m/s", self.friction_band) },
+            )
+        } else {
+            run
+        }
     }
 
     fn describe(&self) -> String {
@@ -226,7 +291,8 @@ impl FrequencyArgs {
 pub fn run_frf(args: &FrequencyArgs) -> CliResult {
     args.check_plot()?;
     let (_, c) = args.curves()?;
-    args.plot_curves(&c)?;
+    args.plot_curves(&c, "frf")?;
+    let run = args.run_info("frf", &c.vehicle);
     match args.format {
         Format::Json => {
             let outputs: Vec<serde_json::Value> = c
@@ -243,6 +309,7 @@ pub fn run_frf(args: &FrequencyArgs) -> CliResult {
                 })
                 .collect();
             let doc = serde_json::json!({
+                "run": run.json(),
                 "vehicle": c.vehicle, "model": args.target.model.as_str(), "input": args.input, "analysis": args.describe(),
                 "frequency_hz": c.frequencies, "converged": c.converged, "outputs": outputs,
             });
@@ -265,7 +332,7 @@ pub fn run_frf(args: &FrequencyArgs) -> CliResult {
                 row.push(c.converged[i].to_string());
                 t.push(row);
             }
-            print(&if args.format == Format::Csv { t.to_csv() } else { t.to_text() })
+            print(&table_with_run(args.format, &run, &t))
         }
     }
 }
@@ -274,7 +341,8 @@ pub fn run_frf(args: &FrequencyArgs) -> CliResult {
 pub fn run_peaks(args: &FrequencyArgs) -> CliResult {
     args.check_plot()?;
     let (_, c) = args.curves()?;
-    args.plot_curves(&c)?;
+    args.plot_curves(&c, "peaks")?;
+    let run = args.run_info("peaks", &c.vehicle);
     let mut t = TextTable::new(&["output", "peak", "transmissibility", "frequency_hz"]);
     let mut doc = Vec::new();
     for (k, v) in c.outputs.iter().zip(&c.values) {
@@ -291,12 +359,9 @@ pub fn run_peaks(args: &FrequencyArgs) -> CliResult {
     }
     match args.format {
         Format::Json => print(&json(
-            &serde_json::json!({"vehicle": c.vehicle, "model": args.target.model.as_str(), "analysis": args.describe(), "peaks": doc}),
+            &serde_json::json!({"run": run.json(), "vehicle": c.vehicle, "model": args.target.model.as_str(), "analysis": args.describe(), "peaks": doc}),
         )?),
-        Format::Csv => print(&t.to_csv()),
-        Format::Table => {
-            print(&format!("{} Model {}, {}\n{}", c.vehicle, args.target.model, args.describe(), t.to_text()))
-        }
+        _ => print(&table_with_run(args.format, &run, &t)),
     }
 }
 
@@ -311,6 +376,7 @@ pub fn run_validate(args: &FrequencyArgs) -> CliResult {
         Some(g) => g.0.clone(),
         None => frequency::linear_grid(0.5, 20.0, 0.5),
     };
+    check_grid_size(grid.len(), VALIDATE_POINTS_WITHOUT_FORCE, args.force, 0.16, 2000.0)?;
     lin_args.grid = Some(Grid(grid.clone()));
     let (model, c) = lin_args.curves()?;
     let options = lin_args.linearization()?;
@@ -329,9 +395,9 @@ pub fn run_validate(args: &FrequencyArgs) -> CliResult {
     };
     let h = HarmonicOptions { amplitude_m: options.amplitude_m, laws, ..HarmonicOptions::default() };
     let bar = progress(grid.len() as u64, "direct integration");
-    let points = steady_state_with_progress(&model, &rows, &grid, &h, &|| bar.inc(1))
-        .map_err(|e| CliError::Failure(e.to_string()))?;
+    let points = steady_state_with_progress(&model, &rows, &grid, &h, &|| bar.inc(1)).map_err(CliError::from)?;
     bar.finish_and_clear();
+    let run = lin_args.run_info("validate-linearization", &c.vehicle);
     let mut header = vec!["frequency_hz".to_string()];
     for k in &c.outputs {
         header.extend([format!("{k}_linearized"), format!("{k}_direct"), format!("{k}_error_pct")]);
@@ -373,6 +439,7 @@ pub fn run_validate(args: &FrequencyArgs) -> CliResult {
             Axis::linear_from_zero("magnitude per metre of input"),
             series,
         )
+        .with_footer(run.line())
         .write(path)?;
     }
     let mut summary = String::new();
@@ -385,10 +452,10 @@ pub fn run_validate(args: &FrequencyArgs) -> CliResult {
         ));
     }
     match args.format {
-        Format::Csv => print(&t.to_csv()),
+        Format::Csv => print(&table_with_run(Format::Csv, &run, &t)),
         Format::Json => print(&json(
-            &serde_json::json!({"vehicle": c.vehicle, "model": args.target.model.as_str(), "amplitude_m": options.amplitude_m, "table": t.rows, "columns": t.header, "summary": summary}),
+            &serde_json::json!({"run": run.json(), "vehicle": c.vehicle, "model": args.target.model.as_str(), "amplitude_m": options.amplitude_m, "table": t.rows, "columns": t.header, "summary": summary}),
         )?),
-        Format::Table => print(&format!("{}{}", t.to_text(), summary)),
+        Format::Table => print(&format!("{}{}", table_with_run(Format::Table, &run, &t), summary)),
     }
 }

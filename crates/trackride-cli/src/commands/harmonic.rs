@@ -2,10 +2,11 @@
 //! harmonic input at all wheels, over a list of frequencies (the thesis's Fig 4.18 method).
 
 use super::laws::LawArgs;
-use crate::commands::{Grid, ModelArgs, json, parse_grid, progress};
+use crate::commands::{Grid, ModelArgs, Number, json, parse_grid, progress};
 use crate::fail::{CliError, CliResult};
-use crate::output::{Format, TextTable, print, sig};
+use crate::output::{Format, TextTable, print, sig, table_with_run};
 use crate::plot::{Axis, Chart, Series};
+use crate::run_info::RunInfo;
 use trackride::model::OutputKind;
 use trackride::model::forces::Contact;
 use trackride::ride::criteria::{SinusoidalComfort, sinusoidal_comfort};
@@ -18,19 +19,19 @@ pub struct Args {
     #[command(flatten)]
     pub target: ModelArgs,
     /// Input amplitude at every wheel, m.
-    #[arg(long, default_value_t = 0.01)]
+    #[arg(long, default_value_t = 0.01, allow_hyphen_values = true, value_parser = Number::positive("m"))]
     pub amplitude: f64,
     /// Frequencies, Hz: start:stop:step or a list.
-    #[arg(long, default_value = "0.5:20:0.5", value_parser = parse_grid)]
+    #[arg(long, default_value = "0.5:20:0.5", allow_hyphen_values = true, value_parser = parse_grid)]
     pub freqs: Grid,
     /// Outputs (comma-separated), e.g. hull-bounce,pitch-at-first-station,wheel-1,arm-rotation-1.
     #[arg(long, value_delimiter = ',', default_value = "hull-bounce,pitch-at-first-station")]
     pub outputs: Vec<String>,
     /// Relative change between blocks of cycles that counts as steady.
-    #[arg(long, default_value_t = 1e-4)]
+    #[arg(long, default_value_t = 1e-4, allow_hyphen_values = true, value_parser = Number::positive(""))]
     pub tolerance: f64,
     /// Longest simulated time per frequency, s.
-    #[arg(long, default_value_t = 60.0)]
+    #[arg(long, default_value_t = 60.0, allow_hyphen_values = true, value_parser = Number::positive("s"))]
     pub max_duration: f64,
     /// Nonlinearities (default contact: bilateral, the thesis's assumption).
     #[command(flatten)]
@@ -52,8 +53,8 @@ pub struct Args {
 
 /// Runs `harmonic`.
 pub fn run(args: &Args) -> CliResult {
-    let vehicle = crate::commands::load_vehicle(&args.target.vehicle, &args.target.sets)?;
-    let model = crate::warn::build_model(&vehicle, args.target.model)?;
+    let vehicle = args.target.load_vehicle()?;
+    let model = args.target.build(&vehicle)?;
     let kinds: Vec<OutputKind> =
         args.outputs.iter().map(|s| s.parse::<OutputKind>()).collect::<Result<_, _>>().map_err(CliError::BadInput)?;
     let mut rows: Vec<Vec<f64>> =
@@ -73,10 +74,14 @@ pub fn run(args: &Args) -> CliResult {
         max_duration_s: args.max_duration,
         ..HarmonicOptions::default()
     };
+    let run = RunInfo::for_model("harmonic", &args.target, &vehicle.name)
+        .with("input", format!("harmonic, amplitude {} m at every wheel, in phase", args.amplitude))
+        .with("treatment", laws);
     let bar = progress(args.freqs.0.len() as u64, "harmonic");
-    let points = steady_state_with_progress(&model, &rows, &args.freqs.0, &options, &|| bar.inc(1))
-        .map_err(|e| CliError::BadInput(e.to_string()))?;
+    let points = steady_state_with_progress(&model, &rows, &args.freqs.0, &options, &|| bar.inc(1));
     bar.finish_and_clear();
+    // A failed solve (too stiff to finish, diverged) exits with 1, a refused option with 2.
+    let points = points.map_err(CliError::from)?;
     let comfort: Vec<SinusoidalComfort> = if args.comfort {
         points.iter().map(|p| sinusoidal_comfort(p.amplitude[kinds.len()], p.frequency_hz)).collect()
     } else {
@@ -97,11 +102,13 @@ pub fn run(args: &Args) -> CliResult {
             Axis::linear_from_zero("amplitude per input amplitude"),
             series,
         )
+        .with_footer(run.line())
         .write(path)?;
     }
     match args.format {
         Format::Json => {
             let mut doc = serde_json::json!({
+                "run": run.json(),
                 "vehicle": vehicle.name,
                 "model": args.target.model.as_str(),
                 "amplitude_m": args.amplitude,
@@ -149,7 +156,7 @@ pub fn run(args: &Args) -> CliResult {
                 row.push(p.settled.to_string());
                 t.push(row);
             }
-            print(&if args.format == Format::Csv { t.to_csv() } else { t.to_text() })
+            print(&table_with_run(args.format, &run, &t))
         }
     }
 }

@@ -43,9 +43,10 @@ pub struct LawArgs {
     #[arg(long, value_enum, default_value = "regularized")]
     pub friction: FrictionChoice,
     /// Half-width of the regularized friction band, m/s.
-    #[arg(long, default_value_t = 0.01)]
+    #[arg(long, default_value_t = 0.01, allow_hyphen_values = true, value_parser = crate::commands::Number::positive("m/s"))]
     pub friction_band: f64,
-    /// Wheel-ground contact.
+    /// Wheel-ground contact [default: unilateral for `transient` (a wheel may lift off),
+    /// bilateral for `harmonic` (steady state about the static position, as the thesis)].
     #[arg(long, value_enum)]
     pub contact: Option<ContactChoice>,
     /// Switch the bump stops off.
@@ -67,7 +68,10 @@ impl LawArgs {
             return Ok(ForceLaws::linear());
         }
         if !(self.friction_band.is_finite() && self.friction_band > 0.0) {
-            return Err(format!("--friction-band must be positive, got {} m/s", self.friction_band));
+            return Err(format!(
+                "--friction-band must be positive, got {} m/s",
+                trackride::numbers::compact(self.friction_band)
+            ));
         }
         Ok(ForceLaws {
             dampers: match self.dampers {

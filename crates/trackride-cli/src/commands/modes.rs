@@ -2,8 +2,9 @@
 
 use crate::commands::{ModelArgs, damping_label, json, parse_damping};
 use crate::fail::CliResult;
-use crate::output::{Format, TextTable, print, sig};
+use crate::output::{Format, TextTable, print, sig, table_with_run};
 use crate::plot::{Axis, Chart, Series, Style};
+use crate::run_info::RunInfo;
 use serde::Serialize;
 use trackride::modal::{self, Mode};
 use trackride::model::{LinearDamping, ModelKind};
@@ -15,7 +16,7 @@ pub struct Args {
     #[command(flatten)]
     pub target: ModelArgs,
     /// Shock-absorber damping for the damped modes: `nominal`, `none` or a constant N·s/m.
-    #[arg(long, default_value = "nominal", value_parser = parse_damping)]
+    #[arg(long, default_value = "nominal", allow_hyphen_values = true, value_parser = parse_damping)]
     pub damping: LinearDamping,
     /// Output format.
     #[arg(long, value_enum, default_value = "table")]
@@ -28,6 +29,7 @@ pub struct Args {
 /// The stable JSON document of `modes` (documented in the README).
 #[derive(Serialize)]
 struct ModesJson<'a> {
+    run: serde_json::Value,
     vehicle: &'a str,
     model: &'a str,
     damping: String,
@@ -65,18 +67,23 @@ impl From<&Mode> for ModeJson {
 
 /// Runs `modes`.
 pub fn run(args: &Args) -> CliResult {
-    let vehicle = crate::commands::load_vehicle(&args.target.vehicle, &args.target.sets)?;
-    let model = crate::warn::build_model(&vehicle, args.target.model)?;
+    let vehicle = args.target.load_vehicle()?;
+    args.target.warn_frequency_domain(false);
+    let model = args.target.build(&vehicle)?;
     if let Some(path) = &args.plot {
         crate::plot::file_kind(path)?;
     }
-    let modes = modal::modes(&model.linear(args.damping))?;
+    let modes = modal::modes(&crate::commands::linear_model(&model, args.damping)?)?;
+    let run = RunInfo::for_model("modes", &args.target, &vehicle.name).with("damping", damping_label(args.damping));
     if let Some(path) = &args.plot {
-        mode_chart(&vehicle.name, args.target.model, &model.coordinate_names(), &modes).write(path)?;
+        mode_chart(&vehicle.name, args.target.model, &model.coordinate_names(), &modes)
+            .with_footer(run.line())
+            .write(path)?;
     }
     match args.format {
         Format::Json => {
             let doc = ModesJson {
+                run: run.json(),
                 vehicle: &vehicle.name,
                 model: args.target.model.as_str(),
                 damping: damping_label(args.damping),
@@ -104,13 +111,7 @@ pub fn run(args: &Args) -> CliResult {
                     j.damping_ratio.map(|z| sig(z, 3)).unwrap_or("-".into()),
                 ]);
             }
-            if args.format == Format::Csv {
-                print(&t.to_csv())
-            } else {
-                let head =
-                    format!("{} Model {}, damping {}\n", vehicle.name, args.target.model, damping_label(args.damping));
-                print(&(head + &t.to_text()))
-            }
+            print(&table_with_run(args.format, &run, &t))
         }
     }
 }

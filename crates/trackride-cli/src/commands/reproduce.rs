@@ -73,7 +73,9 @@ struct Section {
 /// Runs `reproduce`.
 pub fn run(args: &Args) -> CliResult {
     let start = Instant::now();
-    let figures_dir = args.out.join("figures");
+    // Written in a temporary directory, swapped in complete (see `crate::output_dir`).
+    let out = crate::output_dir::OutputDir::begin(&args.out)?;
+    let figures_dir = out.path().join("figures");
     std::fs::create_dir_all(&figures_dir)
         .map_err(|e| CliError::Failure(format!("cannot create {}: {e}", figures_dir.display())))?;
     // The tables and the figures that need no table's data run side by side.
@@ -112,18 +114,19 @@ pub fn run(args: &Args) -> CliResult {
             write_atomic_bytes(&figures_dir.join(format!("{}.png", f.id)), png)?;
         }
     }
-    write_atomic(&args.out.join("index.html"), &html_report(&sections, &figures, &svgs, elapsed))?;
+    write_atomic(&out.path().join("index.html"), &html_report(&sections, &figures, &svgs, elapsed))?;
     for s in &sections {
-        write_atomic(&args.out.join(format!("{}.csv", s.id)), &s.table.to_csv())?;
+        write_atomic(&out.path().join(format!("{}.csv", s.id)), &s.table.to_csv())?;
     }
-    write_atomic(&args.out.join("report.md"), &markdown_report(&sections, &figures, elapsed))?;
+    write_atomic(&out.path().join("report.md"), &markdown_report(&sections, &figures, elapsed))?;
+    out.commit()?;
     print(&summary(&sections, elapsed))?;
     print(&format!(
         "report written to {} and {} ({} figures in {})\n",
         args.out.join("report.md").display(),
         args.out.join("index.html").display(),
         figures.len(),
-        figures_dir.display()
+        args.out.join("figures").display()
     ))
 }
 
@@ -316,6 +319,7 @@ fn transmissibility_figures() -> Result<Vec<Placed>, CliError> {
             let u = |f: f64| frequency::input_vector(InputPattern::InPhase, &vec![0.0; n], f);
             let responses: Vec<Vec<frequency::C64>> = Linearizer::new(&m, LinearizationOptions::default())
                 .over(&grid, &u)
+                .map_err(|e| CliError::Failure(format!("{vehicle} Model {kind}: {e}")))?
                 .into_iter()
                 .map(|p| p.response)
                 .collect();
@@ -858,7 +862,7 @@ fn linearization_validation() -> Result<(Section, Figure), CliError> {
         let points: Vec<_> = grid
             .iter()
             .map(|&f| lin.at(f, &frequency::input_vector(InputPattern::InPhase, &vec![0.0; n], f)))
-            .collect();
+            .collect::<Result<_, _>>()?;
         if vehicle == "m113a1" {
             for (j, kind) in kinds.iter().take(3).enumerate() {
                 let lin = grid

@@ -1,10 +1,11 @@
 //! `trackride ride`, `trackride psd`, `trackride terrain list|show`: response to random terrain
 //! and ride quality at the driver's seat (thesis §4.7, Chapter 5).
 
-use crate::commands::{Grid, ModelArgs, json, load_vehicle, parse_grid};
+use crate::commands::{Grid, ModelArgs, Number, json, parse_grid};
 use crate::fail::{CliError, CliResult};
-use crate::output::{Format, TextTable, print, sig};
+use crate::output::{Format, TextTable, print, sig, table_with_run};
 use crate::plot::{Axis, Chart, Series, Style};
+use crate::run_info::RunInfo;
 use trackride::frequency::linearize::LinearizationOptions;
 use trackride::model::{LinearDamping, OutputKind};
 use trackride::random::{HARMONIC_AMPLITUDE_M, RandomLinearization, RandomOptions, random_response};
@@ -34,7 +35,10 @@ impl LinearizationChoice {
             (LinearizationChoice::Harmonic, a) => {
                 let amplitude_m = a.unwrap_or(HARMONIC_AMPLITUDE_M);
                 if !(amplitude_m.is_finite() && amplitude_m > 0.0) {
-                    return Err(bad(format!("--amplitude-m must be positive, got {amplitude_m} m")));
+                    return Err(bad(format!(
+                        "--amplitude-m must be positive, got {} m",
+                        trackride::numbers::compact(amplitude_m)
+                    )));
                 }
                 Ok(RandomLinearization::Harmonic { amplitude_m })
             }
@@ -57,29 +61,29 @@ pub struct RandomArgs {
     #[arg(long)]
     pub terrain: String,
     /// Multiply the terrain's roughness coefficient.
-    #[arg(long, default_value_t = 1.0)]
+    #[arg(long, default_value_t = 1.0, allow_hyphen_values = true, value_parser = Number::non_negative(""))]
     pub roughness_scale: f64,
-    /// Speed, km/h.
-    #[arg(long, default_value_t = 15.0)]
+    /// Speed, km/h (0 < V <= 1000).
+    #[arg(long, default_value_t = 15.0, allow_hyphen_values = true, value_parser = Number::speed())]
     pub speed_kmh: f64,
     /// Speeds, km/h (start:stop:step or a list), instead of --speed-kmh.
-    #[arg(long, value_parser = parse_grid)]
+    #[arg(long, allow_hyphen_values = true, value_parser = parse_grid)]
     pub speeds: Option<Grid>,
     /// Treatment of the nonlinearities.
     #[arg(long, value_enum, default_value = "statistical")]
     pub linearization: LinearizationChoice,
     /// Input amplitude of `--linearization harmonic`, m [default: 0.0254].
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true, value_parser = Number::positive("m"))]
     pub amplitude_m: Option<f64>,
     /// Friction velocity band of the linearization, m/s.
-    #[arg(long, default_value_t = 0.01)]
+    #[arg(long, default_value_t = 0.01, allow_hyphen_values = true, value_parser = Number::positive("m/s"))]
     pub friction_band: f64,
     /// Highest frequency bin, Hz (bins of 0.1 Hz from 0.1 Hz).
-    #[arg(long, default_value_t = 20.0)]
+    #[arg(long, default_value_t = 20.0, allow_hyphen_values = true, value_parser = Number::positive("Hz"))]
     pub max_hz: f64,
     /// Extra absorbed-power band LO:HI in Hz (bin centres, repeatable), reported after the
     /// thesis's 0.1–10 Hz and 0.1–max-hz bands, e.g. `--band 4:8`.
-    #[arg(long = "band", value_name = "LO:HI", value_parser = parse_band)]
+    #[arg(long = "band", value_name = "LO:HI", allow_hyphen_values = true, value_parser = parse_band)]
     pub bands: Vec<(f64, f64)>,
     /// Output format.
     #[arg(long, value_enum, default_value = "table")]
@@ -96,7 +100,8 @@ pub fn parse_band(text: &str) -> Result<(f64, f64), String> {
     let number = |s: &str| s.trim().parse::<f64>().map_err(|_| format!("`{s}` in `{text}` is not a number (Hz)"));
     let (lo, hi) = (number(lo)?, number(hi)?);
     if !(lo.is_finite() && hi.is_finite() && lo > 0.0 && hi > lo) {
-        return Err(format!("the band needs 0 < LO < HI, got {lo}:{hi} Hz"));
+        let c = trackride::numbers::compact;
+        return Err(format!("the band needs 0 < LO < HI, got {}:{} Hz", c(lo), c(hi)));
     }
     Ok((lo, hi))
 }
@@ -107,6 +112,7 @@ fn bad(m: impl Into<String>) -> CliError {
 
 /// A terrain by name or CSV path, scaled.
 pub fn terrain(name: &str, scale: f64) -> Result<TerrainSpectrum, CliError> {
+    crate::inputs::register_name(name);
     let spectrum = if name.ends_with(".csv") || name.contains('/') {
         TerrainSpectrum::from_file(std::path::Path::new(name)).map_err(|e| bad(e.to_string()))?
     } else {
@@ -118,11 +124,34 @@ pub fn terrain(name: &str, scale: f64) -> Result<TerrainSpectrum, CliError> {
     Ok(spectrum)
 }
 
+/// Checks the tabulated spectrum `spectrum` (terrain `name`) against the bins of `options` at
+/// each of `speeds_kmh` (km/h): bad input if at some speed no bin gets terrain input (the table
+/// lies entirely outside the spatial band f/V the bins need), a warning on stderr if some bins
+/// fall outside it. Nothing for a power law.
+pub fn check_coverage(
+    name: &str,
+    spectrum: &TerrainSpectrum,
+    speeds_kmh: &[f64],
+    options: &RandomOptions,
+) -> Result<(), CliError> {
+    let speeds: Vec<f64> = speeds_kmh.iter().map(|v| v / 3.6).collect();
+    for &v in &speeds {
+        if let Some(c) = trackride::random::spectrum_coverage(spectrum, v, options)
+            && c.covered_hz.is_none()
+        {
+            return Err(bad(format!("terrain {name}: {}", trackride::random::RandomError::OutsideSpectrum(c))));
+        }
+    }
+    crate::warn::print(&format!("terrain `{name}`: "), &spectrum.coverage_warnings(&speeds, options));
+    Ok(())
+}
+
 /// Checks `--max-hz` (Hz): 10..1000, so that the 0.1–10 Hz band lies within the bins.
 pub fn check_max_hz(max_hz: f64) -> Result<(), CliError> {
     if !(max_hz.is_finite() && (10.0..=1000.0).contains(&max_hz)) {
         return Err(bad(format!(
-            "--max-hz must lie in 10..1000 (the 0.1-10 Hz band is always reported), got {max_hz}"
+            "--max-hz must lie in 10..1000 (the 0.1-10 Hz band is always reported), got {}",
+            trackride::numbers::compact(max_hz)
         )));
     }
     Ok(())
@@ -133,12 +162,18 @@ pub fn check_max_hz(max_hz: f64) -> Result<(), CliError> {
 pub fn check_bands(bands: &[(f64, f64)], max_hz: f64) -> Result<(), CliError> {
     let step = RandomOptions::default().step_hz;
     if let Some((lo, hi)) = bands.iter().find(|(lo, hi)| *lo < step - 1e-9 || *hi > max_hz + 1e-9) {
+        let c = trackride::numbers::compact;
         return Err(bad(format!(
-            "--band {lo}:{hi} lies outside the computed bins {step}..{max_hz} Hz (raise --max-hz?)"
+            "--band {}:{} lies outside the computed bins {}..{} Hz (raise --max-hz?)",
+            c(*lo),
+            c(*hi),
+            c(step),
+            c(max_hz)
         )));
     }
     if let Some((lo, hi)) = bands.iter().find(|(lo, hi)| (hi / step + 1e-9).floor() < (lo / step - 1e-9).ceil()) {
-        return Err(bad(format!("--band {lo}:{hi} holds no {step} Hz bin centre: widen it")));
+        let c = trackride::numbers::compact;
+        return Err(bad(format!("--band {}:{} holds no {} Hz bin centre: widen it", c(*lo), c(*hi), c(step))));
     }
     Ok(())
 }
@@ -146,7 +181,10 @@ pub fn check_bands(bands: &[(f64, f64)], max_hz: f64) -> Result<(), CliError> {
 impl RandomArgs {
     fn options(&self) -> Result<RandomOptions, CliError> {
         if !(self.friction_band.is_finite() && self.friction_band > 0.0) {
-            return Err(bad(format!("--friction-band must be positive, got {} m/s", self.friction_band)));
+            return Err(bad(format!(
+                "--friction-band must be positive, got {} m/s",
+                trackride::numbers::compact(self.friction_band)
+            )));
         }
         check_max_hz(self.max_hz)?;
         Ok(RandomOptions {
@@ -170,10 +208,37 @@ impl RandomArgs {
 
     fn speeds(&self) -> Result<Vec<f64>, CliError> {
         let speeds = self.speeds.as_ref().map_or_else(|| vec![self.speed_kmh], |g| g.0.clone());
-        match speeds.iter().find(|v| !(v.is_finite() && **v > 0.0)) {
-            Some(v) => Err(bad(format!("speeds must be positive, got {v} km/h"))),
-            None => Ok(speeds),
-        }
+        let flag = if self.speeds.is_some() { "--speeds" } else { "--speed-kmh" };
+        crate::commands::check_speeds(flag, &speeds)?;
+        Ok(speeds)
+    }
+}
+
+impl RandomArgs {
+    /// What `command` ran with these arguments, for the outputs' headers.
+    fn run_info(&self, command: &str, vehicle: &str) -> RunInfo {
+        let terrain = if self.roughness_scale == 1.0 {
+            self.terrain.clone()
+        } else {
+            format!("{} × roughness {}", self.terrain, self.roughness_scale)
+        };
+        let speeds = match &self.speeds {
+            Some(g) => {
+                format!("{} km/h ({} speeds)", g.0.iter().map(|v| sig(*v, 4)).collect::<Vec<_>>().join(", "), g.0.len())
+            }
+            None => format!("{} km/h", self.speed_kmh),
+        };
+        let reading = match (self.linearization, self.amplitude_m) {
+            (LinearizationChoice::Harmonic, a) => {
+                format!("harmonic, amplitude {} m", a.unwrap_or(trackride::random::HARMONIC_AMPLITUDE_M))
+            }
+            (c, _) => format!("{c:?}").to_lowercase(),
+        };
+        RunInfo::for_model(command, &self.target, vehicle)
+            .with("terrain", terrain)
+            .with("speed", speeds)
+            .with("nonlinearities", format!("{reading} linearization, friction band {} m/s", self.friction_band))
+            .with("bins", format!("0.1 Hz, 0.1-{} Hz", self.max_hz))
     }
 }
 
@@ -182,18 +247,22 @@ impl RandomArgs {
 /// each number covers.
 pub fn run_ride(args: &RandomArgs) -> CliResult {
     check_plot(args)?;
-    let vehicle = load_vehicle(&args.target.vehicle, &args.target.sets)?;
-    let model = crate::warn::build_model(&vehicle, args.target.model)?;
+    let vehicle = args.target.load_vehicle()?;
+    args.target.warn_frequency_domain(args.linearization != LinearizationChoice::Linear);
+    let model = args.target.build(&vehicle)?;
     let spectrum = terrain(&args.terrain, args.roughness_scale)?;
     let options = args.options()?;
     let bands = args.bands()?;
+    let speeds = args.speeds()?;
+    check_coverage(&args.terrain, &spectrum, &speeds, &options)?;
     let mut results = Vec::new();
-    for speed in args.speeds()? {
-        results.push(ride_quality(&model, &spectrum, speed, &options, &bands).map_err(|e| bad(e.to_string()))?);
+    for speed in speeds {
+        results.push(ride_quality(&model, &spectrum, speed, &options, &bands)?);
     }
+    let run = args.run_info("ride", &vehicle.name);
     if let Some(path) = &args.plot {
         let what = format!("{} Model {}, {}", vehicle.name, args.target.model, args.terrain);
-        ride_chart(&what, &results, args.speeds.is_some()).write(path)?;
+        ride_chart(&what, &results, args.speeds.is_some()).with_footer(run.line()).write(path)?;
     }
     // bands[0] is 0.1–10 Hz, bands[1] 0.1 Hz to --max-hz (that of vertical_w, horizontal_w,
     // total_w and the rms values).
@@ -224,7 +293,7 @@ pub fn run_ride(args: &RandomArgs) -> CliResult {
                 "bands": "each its own low_hz..high_hz",
             });
             print(&json(
-                &serde_json::json!({"vehicle": vehicle.name, "model": args.target.model.as_str(), "terrain": args.terrain,
+                &serde_json::json!({"run": run.json(), "vehicle": vehicle.name, "model": args.target.model.as_str(), "terrain": args.terrain,
                     "field_bands_hz": field_bands, "results": docs}),
             )?)
         }
@@ -266,13 +335,11 @@ pub fn run_ride(args: &RandomArgs) -> CliResult {
                 }
             }
             if args.format == Format::Csv {
-                print(&t.to_csv())
+                print(&table_with_run(Format::Csv, &run, &t))
             } else {
                 let head = format!(
-                    "{} Model {}, {}; absorbed power over bin centres: *_10hz_w 0.1-10 Hz, vertical_w/horizontal_w/total_w and the ISO rms 0.1-{} Hz{}\n",
-                    vehicle.name,
-                    args.target.model,
-                    args.terrain,
+                    "{}\nabsorbed power over bin centres: *_10hz_w 0.1-10 Hz, vertical_w/horizontal_w/total_w and the ISO rms 0.1-{} Hz{}\n",
+                    run.line(),
                     args.max_hz,
                     if args.bands.is_empty() { "" } else { ", *_LO_HIhz_w LO-HI Hz" }
                 );
@@ -288,11 +355,13 @@ pub fn run_psd(args: &RandomArgs) -> CliResult {
     if !args.bands.is_empty() {
         return Err(bad("--band applies to `trackride ride` (absorbed power), not to `psd`"));
     }
-    let vehicle = load_vehicle(&args.target.vehicle, &args.target.sets)?;
-    let model = crate::warn::build_model(&vehicle, args.target.model)?;
+    let vehicle = args.target.load_vehicle()?;
+    args.target.warn_frequency_domain(args.linearization != LinearizationChoice::Linear);
+    let model = args.target.build(&vehicle)?;
     let spectrum = terrain(&args.terrain, args.roughness_scale)?;
-    let response =
-        random_response(&model, &spectrum, args.speed_kmh / 3.6, &args.options()?).map_err(|e| bad(e.to_string()))?;
+    let options = args.options()?;
+    check_coverage(&args.terrain, &spectrum, &[args.speed_kmh], &options)?;
+    let response = random_response(&model, &spectrum, args.speed_kmh / 3.6, &options)?;
     let outputs =
         [OutputKind::DriverVertical, OutputKind::DriverLongitudinal, OutputKind::HullBounce, OutputKind::HullPitch];
     let mut t = TextTable::new(&[
@@ -308,6 +377,16 @@ pub fn run_psd(args: &RandomArgs) -> CliResult {
         .map(|k| model.output_row(*k).map(|row| response.acceleration_psd(&row)))
         .collect::<Result<_, _>>()
         .map_err(CliError::Failure)?;
+    // A spectrum that overflowed is a failed solve, never printed as a number.
+    for (k, column) in outputs.iter().zip(&columns) {
+        if let Some(i) = column.iter().position(|v| !v.is_finite()) {
+            return Err(CliError::Failure(format!(
+                "the acceleration PSD of {k} at {} Hz is not a finite number: the response overflowed (an extreme parameter?)",
+                trackride::numbers::compact(response.frequencies[i])
+            )));
+        }
+    }
+    let run = args.run_info("psd", &vehicle.name);
     if let Some(path) = &args.plot {
         let names = [
             "driver vertical (m/s²)²/Hz",
@@ -329,6 +408,7 @@ pub fn run_psd(args: &RandomArgs) -> CliResult {
             Axis::log("acceleration PSD"),
             series,
         )
+        .with_footer(run.line())
         .write(path)?;
     }
     for (j, f) in response.frequencies.iter().enumerate() {
@@ -337,11 +417,10 @@ pub fn run_psd(args: &RandomArgs) -> CliResult {
         t.push(row);
     }
     match args.format {
-        Format::Csv => print(&t.to_csv()),
         Format::Json => print(&json(
-            &serde_json::json!({"columns": t.header, "units": "input m^2/Hz; accelerations (m/s^2)^2/Hz, pitch (rad/s^2)^2/Hz", "rows": t.rows}),
+            &serde_json::json!({"run": run.json(), "columns": t.header, "units": "input m^2/Hz; accelerations (m/s^2)^2/Hz, pitch (rad/s^2)^2/Hz", "rows": t.rows}),
         )?),
-        Format::Table => print(&t.to_text()),
+        _ => print(&table_with_run(args.format, &run, &t)),
     }
 }
 
@@ -427,7 +506,7 @@ pub enum TerrainAction {
         /// Name or CSV path.
         terrain: String,
         /// Spatial frequencies, cycles/m (start:stop:step or a list).
-        #[arg(long, default_value = "0.05,0.1,0.2,0.5,1,2,5", value_parser = parse_grid)]
+        #[arg(long, default_value = "0.05,0.1,0.2,0.5,1,2,5", allow_hyphen_values = true, value_parser = parse_grid)]
         frequencies: Grid,
         /// Also plot the spectrum, log-log over the range of the frequencies (FILE.png or
         /// FILE.svg), with the listed frequencies marked.
@@ -454,7 +533,10 @@ pub fn run_terrain(action: &TerrainAction) -> CliResult {
             }
             let s = terrain(name, 1.0)?;
             if let Some(f) = frequencies.0.iter().find(|f| !(f.is_finite() && **f > 0.0)) {
-                return Err(bad(format!("spatial frequencies must be positive, got {f} cycles/m")));
+                return Err(bad(format!(
+                    "spatial frequencies must be positive, got {} cycles/m",
+                    trackride::numbers::compact(*f)
+                )));
             }
             if let Some(path) = plot {
                 spectrum_chart(name, &s, &frequencies.0).write(path)?;

@@ -1,19 +1,24 @@
 //! `trackride sweep`, `sweep-merge`, `ride-limit`, `monte-carlo`, `synth`: design studies
 //! and the checks of the random-terrain chain.
 
-use crate::commands::{Grid, ModelArgs, json, load_vehicle, parse_grid, progress};
+use crate::commands::{Grid, ModelArgs, json, parse_grid, progress};
 use crate::fail::{CliError, CliResult};
-use crate::output::{Format, TextTable, print, sig, write_atomic};
+use crate::output::{Format, TextTable, print, sig, table_with_run, write_atomic};
 use crate::plot::{Axis, Chart, Series, Style};
+use crate::run_info::RunInfo;
 use crate::sweep_file::{Cell, FileFormat, Identity, Kind, Row, SweepTable, column_kinds};
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 use trackride::frequency::linearize::LinearizationOptions;
+use trackride::model::LinkageReading;
+use trackride::random::RandomLinearization;
 use trackride::random::RandomOptions;
 use trackride::ride::limit::{DEFAULT_LIMIT_W, LimitWindow, PowerLimit, RideLimit, RoughnessPoint, ride_limit_curve};
-use trackride::ride::monte_carlo::{MonteCarlo, MonteCarloOptions, TimeDomainPower, time_domain_power};
+use trackride::ride::monte_carlo::{MonteCarlo, MonteCarloOptions, TimeDomainPower, time_domain_power_monitored};
 use trackride::ride::quality::{RideQuality, ride_quality};
+use trackride::study::OverrideError;
 use trackride::study::sweep::{Design, Metric, Sweep, Variation};
+use trackride::terrain::spectrum::TerrainSpectrum;
 use trackride::terrain::synthesis::{SynthesisOptions, synthesize};
 
 use super::ride::{LinearizationChoice, terrain};
@@ -36,20 +41,22 @@ pub struct SweepArgs {
     /// Vehicle, model and fixed overrides.
     #[command(flatten)]
     pub target: ModelArgs,
-    /// A varied field FIELD=from:to:count (repeatable), e.g. `shock_absorbers[1].c1_ns_per_m=20000:60000:5`.
+    /// A varied field FIELD=FROM:TO:COUNT (repeatable): COUNT evenly spaced values, both ends
+    /// included (a count, unlike the START:STOP:STEP of --speeds), e.g.
+    /// `shock_absorbers[1].c1_ns_per_m=20000:60000:5`; with --lhs the range only, FROM:TO.
     #[arg(long = "vary", required = true)]
     pub vary: Vec<Variation>,
     /// Latin hypercube of this many points instead of the full grid.
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     pub lhs: Option<usize>,
     /// Seed of the Latin hypercube.
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = 1, allow_hyphen_values = true)]
     pub seed: u64,
     /// Terrains (comma-separated built-in names).
     #[arg(long, value_delimiter = ',', default_value = "pasture")]
     pub terrains: Vec<String>,
     /// Speeds, km/h (start:stop:step or a list).
-    #[arg(long, default_value = "15", value_parser = parse_grid)]
+    #[arg(long, default_value = "15", allow_hyphen_values = true, value_parser = parse_grid)]
     pub speeds: Grid,
     /// Metrics (comma-separated): total_w, vertical_w, horizontal_w (absorbed power 0.1 Hz to
     /// --max-hz), total_10hz_w (0.1-10 Hz, the band of the 6 W criterion), iso_vertical_wk_m_s2,
@@ -59,35 +66,131 @@ pub struct SweepArgs {
     pub metrics: Vec<Metric>,
     /// Highest frequency bin of the ride metrics, Hz (bins of 0.1 Hz from 0.1 Hz): total_w,
     /// vertical_w, horizontal_w and iso_vertical_wk_m_s2 cover 0.1 Hz to it.
-    #[arg(long, default_value_t = 20.0)]
+    #[arg(long, default_value_t = 20.0, allow_hyphen_values = true, value_parser = super::Number::positive("Hz"))]
     pub max_hz: f64,
     /// Absorbed-power band LO:HI in Hz (bin centres, repeatable), e.g. `--band 4:8`: adds the
     /// columns vertical_LO_HIhz_w, horizontal_LO_HIhz_w and total_LO_HIhz_w after the metrics,
     /// as `ride --band` does.
-    #[arg(long = "band", value_name = "LO:HI", value_parser = super::ride::parse_band)]
+    #[arg(long = "band", value_name = "LO:HI", allow_hyphen_values = true, value_parser = super::ride::parse_band)]
     pub bands: Vec<(f64, f64)>,
     /// Random-response linearization of the ride metrics.
     #[arg(long, value_enum, default_value = "statistical")]
     pub linearization: LinearizationChoice,
     /// Input amplitude of `--linearization harmonic`, m [default: 0.0254].
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true, value_parser = super::Number::positive("m"))]
     pub amplitude_m: Option<f64>,
     /// Run shard i of N (i from 1), e.g. `--shard 2/8`, for a cluster job array.
     #[arg(long)]
     pub shard: Option<String>,
-    /// Output file: CSV, or Parquet for a `.parquet` name (needs the `parquet` feature).
+    /// Output file: CSV, or Parquet for a `.parquet` name (needs the `parquet` feature). A CSV
+    /// is written as the cases complete, to `OUT.partial`, renamed to OUT at the end.
     #[arg(long)]
     pub out: PathBuf,
+    /// Complete the partial file of an interrupted run (`OUT.partial`, or any prefix of a CSV
+    /// result of the same sweep and shard): its rows are kept and the remaining cases run; the
+    /// result is that of an uninterrupted run, byte for byte. Needs a CSV output.
+    #[arg(long, value_name = "FILE")]
+    pub resume: Option<PathBuf>,
+    /// Run a sweep beyond the caps: more than 1,000,000 cases or an estimated 24 hours of
+    /// computing (up to 10,000,000 cases).
+    #[arg(long)]
+    pub force: bool,
+    /// Write OUT as a plain CSV (the header and the rows only, for any CSV reader) and the
+    /// identity, run line and SHA-256 to the sidecar OUT.meta.json, which `sweep-merge` reads
+    /// with it.
+    #[arg(long)]
+    pub plain_csv: bool,
 }
 
-/// FNV-1a hash of the sweep definition, so that shards of different sweeps are not merged.
-fn fingerprint(text: &str) -> String {
-    let mut h: u64 = 0xcbf29ce484222325;
-    for b in text.bytes() {
-        h ^= u64::from(b);
-        h = h.wrapping_mul(0x100000001b3);
+/// The fingerprint of a sweep, so that shards of different sweeps are not merged: the SHA-256
+/// (hex) of everything its results depend on, written out in full: the command, the trackride
+/// version, the vehicle after the `--set` overrides (its whole description, not its name), the
+/// overrides, the model and linkage reading, the configurations, variations and design, the
+/// terrains with their spectra's definitions, the speeds, the metrics and the random options.
+fn fingerprint(
+    command: &str,
+    sweep: &Sweep,
+    overrides: &[trackride::study::Override],
+    reading: LinkageReading,
+) -> Result<String, CliError> {
+    use std::fmt::Write;
+    let vehicle = toml::to_string(&sweep.vehicle)
+        .map_err(|e| CliError::Failure(format!("cannot describe the vehicle for the sweep's fingerprint: {e}")))?;
+    let mut spec = format!("trackride {} {command}\n[vehicle]\n{vehicle}\n[sweep]\n", crate::run_info::VERSION);
+    let list = |o: &[trackride::study::Override]| o.iter().map(|o| o.to_string()).collect::<Vec<_>>();
+    let _ = writeln!(spec, "overrides {:?}", list(overrides));
+    let _ = writeln!(spec, "model {} linkage {reading}", sweep.model);
+    for c in &sweep.configurations {
+        let _ = writeln!(spec, "configuration {:?} {:?}", c.name, list(&c.overrides));
     }
-    format!("{h:016x}")
+    let _ = writeln!(spec, "variations {:?}\ndesign {:?}", sweep.variations, sweep.design);
+    for t in &sweep.terrains {
+        let _ = writeln!(spec, "terrain {t:?} {:?}", TerrainSpectrum::named(t).ok());
+    }
+    let _ = writeln!(spec, "speeds {:?}\nmetrics {:?}\nrandom {:?}", sweep.speeds, sweep.metrics, sweep.random);
+    Ok(crate::sweep_file::sha256_hex(spec.as_bytes()))
+}
+
+/// The settings of a sweep's run line: varied fields and design, configurations, terrains,
+/// speeds, metrics, the treatment of the nonlinearities and the bins.
+fn sweep_run(run: RunInfo, sweep: &Sweep) -> RunInfo {
+    let values = |v: &[f64]| {
+        let shown: Vec<String> = v.iter().map(|x| format!("{x}")).collect();
+        if shown.len() <= 12 {
+            shown.join(", ")
+        } else {
+            format!("{}, {}, ..., {} ({} values)", shown[0], shown[1], shown[shown.len() - 1], shown.len())
+        }
+    };
+    let varied: Vec<String> =
+        sweep.variations.iter().map(|v| format!("{}={}:{}:{}", v.field, v.from, v.to, v.count)).collect();
+    let design = match sweep.design {
+        Design::Grid => "grid".to_string(),
+        Design::LatinHypercube { samples, seed } => format!("Latin hypercube, {samples} samples, seed {seed}"),
+    };
+    let mut run =
+        run.with("varied", if varied.is_empty() { "none".into() } else { varied.join(", ") }).with("design", design);
+    if !sweep.configurations.is_empty() {
+        let each: Vec<String> = sweep
+            .configurations
+            .iter()
+            .map(|c| {
+                let set: Vec<String> = c.overrides.iter().map(|o| o.to_string()).collect();
+                format!("{}: {}", c.name, if set.is_empty() { "no overrides".to_string() } else { set.join(", ") })
+            })
+            .collect();
+        run = run.with("configurations", each.join("; "));
+    }
+    let band = sweep.random.elements.friction_band_m_per_s;
+    let reading = match sweep.random.linearization {
+        RandomLinearization::Statistical => format!("statistical linearization, friction band {band} m/s"),
+        RandomLinearization::Harmonic { amplitude_m } => {
+            format!("harmonic linearization, amplitude {amplitude_m} m, friction band {band} m/s")
+        }
+        RandomLinearization::Thesis => format!("thesis linearization (eq 4.59 as printed), friction band {band} m/s"),
+        RandomLinearization::Linear(_) => "linear model, nominal damping (no friction, no bump stops)".to_string(),
+    };
+    let any = |f: fn(&Metric) -> bool| sweep.metrics.iter().any(f);
+    let max_hz = sweep.random.max_hz;
+    let mut treatment = Vec::new();
+    if sweep.metrics.iter().any(|m| m.band_hz(max_hz).is_some() || *m == Metric::IsoVertical) {
+        treatment.push(format!("ride metrics: {reading}"));
+    }
+    if any(|m| matches!(m, Metric::PitchHz | Metric::BounceHz)) {
+        treatment.push("modes: linear model, undamped".to_string());
+    }
+    if any(|m| matches!(m, Metric::BouncePeak | Metric::PitchPeak | Metric::BouncePeakHigh)) {
+        treatment.push("transmissibility peaks: locally linearized, in-phase input".to_string());
+    }
+    if any(|m| matches!(m, Metric::PeakDriverAcc | Metric::DriverVdv)) {
+        treatment.push("obstacle metrics: all nonlinearities, the thesis's laws (20.32 cm semicircle)".to_string());
+    }
+    let metrics: Vec<String> = sweep.metrics.iter().map(|m| m.name()).collect();
+    run.with("terrains", if sweep.terrains.is_empty() { "none".into() } else { sweep.terrains.join(", ") })
+        .with("speeds", format!("{} km/h", values(&sweep.speeds)))
+        .with("metrics", metrics.join(", "))
+        .with("nonlinearities", treatment.join("; "))
+        .with("bins", format!("{} Hz, {}-{max_hz} Hz", sweep.random.step_hz, sweep.random.step_hz))
 }
 
 fn parse_shard(s: Option<&str>) -> Result<(usize, usize), CliError> {
@@ -102,7 +205,13 @@ fn parse_shard(s: Option<&str>) -> Result<(usize, usize), CliError> {
 
 /// Runs `sweep`.
 pub fn run_sweep(args: &SweepArgs) -> CliResult {
-    let vehicle = load_vehicle(&args.target.vehicle, &args.target.sets)?;
+    if args.target.model.linkage() && args.target.linkage_reading != LinkageReading::Physical {
+        return Err(bad(format!(
+            "--linkage-reading {}: a sweep's cases use the physical linkage reading only; run the thesis reading case by case with `ride`, `frf` or `transient`",
+            args.target.linkage_reading
+        )));
+    }
+    let vehicle = args.target.load_vehicle()?;
     for t in &args.terrains {
         terrain(t, 1.0)?;
     }
@@ -137,22 +246,155 @@ pub fn run_sweep(args: &SweepArgs) -> CliResult {
         metrics,
         random: RandomOptions { max_hz: args.max_hz, ..random_options(args.linearization, args.amplitude_m)? },
     };
-    let spec = format!(
-        "{} {} {:?} {:?} {:?} {:?} {:?} {:?} {:?}",
-        vehicle.name,
-        args.target.model,
-        args.target.sets,
-        sweep.variations,
-        design,
-        sweep.terrains,
-        sweep.speeds,
-        sweep.metrics,
-        sweep.random
-    );
-    run_and_write(&sweep, &spec, (shard, shards), &args.out)
+    check_sweep_size(&sweep, shards, args.force)?;
+    validate(&sweep)?;
+    let spec = fingerprint("sweep", &sweep, &args.target.sets, LinkageReading::Physical)?;
+    let run = sweep_run(RunInfo::for_model("sweep", &args.target, &vehicle.name), &sweep);
+    let out = Output { path: &args.out, resume: args.resume.as_deref(), plain: args.plain_csv };
+    run_and_write(&sweep, &spec, &run, (shard, shards), out)
 }
 
-/// Counts the cases without building them; refuses more than a million.
+/// Where a sweep writes: `--out`, `--resume`, `--plain-csv`.
+struct Output<'a> {
+    path: &'a std::path::Path,
+    resume: Option<&'a std::path::Path>,
+    plain: bool,
+}
+
+/// Refuses (exit 2), before any case runs, a sweep whose every case, or every case of one of
+/// its configurations, would fail for a reason the varied values do not change: no speeds or a
+/// speed that is not positive, no metrics, an unknown terrain or none for the ride metrics, a
+/// ride metric's band beyond the bins, a configuration's override that does not apply to the
+/// base vehicle, a varied field that does not exist or takes no number (tried at both ends of
+/// its range on the vehicle of each configuration), or whose only value the vehicle's
+/// validation rejects. A value at an end of a wider range the validation rejects only warns:
+/// its cases record the error and the sweep goes on.
+fn validate(sweep: &Sweep) -> CliResult {
+    if sweep.speeds.is_empty() {
+        return Err(bad("the sweep has no speeds: give at least one"));
+    }
+    if let Some(v) = sweep.speeds.iter().find(|v| !(v.is_finite() && **v > 0.0)) {
+        return Err(bad(format!("speed {v} km/h: speeds must be positive")));
+    }
+    if sweep.metrics.is_empty() {
+        return Err(bad("the sweep has no metrics: give at least one"));
+    }
+    for t in &sweep.terrains {
+        TerrainSpectrum::named(t).map_err(|e| {
+            bad(format!("terrain `{t}`: {e} (a sweep takes the built-in terrain names of `trackride terrain list`)"))
+        })?;
+    }
+    let (step, max_hz) = (sweep.random.step_hz, sweep.random.max_hz);
+    for m in &sweep.metrics {
+        let ride = m.band_hz(max_hz).is_some() || *m == Metric::IsoVertical;
+        if ride && sweep.terrains.is_empty() {
+            return Err(bad(format!("metric {} needs a terrain: give the terrains to drive over", m.name())));
+        }
+        if let Some((lo, hi)) = m.band_hz(max_hz).filter(|(lo, hi)| *lo < step - 1e-9 || *hi > max_hz + 1e-9) {
+            return Err(bad(format!(
+                "metric {} needs the band {lo}..{hi} Hz within the bins {step}..{max_hz} Hz: raise max_hz or drop it",
+                m.name()
+            )));
+        }
+    }
+    let mut vehicles = vec![("the base vehicle".to_string(), sweep.vehicle.clone())];
+    if !sweep.configurations.is_empty() {
+        vehicles.clear();
+        for c in &sweep.configurations {
+            let vehicle = sweep
+                .vehicle
+                .with_overrides(&c.overrides)
+                .map_err(|e| bad(format!("configuration `{}`: {e}: every case of it would fail", c.name)))?;
+            vehicles.push((format!("configuration `{}`", c.name), vehicle));
+        }
+    }
+    for (name, vehicle) in &vehicles {
+        for v in &sweep.variations {
+            // A range of one value: an impossible value fails every case.
+            let constant = v.from == v.to || (sweep.design == Design::Grid && v.count == 1);
+            for x in [v.from, v.to] {
+                let o = trackride::study::Override::number(&v.field, x).map_err(|e| bad(e.to_string()))?;
+                match vehicle.with_overrides(std::slice::from_ref(&o)) {
+                    Ok(_) => {}
+                    Err(e @ OverrideError::Invalid { .. }) if constant => {
+                        return Err(bad(format!(
+                            "varied field {} = {x} on {name}: {e}: every case would fail",
+                            v.field
+                        )));
+                    }
+                    Err(e @ OverrideError::Invalid { .. }) => {
+                        eprintln!(
+                            "warning: varied field {} = {x} on {name}: {e}: those cases will fail (recorded in the error column)",
+                            v.field
+                        );
+                    }
+                    Err(e) => {
+                        return Err(bad(format!(
+                            "varied field {} = {x} does not apply to {name}: {e}: every case would fail",
+                            v.field
+                        )));
+                    }
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Most cases a sweep runs without `--force`.
+pub const SWEEP_CASES_WITHOUT_FORCE: usize = 1_000_000;
+
+/// Most cases a sweep may have (its case list is held in memory, about 200 bytes a case).
+pub const SWEEP_CASES_MAX: usize = 10_000_000;
+
+/// Longest estimated computing time of a shard without `--force`, hours.
+pub const SWEEP_HOURS_WITHOUT_FORCE: f64 = 24.0;
+
+/// Estimated computing time of one case, s (one thread; measured on the development machine
+/// for the A2, Model IV): the obstacle crossing of `peak_driver_acc`/`driver_vdv` 0.2 s, the
+/// linearized transmissibility peaks 25 ms, the ride metrics 6 ms, the modes 0.2 ms.
+fn seconds_per_case(metrics: &[Metric]) -> f64 {
+    let any = |f: fn(&Metric) -> bool| metrics.iter().any(f);
+    let mut s = 0.0;
+    if any(|m| matches!(m, Metric::PeakDriverAcc | Metric::DriverVdv)) {
+        s += 0.2;
+    }
+    if any(|m| matches!(m, Metric::BouncePeak | Metric::PitchPeak | Metric::BouncePeakHigh)) {
+        s += 0.025;
+    }
+    if any(|m| matches!(m, Metric::PitchHz | Metric::BounceHz)) {
+        s += 2e-4;
+    }
+    if any(|m| m.band_hz(f64::INFINITY).is_some() || *m == Metric::IsoVertical) {
+        s += 6e-3;
+    }
+    s
+}
+
+/// Refuses, before any work, a sweep of more than [`SWEEP_CASES_WITHOUT_FORCE`] cases or of
+/// more than [`SWEEP_HOURS_WITHOUT_FORCE`] estimated hours for this shard, unless `force`.
+fn check_sweep_size(sweep: &Sweep, shards: usize, force: bool) -> CliResult {
+    let total = case_count(sweep)?;
+    let threads = rayon::current_num_threads().max(1) as f64;
+    let hours = (total as f64 / shards.max(1) as f64) * seconds_per_case(&sweep.metrics) / threads / 3600.0;
+    if force || (total <= SWEEP_CASES_WITHOUT_FORCE && hours <= SWEEP_HOURS_WITHOUT_FORCE) {
+        return Ok(());
+    }
+    use trackride::transient::stiffness::{count, short};
+    let over = if total > SWEEP_CASES_WITHOUT_FORCE {
+        format!("more than the {} cases run without --force", count(SWEEP_CASES_WITHOUT_FORCE))
+    } else {
+        format!("more than the {SWEEP_HOURS_WITHOUT_FORCE} hours run without --force")
+    };
+    Err(bad(format!(
+        "the sweep has {} cases, estimated at {} hours of computing for this shard on {threads} threads ({} s a case): {over}; reduce it, split it with --shard i/N, or give --force",
+        count(total),
+        short(hours),
+        short(seconds_per_case(&sweep.metrics)),
+    )))
+}
+
+/// Counts the cases without building them; refuses more than [`SWEEP_CASES_MAX`].
 fn case_count(sweep: &Sweep) -> Result<usize, CliError> {
     let points = match sweep.design {
         Design::Grid => sweep.variations.iter().try_fold(1usize, |n, v| n.checked_mul(v.count)),
@@ -162,30 +404,94 @@ fn case_count(sweep: &Sweep) -> Result<usize, CliError> {
         .and_then(|p| p.checked_mul(sweep.configurations.len().max(1)))
         .and_then(|p| p.checked_mul(sweep.terrains.len().max(1)))
         .and_then(|p| p.checked_mul(sweep.speeds.len()))
-        .filter(|n| *n <= 1_000_000)
-        .ok_or_else(|| bad("the sweep has more than a million cases; reduce it or run it as several sweeps"))
+        .filter(|n| *n <= SWEEP_CASES_MAX)
+        .ok_or_else(|| bad("the sweep has more than 10,000,000 cases, more than its case list may hold in memory even with --force; reduce it or run it as several sweeps"))
 }
 
-/// Runs shard `(i, n)` of `sweep` and writes its result file (CSV, first line: case count and
-/// fingerprint; or Parquet, with them in the metadata).
-fn run_and_write(sweep: &Sweep, spec: &str, (shard, shards): (usize, usize), out: &std::path::Path) -> CliResult {
+/// Refuses a sweep that varies or sets a field its model never reads (every case would give
+/// the same result).
+fn check_fields_read(sweep: &Sweep) -> CliResult {
+    sweep.check_design().map_err(bad)?;
+    let varied = sweep
+        .variations
+        .iter()
+        .map(|v| trackride::study::Override::number(&v.field, v.from))
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(|e| bad(e.to_string()))?;
+    let set = sweep.configurations.iter().flat_map(|c| c.overrides.iter().cloned());
+    let all: Vec<trackride::study::Override> = varied.into_iter().chain(set).collect();
+    let time_domain_only = sweep.metrics.iter().all(|m| matches!(m, Metric::PeakDriverAcc | Metric::DriverVdv));
+    for o in all.iter().filter(|o| o.keys().last() == Some(&"vp2_m_per_s")) {
+        if !time_domain_only {
+            eprintln!(
+                "warning: {}: the frequency-domain metrics do not use vp2 (the symmetric averages of eq 4.37 with vp1); only peak_driver_acc and driver_vdv read it",
+                o.path
+            );
+        }
+    }
+    trackride::study::overrides::check_read_by(
+        &all,
+        &sweep.vehicle,
+        sweep.model,
+        trackride::model::LinkageReading::Physical,
+    )
+    .map_err(|e| bad(e.to_string()))
+}
+
+/// Runs shard `(i, n)` of `sweep` (fingerprint `spec`, what was run `run`) and writes its
+/// result file (CSV: first line the case count, shard and fingerprint, second the run line,
+/// last the end line; a plain CSV with them in its sidecar; or Parquet, with them in the
+/// metadata). A CSV is streamed as the cases complete and can be completed after an
+/// interruption with `--resume` (see [`crate::sweep_stream`]); a Parquet file is written at the
+/// end.
+fn run_and_write(
+    sweep: &Sweep,
+    spec: &str,
+    run: &RunInfo,
+    (shard, shards): (usize, usize),
+    Output { path: out, resume, plain }: Output<'_>,
+) -> CliResult {
+    let parquet = out.extension().is_some_and(|e| e.eq_ignore_ascii_case("parquet"));
+    if resume.is_some() && parquet {
+        return Err(bad(format!(
+            "--resume needs a CSV output: {} is written as Parquet at the end only, so an interrupted run keeps nothing to resume",
+            out.display()
+        )));
+    }
+    if plain && parquet {
+        return Err(bad(format!("--plain-csv needs a CSV output, not {}", out.display())));
+    }
     let format = FileFormat::for_output(out)?;
     let total = case_count(sweep)?;
+    check_fields_read(sweep)?;
     crate::warn::model_if_built(&sweep.vehicle, sweep.model);
-    let mine = (0..total).filter(|i| i % shards == shard).count();
-    let bar = progress(mine as u64, "sweep");
-    let started = std::time::Instant::now();
-    let results = sweep.run(shard, shards, &|| bar.inc(1));
-    bar.finish_and_clear();
-    let elapsed = started.elapsed().as_secs_f64();
     let mut names = vec!["case".to_string(), "configuration".to_string()];
     names.extend(sweep.variations.iter().map(|v| v.field.clone()));
     names.extend(["terrain".to_string(), "speed_kmh".to_string()]);
     names.extend(sweep.metrics.iter().map(|m| m.name().to_string()));
     names.push("error".into());
     let kinds = column_kinds(&names).ok_or_else(|| CliError::Failure(format!("unexpected sweep columns {names:?}")))?;
-    let mut rows = Vec::with_capacity(results.len());
-    for r in &results {
+    let identity = Identity { cases: total, shards, shard: shard + 1, spec: spec.to_string() };
+    let columns = names.into_iter().zip(kinds).collect::<Vec<(String, Kind)>>();
+    // Refused before any work: an output that is an input, or not a regular file.
+    if let Some(file) = resume {
+        crate::inputs::register(file);
+    }
+    crate::inputs::check_file(out)?;
+    crate::output::replaceable(out)?;
+    if plain {
+        crate::sweep_file::check_plain_output(out)?;
+    }
+    let mut form = crate::sweep_stream::CsvForm::new(identity.clone(), run.line(), columns.clone());
+    let resumed = match resume {
+        Some(file) => crate::sweep_stream::read_resume(file, &mut form, (0..total).filter(|i| i % shards == shard))?,
+        None => crate::sweep_stream::Resumed::default(),
+    };
+    if let Some(file) = resume {
+        eprintln!("resuming: {} completed cases kept from {}", resumed.rows, file.display());
+    }
+    let mine = (0..total).filter(|i| i % shards == shard).count();
+    let to_row = |r: &trackride::study::sweep::CaseResult, at: usize| {
         let mut cells = vec![Cell::Index(r.case.index), Cell::Text(r.case.configuration.clone())];
         cells.extend(r.case.values.iter().map(|v| Cell::Number(*v)));
         cells.extend([Cell::Text(r.case.terrain.clone()), Cell::Number(r.case.speed_kmh)]);
@@ -200,21 +506,61 @@ fn run_and_write(sweep: &Sweep, spec: &str, (shard, shards): (usize, usize), out
                 cells.push(Cell::Text(e.clone()));
             }
         }
-        rows.push(Row { at: rows.len() + 3, cells });
-    }
-    let table = SweepTable {
-        identity: Identity { cases: total, shards, shard: shard + 1, spec: fingerprint(spec) },
-        columns: names.into_iter().zip(kinds).collect::<Vec<(String, Kind)>>(),
-        rows,
-        source: FileFormat::Csv,
+        Row { at, cells }
     };
-    crate::sweep_file::write(out, &table, format)?;
-    let failed = results.iter().filter(|r| r.outcome.is_err()).count();
-    print(&format!(
+    let mut stream = match format {
+        FileFormat::Csv | FileFormat::PlainCsv => Some(crate::sweep_stream::Stream::create(out, &form, &resumed)?),
+        FileFormat::Parquet => None,
+    };
+    let bar = progress(mine as u64, "sweep");
+    bar.inc(resumed.rows as u64);
+    let started = std::time::Instant::now();
+    let (mut count, mut failed) = (resumed.rows, resumed.failed);
+    let mut rows = Vec::new();
+    let mut error: Option<CliError> = None;
+    sweep.run_in_order(shard, shards, resumed.rows, &mut |r| {
+        // Lines: identity, run, header, then the rows.
+        let row = to_row(&r, count + 4);
+        failed += usize::from(r.outcome.is_err());
+        count += 1;
+        bar.inc(1);
+        let written = match &mut stream {
+            Some(stream) => form.row(row).and_then(|text| {
+                stream.push(&text).map_err(|e| {
+                    CliError::Failure(format!("cannot write {}: {e}; {}", stream.partial().display(), stream.note()))
+                })
+            }),
+            None => {
+                rows.push(row);
+                Ok(())
+            }
+        };
+        match written {
+            Ok(()) => std::ops::ControlFlow::Continue(()),
+            Err(e) => {
+                error = Some(e);
+                std::ops::ControlFlow::Break(())
+            }
+        }
+    });
+    bar.finish_and_clear();
+    if let Some(e) = error {
+        return Err(e);
+    }
+    let elapsed = started.elapsed().as_secs_f64();
+    match stream {
+        Some(stream) => stream.finish(out, plain)?,
+        None => {
+            let table = SweepTable { identity, columns, rows, source: FileFormat::Csv, run: Some(run.line()) };
+            crate::sweep_file::write(out, &table, format)?;
+        }
+    }
+    let ran = count - resumed.rows;
+    crate::output::note(&format!(
         "{} of {total} cases (shard {}/{shards}) in {elapsed:.2} s ({:.1} cases/s), {failed} failed; written to {}\n",
-        results.len(),
+        count,
         shard + 1,
-        results.len() as f64 / elapsed.max(1e-9),
+        ran as f64 / elapsed.max(1e-9),
         out.display()
     ))
 }
@@ -227,19 +573,60 @@ pub struct StudyArgs {
     /// Run shard i of N (i from 1).
     #[arg(long)]
     pub shard: Option<String>,
-    /// Output file: CSV, or Parquet for a `.parquet` name (needs the `parquet` feature).
+    /// Output file: CSV, or Parquet for a `.parquet` name (needs the `parquet` feature). A CSV
+    /// is written as the cases complete, to `OUT.partial`, renamed to OUT at the end.
     #[arg(long)]
     pub out: PathBuf,
+    /// Complete the partial file of an interrupted run (`OUT.partial`, or any prefix of a CSV
+    /// result of the same sweep and shard): its rows are kept and the remaining cases run; the
+    /// result is that of an uninterrupted run, byte for byte. Needs a CSV output.
+    #[arg(long, value_name = "FILE")]
+    pub resume: Option<PathBuf>,
+    /// Run a sweep beyond the caps: more than 1,000,000 cases or an estimated 24 hours of
+    /// computing (up to 10,000,000 cases).
+    #[arg(long)]
+    pub force: bool,
+    /// Write OUT as a plain CSV (the header and the rows only, for any CSV reader) and the
+    /// identity, run line and SHA-256 to the sidecar OUT.meta.json, which `sweep-merge` reads
+    /// with it.
+    #[arg(long)]
+    pub plain_csv: bool,
 }
 
 /// Runs `sweep-study`: a sweep defined by a study file.
 pub fn run_study(args: &StudyArgs) -> CliResult {
     let file = args.study.display().to_string();
-    let text = std::fs::read_to_string(&args.study).map_err(|e| bad(format!("cannot read study file {file}: {e}")))?;
-    let study = trackride::study::definition::StudyFile::from_toml_str(&text, &file).map_err(bad)?;
+    let text = trackride::io::read_capped_text(&args.study, trackride::io::STUDY_TOML_CAP_BYTES, "a study file")
+        .map_err(|e| bad(format!("cannot read study file {file}: {e}")))?;
+    crate::inputs::register(&args.study);
+    // A relative vehicle path is relative to the study file, not to the working directory.
+    let study = trackride::study::definition::StudyFile::from_toml_str(&text, &file)
+        .map_err(bad)?
+        .relative_to(args.study.parent().unwrap_or(std::path::Path::new("")));
+    for name in std::iter::once(&study.vehicle).chain(&study.terrains) {
+        crate::inputs::register_name(name);
+    }
     let sweep = study.sweep().map_err(|e| bad(format!("{file}: {e}")))?;
     crate::warn::vehicle(&sweep.vehicle);
-    run_and_write(&sweep, &text, parse_shard(args.shard.as_deref())?, &args.out)
+    let (shard, shards) = parse_shard(args.shard.as_deref())?;
+    check_sweep_size(&sweep, shards, args.force)?;
+    validate(&sweep).map_err(|e| bad(format!("{file}: {e}")))?;
+    // The fingerprint covers what the study file and the files it names say, not their text:
+    // the vehicle's description, the terrains' spectra, every option.
+    let spec = fingerprint("sweep-study", &sweep, &[], LinkageReading::Physical)?;
+    let run = RunInfo {
+        trackride: crate::run_info::VERSION,
+        command: "sweep-study".into(),
+        vehicle: sweep.vehicle.name.clone(),
+        vehicle_source: crate::run_info::vehicle_source(&study.vehicle),
+        model: Some(sweep.model.to_string()),
+        linkage_reading: sweep.model.linkage().then(|| LinkageReading::Physical.to_string()),
+        overrides: Vec::new(),
+        settings: vec![("study".into(), format!("{file} ({})", study.name))],
+    };
+    let run = sweep_run(run, &sweep);
+    let out = Output { path: &args.out, resume: args.resume.as_deref(), plain: args.plain_csv };
+    run_and_write(&sweep, &spec, &run, (shard, shards), out)
 }
 
 /// Options of `trackride sweep-merge`.
@@ -251,12 +638,26 @@ pub struct MergeArgs {
     /// Merged file: CSV, or Parquet for a `.parquet` name (needs the `parquet` feature).
     #[arg(long)]
     pub out: PathBuf,
+    /// Write OUT as a plain CSV (the header and the rows only) and the identity, run line and
+    /// SHA-256 to the sidecar OUT.meta.json.
+    #[arg(long)]
+    pub plain_csv: bool,
 }
 
 /// Runs `sweep-merge`: joins shard files, checking that they belong to one sweep and that no
 /// case is missing or duplicated.
 pub fn run_merge(args: &MergeArgs) -> CliResult {
-    let format = FileFormat::for_output(&args.out)?;
+    let format = match FileFormat::for_output(&args.out)? {
+        FileFormat::Parquet if args.plain_csv => {
+            return Err(bad(format!("--plain-csv needs a CSV output, not {}", args.out.display())));
+        }
+        _ if args.plain_csv => {
+            crate::sweep_file::check_plain_output(&args.out)?;
+            FileFormat::PlainCsv
+        }
+        f => f,
+    };
+    let mut run: Option<String> = None;
     let mut spec: Option<(String, usize)> = None;
     let mut columns: Option<Vec<(String, Kind)>> = None;
     let mut rows: BTreeMap<usize, Row> = BTreeMap::new();
@@ -273,6 +674,9 @@ pub fn run_merge(args: &MergeArgs) -> CliResult {
             return Err(bad(format!("{}: columns differ from the other files", file.display())));
         }
         columns = Some(table.columns);
+        // The run line of the first file that has one (the shards' differ at most in how they
+        // name the same files).
+        run = run.or(table.run);
         let source = table.source;
         for row in table.rows {
             let Some(&Cell::Index(index)) = row.cells.first() else {
@@ -304,9 +708,10 @@ pub fn run_merge(args: &MergeArgs) -> CliResult {
         columns: columns.unwrap_or_default(),
         rows: rows.into_values().collect(),
         source: FileFormat::Csv,
+        run,
     };
     crate::sweep_file::write(&args.out, &merged, format)?;
-    print(&format!("merged {cases} cases from {} files into {}\n", args.files.len(), args.out.display()))
+    crate::output::note(&format!("merged {cases} cases from {} files into {}\n", args.files.len(), args.out.display()))
 }
 
 /// Options of `trackride ride-limit`.
@@ -319,23 +724,23 @@ pub struct LimitArgs {
     #[arg(long)]
     pub terrain: String,
     /// Absorbed-power limit, W.
-    #[arg(long, default_value_t = DEFAULT_LIMIT_W)]
+    #[arg(long, default_value_t = DEFAULT_LIMIT_W, allow_hyphen_values = true, value_parser = super::Number::positive("W"))]
     pub limit_w: f64,
     /// Band LO:HI (Hz) of the total absorbed power held against the limit.
-    #[arg(long, default_value = "0.1:10", value_parser = super::ride::parse_band)]
+    #[arg(long, default_value = "0.1:10", allow_hyphen_values = true, value_parser = super::ride::parse_band)]
     pub band: (f64, f64),
     /// Speeds of the sweep that brackets the crossings, km/h (a window over the limit narrower
     /// than their spacing can be missed).
-    #[arg(long, default_value = DEFAULT_LIMIT_SPEEDS, value_parser = parse_grid)]
+    #[arg(long, default_value = DEFAULT_LIMIT_SPEEDS, allow_hyphen_values = true, value_parser = parse_grid)]
     pub speeds: Grid,
     /// Factors on the roughness coefficient (the ride-limited-speed curve against roughness).
-    #[arg(long, default_value = "1", value_parser = parse_grid)]
+    #[arg(long, default_value = "1", allow_hyphen_values = true, value_parser = parse_grid)]
     pub roughness_scales: Grid,
     /// Random-response linearization.
     #[arg(long, value_enum, default_value = "statistical")]
     pub linearization: LinearizationChoice,
     /// Input amplitude of `--linearization harmonic`, m [default: 0.0254].
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true, value_parser = super::Number::positive("m"))]
     pub amplitude_m: Option<f64>,
     /// Output format.
     #[arg(long, value_enum, default_value = "table")]
@@ -398,24 +803,31 @@ pub fn run_limit(args: &LimitArgs) -> CliResult {
     if let Some(path) = &args.plot {
         crate::plot::file_kind(path)?;
     }
-    let vehicle = load_vehicle(&args.target.vehicle, &args.target.sets)?;
-    let model = crate::warn::build_model(&vehicle, args.target.model)?;
+    let vehicle = args.target.load_vehicle()?;
+    args.target.warn_frequency_domain(args.linearization != LinearizationChoice::Linear);
+    let model = args.target.build(&vehicle)?;
     let spectrum = terrain(&args.terrain, 1.0)?;
     if !(args.limit_w.is_finite() && args.limit_w > 0.0) {
-        return Err(bad(format!("--limit-w must be positive, got {}", args.limit_w)));
+        return Err(bad(format!("--limit-w must be positive, got {} W", trackride::numbers::compact(args.limit_w))));
     }
     let options = random_options(args.linearization, args.amplitude_m)?;
     if args.band.0 < options.step_hz - 1e-9 || args.band.1 > options.max_hz + 1e-9 {
+        let c = trackride::numbers::compact;
         return Err(bad(format!(
             "--band {}:{} lies outside the computed bins {}..{} Hz",
-            args.band.0, args.band.1, options.step_hz, options.max_hz
+            c(args.band.0),
+            c(args.band.1),
+            c(options.step_hz),
+            c(options.max_hz)
         )));
     }
     let mut speeds = args.speeds.0.clone();
     speeds.sort_by(f64::total_cmp);
-    if speeds.first().is_none_or(|v| *v <= 0.0) {
-        return Err(bad("speeds must be positive"));
+    if speeds.is_empty() {
+        return Err(bad("--speeds: give at least one speed"));
     }
+    super::check_speeds("--speeds", &speeds)?;
+    super::ride::check_coverage(&args.terrain, &spectrum, &speeds, &options)?;
     let curve = ride_limit_curve(
         &model,
         &spectrum,
@@ -423,8 +835,13 @@ pub fn run_limit(args: &LimitArgs) -> CliResult {
         &PowerLimit { limit_w: args.limit_w, band_hz: args.band },
         &speeds,
         &args.roughness_scales.0,
-    )
-    .map_err(|e| bad(e.to_string()))?;
+    )?;
+    let run = RunInfo::for_model("ride-limit", &args.target, &vehicle.name)
+        .with("terrain", &args.terrain)
+        .with("roughness scales", args.roughness_scales.0.iter().map(|s| sig(*s, 3)).collect::<Vec<_>>().join(", "))
+        .with("speeds", format!("{} km/h", args.speeds.0.iter().map(|v| sig(*v, 4)).collect::<Vec<_>>().join(", ")))
+        .with("limit", format!("{} W, {}-{} Hz", args.limit_w, args.band.0, args.band.1))
+        .with("nonlinearities", format!("{:?} linearization", args.linearization).to_lowercase());
     let printed = match args.format {
         Format::Json => {
             // Each point as the library writes it, with the sentence of the table's note and,
@@ -440,7 +857,7 @@ pub fn run_limit(args: &LimitArgs) -> CliResult {
                 })
                 .collect::<Result<_, CliError>>()?;
             print(&json(
-                &serde_json::json!({"vehicle": vehicle.name, "model": args.target.model.as_str(), "terrain": args.terrain, "limit_w": args.limit_w, "band_hz": args.band, "curve": points}),
+                &serde_json::json!({"run": run.json(), "vehicle": vehicle.name, "model": args.target.model.as_str(), "terrain": args.terrain, "limit_w": args.limit_w, "band_hz": args.band, "curve": points}),
             )?)
         }
         _ => {
@@ -460,13 +877,13 @@ pub fn run_limit(args: &LimitArgs) -> CliResult {
                     limit_note(&p.limit, args.limit_w),
                 ]);
             }
-            print(&if args.format == Format::Csv { t.to_csv() } else { t.to_text() })
+            print(&table_with_run(args.format, &run, &t))
         }
     };
     printed?;
     // The plot after the table: a roughness range without any crossing still prints its table.
     match &args.plot {
-        Some(path) => limit_chart(&curve, args, &vehicle.name)?.write(path),
+        Some(path) => limit_chart(&curve, args, &vehicle.name)?.with_footer(run.line()).write(path),
         None => Ok(()),
     }
 }
@@ -564,14 +981,14 @@ pub struct MonteCarloArgs {
     /// Terrain name or CSV.
     #[arg(long)]
     pub terrain: String,
-    /// Speed, km/h.
-    #[arg(long, default_value_t = 15.0)]
+    /// Speed, km/h (0 < V <= 1000).
+    #[arg(long, default_value_t = 15.0, allow_hyphen_values = true, value_parser = super::Number::speed())]
     pub speed_kmh: f64,
     /// Length of the synthesized terrain, m.
-    #[arg(long, default_value_t = 1500.0)]
+    #[arg(long, default_value_t = 1500.0, allow_hyphen_values = true, value_parser = super::Number::positive("m"))]
     pub length: f64,
     /// Seed of the synthesis.
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = 1, allow_hyphen_values = true)]
     pub seed: u64,
     /// Output format.
     #[arg(long, value_enum, default_value = "table")]
@@ -580,6 +997,10 @@ pub struct MonteCarloArgs {
     /// frequency: the time domain's (Welch) beside the statistical frequency domain's.
     #[arg(long)]
     pub plot: Option<PathBuf>,
+    /// Stop the time-domain run with an error after this many seconds of computing (default:
+    /// no limit; a run that cannot finish stops anyway, see README "Run limits").
+    #[arg(long, value_name = "SECONDS", allow_hyphen_values = true, value_parser = super::Number::positive("s"))]
+    pub max_seconds: Option<f64>,
 }
 
 /// Runs `monte-carlo`: the frequency-domain absorbed power for both linearization readings
@@ -588,30 +1009,47 @@ pub fn run_monte_carlo(args: &MonteCarloArgs) -> CliResult {
     if let Some(path) = &args.plot {
         crate::plot::file_kind(path)?;
     }
-    let vehicle = load_vehicle(&args.target.vehicle, &args.target.sets)?;
-    let model = crate::warn::build_model(&vehicle, args.target.model)?;
+    let vehicle = args.target.load_vehicle()?;
+    let model = args.target.build(&vehicle)?;
     let spectrum = terrain(&args.terrain, 1.0)?;
     if !(args.speed_kmh.is_finite() && args.speed_kmh > 0.0 && args.length.is_finite() && args.length > 50.0) {
         return Err(bad("--speed-kmh must be positive and --length more than 50 m"));
     }
-    let options = MonteCarloOptions { length_m: args.length, seed: args.seed, ..MonteCarloOptions::default() };
-    let failure = |e: trackride::ride::quality::QualityError| CliError::Failure(e.to_string());
+    if let Some(s) = args.max_seconds.filter(|s| !(s.is_finite() && *s > 0.0)) {
+        return Err(bad(format!("--max-seconds must be positive, got {} s", trackride::numbers::compact(s))));
+    }
+    let limits = trackride::transient::integrate::Limits {
+        max_wall_s: args.max_seconds,
+        ..trackride::transient::integrate::Limits::default()
+    };
+    let options = MonteCarloOptions { length_m: args.length, seed: args.seed, limits, ..MonteCarloOptions::default() };
+    let failure = CliError::from;
     // One time-domain run serves both readings (its element set does not depend on them).
     let base = random_options(LinearizationChoice::Statistical, None)?;
-    let td = time_domain_power(&model, &spectrum, args.speed_kmh, &base, &options).map_err(failure)?;
+    super::ride::check_coverage(&args.terrain, &spectrum, &[args.speed_kmh], &base)?;
+    // A bar on a terminal, periodic lines otherwise (see `RunProgress`).
+    let mut shown = super::RunProgress::new("monte-carlo");
+    let td = time_domain_power_monitored(&model, &spectrum, args.speed_kmh, &base, &options, &mut |p| shown.update(p));
+    shown.finish();
+    let td = td.map_err(failure)?;
+    let run = RunInfo::for_model("monte-carlo", &args.target, &vehicle.name)
+        .with("terrain", &args.terrain)
+        .with("speed", format!("{} km/h", args.speed_kmh))
+        .with("synthesized profile", format!("{} m, seed {}", args.length, args.seed))
+        .with("time domain", "all nonlinearities, the frictions the linearization includes");
     let mut rows = Vec::new();
     for choice in [LinearizationChoice::Statistical, LinearizationChoice::Harmonic, LinearizationChoice::Thesis] {
         let o = random_options(choice, None)?;
         let fd = ride_quality(&model, &spectrum, args.speed_kmh, &o, &[(0.1, base.max_hz)]).map_err(failure)?;
         if let (Some(path), LinearizationChoice::Statistical) = (&args.plot, choice) {
-            density_chart(&fd, &td, args, &vehicle.name, o.step_hz).write(path)?;
+            density_chart(&fd, &td, args, &vehicle.name, o.step_hz).with_footer(run.line()).write(path)?;
         }
         let r = MonteCarlo::combine(&fd, &td);
         rows.push((format!("{choice:?}").to_lowercase(), r));
     }
     match args.format {
         Format::Json => print(&json(
-            &serde_json::json!({"vehicle": vehicle.name, "model": args.target.model.as_str(), "terrain": args.terrain, "speed_kmh": args.speed_kmh, "readings": rows.iter().map(|(k, r)| serde_json::json!({"linearization": k, "result": r})).collect::<Vec<_>>()}),
+            &serde_json::json!({"run": run.json(), "vehicle": vehicle.name, "model": args.target.model.as_str(), "terrain": args.terrain, "speed_kmh": args.speed_kmh, "readings": rows.iter().map(|(k, r)| serde_json::json!({"linearization": k, "result": r})).collect::<Vec<_>>()}),
         )?),
         _ => {
             let mut t = TextTable::new(&[
@@ -638,7 +1076,7 @@ pub fn run_monte_carlo(args: &MonteCarloArgs) -> CliResult {
                     sig(r.time_domain_wk_m_s2, 4),
                 ]);
             }
-            print(&if args.format == Format::Csv { t.to_csv() } else { t.to_text() })
+            print(&table_with_run(args.format, &run, &t))
         }
     }
 }
@@ -674,16 +1112,16 @@ pub struct SynthArgs {
     /// Terrain name or CSV.
     pub terrain: String,
     /// Length, m.
-    #[arg(long, default_value_t = 500.0)]
+    #[arg(long, default_value_t = 500.0, allow_hyphen_values = true, value_parser = super::Number::positive("m"))]
     pub length: f64,
     /// Point spacing, m.
-    #[arg(long, default_value_t = 0.05)]
+    #[arg(long, default_value_t = 0.05, allow_hyphen_values = true, value_parser = super::Number::positive("m"))]
     pub spacing: f64,
     /// Seed.
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = 1, allow_hyphen_values = true)]
     pub seed: u64,
     /// Spatial band kept, cycles/m, `low:high` (default: the spectrum over the FFT's range).
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     pub band: Option<String>,
     /// Output profile CSV (distance_m,height_m), usable with `transient --profile`.
     #[arg(long)]
@@ -711,12 +1149,26 @@ pub fn run_synth(args: &SynthArgs) -> CliResult {
         synthesize(&spectrum, &SynthesisOptions { length: args.length, spacing: args.spacing, seed: args.seed, band })
             .map_err(|e| bad(e.to_string()))?;
     let mut text = format!(
-        "# synthesized from {} (seed {}), variance {:.6e} m^2\ndistance_m,height_m\n",
-        args.terrain, args.seed, s.variance
+        "# trackride {} terrain synth: from {} (seed {}), length {} m, spacing {} m, band {:.4}-{:.4} cycles/m, variance {:.6e} m^2\ndistance_m,height_m\n",
+        crate::run_info::VERSION,
+        args.terrain,
+        args.seed,
+        args.length,
+        args.spacing,
+        s.band.0,
+        s.band.1,
+        s.variance
     );
     for (x, h) in &s.points {
         text.push_str(&format!("{x:.4},{h:.6e}\n"));
     }
     write_atomic(&args.out, &text)?;
-    print(&format!("{} points, rms {:.4} m, written to {}\n", s.points.len(), s.variance.sqrt(), args.out.display()))
+    crate::output::note(&format!(
+        "{} points, rms {:.4} m over the synthesized band {:.4}-{:.4} cycles/m (`terrain show` gives the rms over the spectrum's own range), written to {}\n",
+        s.points.len(),
+        s.variance.sqrt(),
+        s.band.0,
+        s.band.1,
+        args.out.display()
+    ))
 }

@@ -1,18 +1,22 @@
 //! `trackride transient`: nonlinear time-domain run over an obstacle or a profile.
 
 use super::laws::LawArgs;
-use crate::commands::{ModelArgs, json};
+use crate::commands::{ModelArgs, Number, RunProgress, json};
 use crate::fail::{CliError, CliResult};
-use crate::output::{Format, TextTable, print, sig, write_atomic};
+use crate::output::{TextTable, print, sig, write_atomic};
 use crate::plot::{Axis, Chart, Series};
+use crate::run_info::RunInfo;
 use std::path::PathBuf;
+use trackride::model::RideModel;
 use trackride::model::forces::Contact;
 use trackride::ride::record::{AxisEvaluation, SeatEvaluation, evaluate_seat};
 use trackride::terrain::{Profile, Terrain};
 use trackride::transient::excitation::Excitation;
+use trackride::transient::integrate::Limits;
 use trackride::transient::integrate::Method;
+use trackride::transient::stiffness::{count, short};
 use trackride::transient::study::{LEAD_IN_M, crossing_duration};
-use trackride::transient::{TransientError, TransientOptions, TransientResult, channel_names, simulate_observed};
+use trackride::transient::{MAX_SAMPLES, TransientOptions, TransientResult, channel_names, simulate_monitored};
 
 /// `--obstacle`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -21,6 +25,15 @@ pub enum ObstacleKind {
     Semicircle,
     /// Block of height and length (eq 4.30).
     Block,
+}
+
+/// `transient --format`: which of the two files to write.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum RecordFiles {
+    /// The channels, `transient.csv`.
+    Csv,
+    /// The summary, `summary.json`.
+    Json,
 }
 
 /// `--integrator`.
@@ -42,34 +55,34 @@ pub struct Args {
     #[arg(long, value_enum, conflicts_with = "profile")]
     pub obstacle: Option<ObstacleKind>,
     /// Obstacle height, m.
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true, value_parser = Number::positive("m"))]
     pub height: Option<f64>,
     /// Block length along the path, m.
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true, value_parser = Number::positive("m"))]
     pub length: Option<f64>,
     /// Terrain profile CSV (distance_m,height_m), instead of an obstacle.
     #[arg(long)]
     pub profile: Option<PathBuf>,
-    /// Vehicle speed, km/h.
-    #[arg(long)]
+    /// Vehicle speed, km/h (0 < V <= 1000).
+    #[arg(long, allow_hyphen_values = true, value_parser = Number::speed())]
     pub speed_kmh: f64,
     /// Simulated time, s (default: until the vehicle has crossed the terrain, plus 3 s).
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true, value_parser = Number::positive("s"))]
     pub duration: Option<f64>,
     /// Integrator.
     #[arg(long, value_enum, default_value = "adaptive")]
     pub integrator: IntegratorKind,
     /// RK4 step, s.
-    #[arg(long, default_value_t = 1e-4)]
+    #[arg(long, default_value_t = 1e-4, allow_hyphen_values = true, value_parser = Number::positive("s"))]
     pub dt: f64,
     /// Adaptive relative tolerance.
-    #[arg(long, default_value_t = 1e-6)]
+    #[arg(long, default_value_t = 1e-6, allow_hyphen_values = true, value_parser = Number::positive(""))]
     pub rtol: f64,
     /// Adaptive absolute tolerance (m, rad, m/s, rad/s).
-    #[arg(long, default_value_t = 1e-9)]
+    #[arg(long, default_value_t = 1e-9, allow_hyphen_values = true, value_parser = Number::positive(""))]
     pub atol: f64,
     /// Interval of the recorded samples, s.
-    #[arg(long, default_value_t = 1e-3)]
+    #[arg(long, default_value_t = 1e-3, allow_hyphen_values = true, value_parser = Number::positive("s"))]
     pub output_interval: f64,
     /// Channels to write to the CSV (comma-separated names; default all).
     #[arg(long, value_delimiter = ',')]
@@ -80,12 +93,72 @@ pub struct Args {
     /// Directory for `transient.csv` and `summary.json`.
     #[arg(long)]
     pub out: PathBuf,
-    /// Which file to write: csv (channels), json (summary); both if not given.
+    /// Which file to write: csv (the channels, `transient.csv`) or json (the summary,
+    /// `summary.json`); both if not given. (The key table is always printed.)
     #[arg(long, value_enum)]
-    pub format: Option<Format>,
+    pub format: Option<RecordFiles>,
     /// Also draw the driver's vertical and the hull c.g. bounce accelerations against time to FILE.png or FILE.svg (800×500).
     #[arg(long, value_name = "FILE")]
     pub plot: Option<PathBuf>,
+    /// Stop the integration with an error after this many seconds of computing (default: no
+    /// limit; a run that cannot finish stops anyway, see README "Run limits").
+    #[arg(long, value_name = "SECONDS", allow_hyphen_values = true, value_parser = Number::positive("s"))]
+    pub max_seconds: Option<f64>,
+    /// Allow a record of more than 1,000,000 samples per channel (up to 5,000,000).
+    #[arg(long)]
+    pub force: bool,
+}
+
+/// Most samples per channel `transient` records without `--force` (1000 s at the default 1 ms:
+/// about 0.5 GB in memory and 1 GB of CSV for every channel of Model IV).
+pub const RECORD_SAMPLES_WITHOUT_FORCE: f64 = 1e6;
+
+/// Refuses a record beyond [`RECORD_SAMPLES_WITHOUT_FORCE`] samples (unless `force`) or the
+/// library's [`MAX_SAMPLES`], naming what makes it long: the duration (given, or the crossing
+/// time at the speed) and the output interval.
+fn check_record(args: &Args, model: &RideModel, terrain: &Terrain, channels: usize, duration_s: f64) -> CliResult {
+    let samples = duration_s / args.output_interval;
+    let cap = if args.force { MAX_SAMPLES } else { RECORD_SAMPLES_WITHOUT_FORCE };
+    if samples <= cap {
+        return Ok(());
+    }
+    let written = if args.channels.is_empty() { channels } else { args.channels.len() };
+    let cause = match args.duration {
+        Some(_) => format!("the duration is --duration {} s", short(duration_s)),
+        None => {
+            let points = model.contact_points();
+            let front = points.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            let rear = points.iter().copied().fold(f64::INFINITY, f64::min);
+            format!(
+                "the duration {} s is the crossing time (1 m lead-in + {} m between the foremost and rearmost contact points + {} m of terrain) / {} m/s (--speed-kmh {}) + 3 s to settle",
+                short(duration_s),
+                short(front - rear),
+                short(terrain.end() - terrain.start()),
+                short(args.speed_kmh / 3.6),
+                args.speed_kmh
+            )
+        }
+    };
+    let remedy = match args.duration {
+        Some(_) => "set a shorter --duration or a longer --output-interval",
+        None => "raise --speed-kmh, shorten the terrain, set a shorter --duration or a longer --output-interval",
+    };
+    let allowed = if args.force {
+        format!("more than the {} a record may hold", count(MAX_SAMPLES as usize))
+    } else {
+        format!(
+            "more than the {} allowed without --force (which allows {})",
+            count(RECORD_SAMPLES_WITHOUT_FORCE as usize),
+            count(MAX_SAMPLES as usize)
+        )
+    };
+    Err(bad(format!(
+        "the record would hold {} samples per channel ({written} channels: about {} GB in memory and {} GB of CSV), {allowed}: {cause}, sampled every {} s (--output-interval); {remedy}",
+        short(samples),
+        short(samples * channels as f64 * 8.0 / 1e9),
+        short(samples * (written + 1) as f64 * 16.0 / 1e9),
+        short(args.output_interval)
+    )))
 }
 
 fn bad(message: impl Into<String>) -> CliError {
@@ -95,7 +168,7 @@ fn bad(message: impl Into<String>) -> CliError {
 fn terrain(args: &Args) -> Result<Terrain, CliError> {
     let positive = |name: &str, v: Option<f64>| match v {
         Some(x) if x.is_finite() && x > 0.0 => Ok(x),
-        Some(x) => Err(bad(format!("--{name} must be positive, got {x} m"))),
+        Some(x) => Err(bad(format!("--{name} must be positive, got {} m", trackride::numbers::compact(x)))),
         None => Err(bad(format!("--{name} is required for this obstacle"))),
     };
     match (args.obstacle, &args.profile) {
@@ -104,7 +177,10 @@ fn terrain(args: &Args) -> Result<Terrain, CliError> {
             height_m: positive("height", args.height)?,
             length_m: positive("length", args.length)?,
         }),
-        (None, Some(path)) => Profile::from_file(path).map(Terrain::Profile).map_err(|e| bad(e.to_string())),
+        (None, Some(path)) => {
+            crate::inputs::register(path);
+            Profile::from_file(path).map(Terrain::Profile).map_err(|e| bad(e.to_string()))
+        }
         (None, None) => {
             Err(bad("give --obstacle semicircle|block with --height (and --length), or --profile FILE.csv"))
         }
@@ -113,17 +189,25 @@ fn terrain(args: &Args) -> Result<Terrain, CliError> {
 
 /// Runs `transient`.
 pub fn run(args: &Args) -> CliResult {
-    let vehicle = crate::commands::load_vehicle(&args.target.vehicle, &args.target.sets)?;
-    let model = crate::warn::build_model(&vehicle, args.target.model)?;
+    let vehicle = args.target.load_vehicle()?;
+    let model = args.target.build(&vehicle)?;
     let terrain = terrain(args)?;
     if let Some(path) = &args.plot {
         crate::plot::file_kind(path)?;
     }
+    // Written in a temporary directory, swapped in complete (see `crate::output_dir`).
+    let out = crate::output_dir::OutputDir::begin(&args.out)?;
     let speed = args.speed_kmh / 3.6;
     if !(speed.is_finite() && speed > 0.0) {
-        return Err(bad(format!("invalid speed: --speed-kmh must be positive, got {} km/h", args.speed_kmh)));
+        return Err(bad(format!(
+            "--speed-kmh must be positive, got {} km/h",
+            trackride::numbers::compact(args.speed_kmh)
+        )));
     }
     let laws = args.laws.laws(Contact::Unilateral).map_err(bad)?;
+    if let Some(s) = args.max_seconds.filter(|s| !(s.is_finite() && *s > 0.0)) {
+        return Err(bad(format!("--max-seconds must be positive, got {} s", trackride::numbers::compact(s))));
+    }
     let method = match args.integrator {
         IntegratorKind::Rk4 => Method::Rk4 { dt: args.dt },
         IntegratorKind::Adaptive => Method::Adaptive { rtol: args.rtol, atol: args.atol, max_step: 0.01, events: true },
@@ -134,39 +218,33 @@ pub fn run(args: &Args) -> CliResult {
         method,
         output_interval_s: args.output_interval,
         laws,
+        limits: Limits { max_wall_s: args.max_seconds, ..Limits::default() },
         ..TransientOptions::default()
     };
     let known = channel_names(&model, options.record);
     if let Some(name) = args.channels.iter().find(|n| !known.contains(n)) {
         return Err(bad(format!("--channels: unknown channel `{name}`; channels are: {}", known.join(", "))));
     }
+    if args.output_interval.is_finite() && args.output_interval > 0.0 && duration_s.is_finite() {
+        check_record(args, &model, &terrain, known.len(), duration_s)?;
+    }
+    let run = run_info(args, &vehicle.name, &options);
     let excitation = Excitation::drive(terrain, speed, &model.contact_points(), LEAD_IN_M);
-    let bar = indicatif::ProgressBar::hidden();
-    bar.set_length(1000);
-    let started = std::time::Instant::now();
-    let mut shown = false;
-    let mut show = |t: f64| {
-        // Only runs longer than a second get a bar (drawn on stderr, and only on a terminal).
-        if !shown && started.elapsed().as_secs_f64() > 1.0 {
-            bar.set_draw_target(indicatif::ProgressDrawTarget::stderr());
-            shown = true;
-        }
-        bar.set_position((1000.0 * t / duration_s) as u64);
-    };
+    // A bar on a terminal, periodic lines otherwise (see `RunProgress`).
+    let mut shown = RunProgress::new("transient");
     let initial = vec![0.0; 2 * model.dof()];
-    let result = simulate_observed(&model, &excitation, &options, &initial, &mut show);
-    bar.finish_and_clear();
-    let result = result.map_err(|e| match e {
-        TransientError::Diverged { .. } | TransientError::StepTooSmall { .. } => CliError::Failure(e.to_string()),
-        _ => bad(e.to_string()),
-    })?;
-    std::fs::create_dir_all(&args.out)
-        .map_err(|e| CliError::Failure(format!("cannot create {}: {e}", args.out.display())))?;
-    if args.format != Some(Format::Json) {
-        write_atomic(&args.out.join("transient.csv"), &channels_csv(&result, &args.channels)?)?;
+    let result = simulate_monitored(&model, &excitation, &options, &initial, &mut |p| shown.update(p));
+    shown.finish();
+    let result = result.map_err(CliError::from)?;
+    if args.format != Some(RecordFiles::Json) {
+        write_atomic(
+            &out.path().join("transient.csv"),
+            &(run.csv_comment() + &channels_csv(&result, &args.channels)?),
+        )?;
     }
     let seat = seat_evaluation(&result, args.output_interval);
     let summary = serde_json::json!({
+        "run": run.json(),
         "vehicle": vehicle.name,
         "model": args.target.model.as_str(),
         "speed_kmh": args.speed_kmh,
@@ -175,14 +253,37 @@ pub fn run(args: &Args) -> CliResult {
         "channels": result.summary(),
         "driver_seat": match &seat { Ok(e) => serde_json::json!(e), Err(reason) => serde_json::json!({"unavailable": reason}) },
     });
-    if args.format != Some(Format::Csv) {
-        write_atomic(&args.out.join("summary.json"), &json(&summary)?)?;
+    if args.format != Some(RecordFiles::Csv) {
+        write_atomic(&out.path().join("summary.json"), &json(&summary)?)?;
     }
+    out.commit()?;
     if let Some(path) = &args.plot {
         let title = format!("{} Model {}, {} km/h", vehicle.name, args.target.model, args.speed_kmh);
-        acceleration_chart(&title, &result).write(path)?;
+        acceleration_chart(&title, &result).with_footer(run.line()).write(path)?;
     }
-    print(&format!("{}{}", key_table(&result).to_text(), seat_text(&seat)))
+    print(&format!("{}\n{}{}", run.line(), key_table(&result).to_text(), seat_text(&seat)))
+}
+
+/// What the run was: the excitation (obstacle or profile), speed, force laws and integrator.
+fn run_info(args: &Args, vehicle: &str, options: &TransientOptions) -> RunInfo {
+    let excitation = match (args.obstacle, &args.profile) {
+        (Some(ObstacleKind::Semicircle), _) => format!("semicircle, height {} m", args.height.unwrap_or(f64::NAN)),
+        (Some(ObstacleKind::Block), _) => {
+            format!("block, height {} m, length {} m", args.height.unwrap_or(f64::NAN), args.length.unwrap_or(f64::NAN))
+        }
+        (None, Some(path)) => format!("profile {}", path.display()),
+        (None, None) => "flat".into(),
+    };
+    let integrator = match options.method {
+        Method::Rk4 { dt } => format!("RK4, dt {dt} s"),
+        Method::Adaptive { rtol, atol, .. } => format!("adaptive Dormand-Prince 5(4), rtol {rtol:e}, atol {atol:e}"),
+    };
+    RunInfo::for_model("transient", &args.target, vehicle)
+        .with("excitation", excitation)
+        .with("speed", format!("{} km/h", args.speed_kmh))
+        .with("treatment", options.laws)
+        .with("integrator", integrator)
+        .with("duration", format!("{} s, sampled every {} s", sig(options.duration_s, 4), options.output_interval_s))
 }
 
 /// ISO 2631-1 and absorbed power at the driver's seat from the recorded accelerations, or why

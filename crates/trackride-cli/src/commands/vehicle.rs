@@ -71,8 +71,16 @@ fn show(name: &str, format: ShowFormat) -> CliResult {
 fn check(name: &str) -> CliResult {
     let vehicle = Vehicle::load(name)?;
     crate::warn::vehicle(&vehicle);
-    let mut t =
-        TextTable::new(&["model", "status", "weight_n", "hull_sink_m", "hull_pitch_rad", "suspension_deflection_m"]);
+    let mut t = TextTable::new(&[
+        "model",
+        "status",
+        "weight_n",
+        "hull_sink_m",
+        "hull_pitch_rad",
+        "suspension_deflection_m",
+        "arm_deflection_rad",
+        "wheel_load_n",
+    ]);
     // Every model's failure, and those that make the description unphysical (no static equilibrium).
     let (mut failures, mut unphysical, mut built) = (Vec::new(), Vec::new(), 0);
     for kind in ModelKind::ALL {
@@ -81,13 +89,26 @@ fn check(name: &str) -> CliResult {
                 built += 1;
                 crate::warn::model(&m);
                 let u = &m.statics.displacement;
-                let defl = m.statics.suspension_deflection_m.iter().map(|d| sig(*d, 4)).collect::<Vec<_>>().join(" ");
-                t.push(vec![kind.to_string(), "ok".into(), sig(m.weight(), 6), sig(u[0], 4), sig(u[1], 4), defl]);
+                let list = |v: &[f64]| v.iter().map(|d| sig(*d, 4)).collect::<Vec<_>>().join(" ");
+                let arms: Vec<String> =
+                    m.statics.arm_deflection_rad.iter().map(|a| a.map_or("-".into(), |a| sig(a, 4))).collect();
+                t.push(vec![
+                    kind.to_string(),
+                    "ok".into(),
+                    sig(m.weight(), 6),
+                    sig(u[0], 4),
+                    sig(u[1], 4),
+                    list(&m.statics.suspension_deflection_m),
+                    arms.join(" "),
+                    list(&m.statics.wheel_load_n),
+                ]);
             }
             Err(e) => {
                 t.push(vec![
                     kind.to_string(),
                     format!("unavailable: {e}"),
+                    "-".into(),
+                    "-".into(),
                     "-".into(),
                     "-".into(),
                     "-".into(),

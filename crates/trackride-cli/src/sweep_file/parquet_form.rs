@@ -4,9 +4,10 @@
 //! One flat schema: `case` INT64, the names (configuration, terrain) UTF-8 strings, the varied
 //! fields and the speed DOUBLE, all required; the metrics DOUBLE and `error` a UTF-8 string,
 //! optional (null for a failed case's metrics and a successful case's error). Numbers are
-//! stored exactly. The identity is in the key-value metadata.
+//! stored exactly. The identity, the run line, the row count and the SHA-256 of the content
+//! ([`SweepTable::digest`]) are in the key-value metadata; reading checks the last two.
 
-use super::{Cell, FileFormat, Identity, Kind, Row, SweepTable, column_kinds};
+use super::{Cell, FileFormat, Identity, Kind, Row, SweepTable, checked_spec, column_kinds};
 use crate::fail::CliError;
 use parquet::basic::{LogicalType, Repetition, Type as PhysicalType};
 use parquet::data_type::{ByteArray, ByteArrayType, DoubleType, Int64Type};
@@ -29,6 +30,9 @@ const CASES: &str = "trackride.sweep.cases";
 const SHARDS: &str = "trackride.sweep.shards";
 const SHARD: &str = "trackride.sweep.shard";
 const SPEC: &str = "trackride.sweep.spec";
+const RUN: &str = "trackride.sweep.run";
+const ROWS: &str = "trackride.sweep.rows";
+const SHA256: &str = "trackride.sweep.sha256";
 
 fn failure(e: ParquetError) -> CliError {
     CliError::Failure(format!("cannot encode Parquet: {e}"))
@@ -54,19 +58,33 @@ fn column_type(name: &str, kind: Kind) -> Result<Type, ParquetError> {
     Type::primitive_type_builder(name, physical).with_repetition(repetition).with_logical_type(logical).build()
 }
 
-/// The key-value metadata holding `identity`.
-fn identity_metadata(identity: &Identity) -> Vec<KeyValue> {
-    vec![
+/// The key-value metadata of `table`: its identity, run line, row count and digest.
+fn identity_metadata(table: &SweepTable) -> Vec<KeyValue> {
+    let identity = &table.identity;
+    let mut kv = vec![
         KeyValue::new(CASES.into(), identity.cases.to_string()),
         KeyValue::new(SHARDS.into(), identity.shards.to_string()),
         KeyValue::new(SHARD.into(), identity.shard.to_string()),
         KeyValue::new(SPEC.into(), identity.spec.clone()),
-    ]
+    ];
+    if let Some(run) = &table.run {
+        kv.push(KeyValue::new(RUN.into(), run.clone()));
+    }
+    kv.push(KeyValue::new(ROWS.into(), table.rows.len().to_string()));
+    kv.push(KeyValue::new(SHA256.into(), table.digest()));
+    kv
 }
 
 /// Encodes `table` as a Parquet file.
 pub(super) fn to_parquet(table: &SweepTable) -> Result<Vec<u8>, CliError> {
-    encode(table, Some(identity_metadata(&table.identity)))
+    encode(table, Some(identity_metadata(table)))
+}
+
+/// `table` encoded with the metadata of `other`: a file whose content was changed after it was
+/// written, for tests.
+#[cfg(test)]
+pub(super) fn encode_with_metadata_of(table: &SweepTable, other: &SweepTable) -> Result<Vec<u8>, CliError> {
+    encode(table, Some(identity_metadata(other)))
 }
 
 fn encode(table: &SweepTable, metadata: Option<Vec<KeyValue>>) -> Result<Vec<u8>, CliError> {
@@ -172,7 +190,8 @@ pub(super) fn from_parquet(data: Vec<u8>, file: &Path) -> Result<SweepTable, Cli
                 let cell = match (kind, field) {
                     (Kind::Case, Field::Long(v)) => usize::try_from(*v).ok().map(Cell::Index),
                     (Kind::Label | Kind::Error, Field::Str(s)) => Some(Cell::Text(s.clone())),
-                    (Kind::Parameter | Kind::Metric, Field::Double(v)) => Some(Cell::Number(*v)),
+                    // NaN and infinities are never results.
+                    (Kind::Parameter | Kind::Metric, Field::Double(v)) => v.is_finite().then_some(Cell::Number(*v)),
                     (Kind::Metric | Kind::Error, Field::Null) => Some(Cell::Empty),
                     _ => None,
                 };
@@ -184,12 +203,37 @@ pub(super) fn from_parquet(data: Vec<u8>, file: &Path) -> Result<SweepTable, Cli
         }
         rows.push(Row { at, cells });
     }
-    Ok(SweepTable {
+    let checked = checked_spec(&spec);
+    let table = SweepTable {
         identity: Identity { cases, shards, shard, spec },
         columns: names.into_iter().zip(kinds).collect(),
         rows,
         source: FileFormat::Parquet,
-    })
+        run: value(RUN),
+    };
+    table.check_rows(file)?;
+    match (number(ROWS), value(SHA256)) {
+        (Some(rows), Some(sha256)) => {
+            if rows != table.rows.len() {
+                return Err(bad(format!(
+                    "{} rows, its metadata {ROWS} counts {rows}: rows were deleted or added after trackride wrote it",
+                    table.rows.len()
+                )));
+            }
+            if table.digest() != sha256 {
+                return Err(bad(format!(
+                    "the content does not match its metadata {SHA256}: the file was changed after trackride wrote it (a value edited, a cell emptied?); rerun the sweep or its shard"
+                )));
+            }
+        }
+        _ if checked => {
+            return Err(bad(format!(
+                "no {ROWS} and {SHA256} metadata: not a complete result as trackride writes it (the metadata dropped by a rewrite?)"
+            )));
+        }
+        _ => {}
+    }
+    Ok(table)
 }
 
 #[cfg(test)]
@@ -204,6 +248,7 @@ mod tests {
         let kinds = column_kinds(&names).unwrap();
         let table = SweepTable {
             identity: Identity { cases: 1, shards: 1, shard: 1, spec: "ab".into() },
+            run: Some("trackride test".into()),
             columns: names.into_iter().zip(kinds).collect(),
             rows: vec![Row {
                 at: 1,

@@ -54,3 +54,13 @@ pub const SMALL_SWEEP: [&str; 17] = [
     "--linearization",
     "linear",
 ];
+
+/// `text` without the line that says what was run (`trackride 0.1.0 …` above a table,
+/// `# trackride 0.1.0 …` above CSV), which every output starts with.
+pub fn without_run(text: &str) -> String {
+    let mut lines = text.lines().peekable();
+    if lines.peek().is_some_and(|l| l.starts_with("trackride ") || l.starts_with("# trackride ")) {
+        lines.next();
+    }
+    lines.map(|l| format!("{l}\n")).collect()
+}

@@ -21,7 +21,7 @@
 //! iteration stops when every coefficient changes by less than `tolerance` (relative) or after
 //! `max_iterations`, which is then reported as not converged.
 
-use super::{C64, SMALL, SmallSystem, coordinate_response, output};
+use super::{C64, SMALL, SmallSystem, SolveError, coordinate_response, output};
 use crate::linalg::Matrix;
 use crate::model::element::ElementKind;
 use crate::model::{LinearDamping, RideModel};
@@ -235,6 +235,26 @@ impl Linearizer {
             .collect()
     }
 
+    /// The range [lowest, highest] each element's equivalent coefficient can take under
+    /// `options`: a damper between its two slopes plus up to its friction's band slope, a
+    /// friction up to 4/π of its band slope (eq 4.51 just beyond the band), a bump stop from no
+    /// contact to its full rate.
+    fn ranges(&self, options: &LinearizationOptions) -> Vec<(f64, f64)> {
+        let band = options.friction_band_m_per_s;
+        let friction_most = |force: f64| 4.0 / std::f64::consts::PI * force / band;
+        self.elements
+            .iter()
+            .map(|e| match e.law {
+                Equivalent::Damper { c1, c2, friction, .. } => {
+                    let (lo, hi) = if options.piecewise_dampers { (c1.min(c2), c1.max(c2)) } else { (c1, c1) };
+                    (lo, hi + friction_most(friction))
+                }
+                Equivalent::Friction { force } => (0.0, friction_most(force)),
+                Equivalent::Stop { rate, .. } => (0.0, rate.max(0.0)),
+            })
+            .collect()
+    }
+
     /// The linear model for the element coefficients `coeffs`.
     fn assemble(&self, coeffs: &[f64]) -> crate::model::LinearModel {
         let n = self.mass.nrows();
@@ -254,7 +274,7 @@ impl Linearizer {
     /// Response of the coordinates of the model with element coefficients `coeffs` to the input
     /// pattern `u` at `frequency_hz`: as [`coordinate_response`] of [`Linearizer::assemble`], but
     /// built and solved on the stack (the inner loop of every linearization).
-    fn response(&self, coeffs: &[f64], frequency_hz: f64, u: &[C64]) -> Option<Vec<C64>> {
+    fn response(&self, coeffs: &[f64], frequency_hz: f64, u: &[C64]) -> Result<Vec<C64>, SolveError> {
         match self.mass.nrows() {
             0..=8 => self.response_in::<8>(coeffs, frequency_hz, u),
             9..=SMALL => self.response_in::<SMALL>(coeffs, frequency_hz, u),
@@ -263,7 +283,12 @@ impl Linearizer {
     }
 
     /// [`Linearizer::response`] in a [`SmallSystem`] of capacity N.
-    fn response_in<const N: usize>(&self, coeffs: &[f64], frequency_hz: f64, u: &[C64]) -> Option<Vec<C64>> {
+    fn response_in<const N: usize>(
+        &self,
+        coeffs: &[f64],
+        frequency_hz: f64,
+        u: &[C64],
+    ) -> Result<Vec<C64>, SolveError> {
         let w = std::f64::consts::TAU * frequency_hz;
         let mut system = SmallSystem::<N>::new(self.mass.nrows());
         system.set_base(&self.stiffness, &self.mass, &self.input, w, u);
@@ -275,7 +300,7 @@ impl Linearizer {
                 target[i][j] += factor * rr;
             }
         }
-        system.solve()
+        system.solve().map_err(|cause| cause.at(frequency_hz))
     }
 
     /// New coefficients from the response (per metre of input) `q` at angular frequency `w`.
@@ -304,36 +329,47 @@ impl Linearizer {
             .collect()
     }
 
-    /// Linearizes at `frequency_hz` for the input pattern `u` (length n, see
-    /// [`super::input_vector`]).
-    pub fn at(&self, frequency_hz: f64, u: &[C64]) -> LinearizedPoint {
+    /// Linearizes at `frequency_hz` (Hz) for the input pattern `u` (length n, see
+    /// [`super::input_vector`]). An error where the linearized model cannot be solved there
+    /// ([`SolveError`]; never a zero response).
+    pub fn at(&self, frequency_hz: f64, u: &[C64]) -> Result<LinearizedPoint, SolveError> {
         self.at_amplitude(frequency_hz, u, self.options.amplitude_m)
     }
 
     /// As [`Linearizer::at`] for the input amplitude `amplitude_m` (m) instead of the options'.
-    pub fn at_amplitude(&self, frequency_hz: f64, u: &[C64], amplitude_m: f64) -> LinearizedPoint {
+    pub fn at_amplitude(&self, frequency_hz: f64, u: &[C64], amplitude_m: f64) -> Result<LinearizedPoint, SolveError> {
         self.at_amplitude_for(frequency_hz, u, u, amplitude_m)
     }
 
-    /// Linearizes at `frequency_hz` for the input pattern `u_linearize` and amplitude
-    /// `amplitude_m`, then returns the response of that linearized model to `u_response`
+    /// Linearizes at `frequency_hz` (Hz) for the input pattern `u_linearize` and amplitude
+    /// `amplitude_m` (m), then returns the response of that linearized model to `u_response`
     /// (e.g. coefficients from the in-phase input, response to the moving vehicle's input).
+    /// An error as soon as a solve of the iteration or the final response fails.
     pub fn at_amplitude_for(
         &self,
         frequency_hz: f64,
         u_linearize: &[C64],
         u_response: &[C64],
         amplitude_m: f64,
-    ) -> LinearizedPoint {
+    ) -> Result<LinearizedPoint, SolveError> {
         let w = std::f64::consts::TAU * frequency_hz;
         let o = &LinearizationOptions { amplitude_m, ..self.options };
-        let mut q = vec![C64::new(0.0, 0.0); self.mass.nrows()];
+        let mut failed = None;
         let (coeffs, converged, iterations) = self.fixed_point(o, |coeffs| {
-            q = self.response(coeffs, frequency_hz, u_linearize).unwrap_or_else(|| q.clone());
-            self.update(&q, w, amplitude_m)
+            match self.response(coeffs, frequency_hz, u_linearize) {
+                Ok(q) => self.update(&q, w, amplitude_m),
+                // No change ends the iteration at once; the failure is returned below.
+                Err(e) => {
+                    failed = Some(e);
+                    coeffs.to_vec()
+                }
+            }
         });
-        let r = self.response(&coeffs, frequency_hz, u_response).unwrap_or(q);
-        self.point(frequency_hz, r, coeffs, converged, iterations, amplitude_m)
+        if let Some(e) = failed {
+            return Err(e);
+        }
+        let r = self.response(&coeffs, frequency_hz, u_response)?;
+        Ok(self.point(frequency_hz, r, coeffs, converged, iterations, amplitude_m))
     }
 
     fn point(
@@ -371,10 +407,15 @@ impl Linearizer {
         }
     }
 
-    /// Linearizes at every frequency of `grid` (in parallel) for the pattern produced by
-    /// `pattern(f)`.
-    pub fn over(&self, grid: &[f64], pattern: &(dyn Fn(f64) -> Vec<C64> + Sync)) -> Vec<LinearizedPoint> {
-        grid.par_iter().map(|&f| self.at(f, &pattern(f))).collect()
+    /// Linearizes at every frequency of `grid` (Hz, in parallel) for the pattern produced by
+    /// `pattern(f)`; the first failed frequency's error if any fails ([`SolveError`]).
+    pub fn over(
+        &self,
+        grid: &[f64],
+        pattern: &(dyn Fn(f64) -> Vec<C64> + Sync),
+    ) -> Result<Vec<LinearizedPoint>, SolveError> {
+        let points: Vec<_> = grid.par_iter().map(|&f| self.at(f, &pattern(f))).collect();
+        points.into_iter().collect()
     }
 }
 
@@ -427,14 +468,15 @@ impl Linearizer {
     /// coefficient is E[F v]/E[v²] for the Gaussian relative velocity (displacement for bump
     /// stops) whose variance is the integral of its response spectrum over `frequencies`
     /// (bins of width `step_hz`), for the input PSD `input_psd` (m²/Hz, at the first wheel) and
-    /// the input pattern `pattern(f)` (the wheelbase delays); iterated to a fixed point.
+    /// the input pattern `pattern(f)` (the wheelbase delays); iterated to a fixed point. An
+    /// error as soon as the response at some frequency cannot be solved ([`SolveError`]).
     pub fn statistical(
         &self,
         frequencies: &[f64],
         step_hz: f64,
         input_psd: &[f64],
         pattern: &(dyn Fn(f64) -> Vec<C64> + Sync),
-    ) -> StatisticalLinearization {
+    ) -> Result<StatisticalLinearization, SolveError> {
         // One hand-over to the thread pool for the whole iteration, rather than one per
         // iteration's parallel loop (each costs a wake-up of the pool's threads).
         rayon::scope(|_| self.statistical_in_pool(frequencies, step_hz, input_psd, pattern))
@@ -447,17 +489,28 @@ impl Linearizer {
         step_hz: f64,
         input_psd: &[f64],
         pattern: &(dyn Fn(f64) -> Vec<C64> + Sync),
-    ) -> StatisticalLinearization {
+    ) -> Result<StatisticalLinearization, SolveError> {
         let o = &self.options;
         let patterns: Vec<Vec<C64>> = frequencies.iter().map(|&f| pattern(f)).collect();
         let start = self.coarse_start(frequencies, step_hz, input_psd, &patterns);
         let mut responses = Vec::new();
         let mut sigmas = (Vec::new(), Vec::new());
+        let mut failed = None;
         let (coeffs, converged, iterations) = self.fixed_point_from(start, o, |coeffs| {
-            responses = self.responses(coeffs, frequencies, &patterns);
+            match self.responses(coeffs, frequencies, &patterns) {
+                Ok(r) => responses = r,
+                // No change ends the iteration at once; the failure is returned below.
+                Err(e) => {
+                    failed = Some(e);
+                    return coeffs.to_vec();
+                }
+            }
             sigmas = self.rms(frequencies, step_hz, input_psd, &responses);
             self.gaussian_update(&sigmas.0, &sigmas.1)
         });
+        if let Some(e) = failed {
+            return Err(e);
+        }
         let mut result = StatisticalLinearization {
             responses,
             converged,
@@ -478,16 +531,19 @@ impl Linearizer {
                 Equivalent::Friction { .. } => {}
             }
         }
-        result
+        Ok(result)
     }
 
-    /// Responses at every frequency (in parallel) for the coefficients `coeffs`.
-    fn responses(&self, coeffs: &[f64], frequencies: &[f64], patterns: &[Vec<C64>]) -> Vec<Vec<C64>> {
-        frequencies
-            .par_iter()
-            .zip(patterns)
-            .map(|(&f, u)| self.response(coeffs, f, u).unwrap_or_else(|| vec![C64::new(0.0, 0.0); self.mass.nrows()]))
-            .collect()
+    /// Responses at every frequency (in parallel) for the coefficients `coeffs`; the error of
+    /// the first frequency (in grid order) that cannot be solved.
+    fn responses(
+        &self,
+        coeffs: &[f64],
+        frequencies: &[f64],
+        patterns: &[Vec<C64>],
+    ) -> Result<Vec<Vec<C64>>, SolveError> {
+        let solved: Vec<_> = frequencies.par_iter().zip(patterns).map(|(&f, u)| self.response(coeffs, f, u)).collect();
+        solved.into_iter().collect()
     }
 
     /// Starting coefficients of the statistical iteration: its fixed point, to a loose
@@ -503,11 +559,21 @@ impl Linearizer {
         let u: Vec<Vec<C64>> = patterns.iter().step_by(COARSE).cloned().collect();
         let loose = LinearizationOptions { tolerance: self.options.tolerance.max(1e-3), ..self.options };
         let step = step_hz * COARSE as f64;
-        self.fixed_point(&loose, |coeffs| {
-            let (sv, sd) = self.rms(&f, step, &s, &self.responses(coeffs, &f, &u));
-            self.gaussian_update(&sv, &sd)
-        })
-        .0
+        let mut failed = false;
+        let start = self
+            .fixed_point(&loose, |coeffs| match self.responses(coeffs, &f, &u) {
+                Ok(r) => {
+                    let (sv, sd) = self.rms(&f, step, &s, &r);
+                    self.gaussian_update(&sv, &sd)
+                }
+                Err(_) => {
+                    failed = true;
+                    coeffs.to_vec()
+                }
+            })
+            .0;
+        // A failed solve: the cold start, from which the full iteration reports the failure.
+        if failed { self.initial() } else { start }
     }
 
     /// rms relative velocity and displacement of every element.
@@ -579,6 +645,12 @@ impl Linearizer {
                 return (target, true, iterations);
             }
             coeffs = history.next(&coeffs, &target, o.relaxation);
+            // The accelerated step extrapolates and can leave the coefficients' physical range
+            // by many decades (2e17 N·s/m of friction damping seen), which makes the next solve
+            // singular: keep every iterate within the range its equivalent can take.
+            for (c, (lo, hi)) in coeffs.iter_mut().zip(self.ranges(o)) {
+                *c = c.clamp(lo, hi);
+            }
         }
         (coeffs, false, o.max_iterations)
     }
@@ -683,7 +755,7 @@ mod tests {
             assert_ne!(warm, lin.initial(), "{vehicle} {kind}: the warm start is used");
             let solve = |start: Vec<f64>| {
                 lin.fixed_point_from(start, &lin.options, |c| {
-                    let (sv, sd) = lin.rms(&f, step, &psd, &lin.responses(c, &f, &patterns));
+                    let (sv, sd) = lin.rms(&f, step, &psd, &lin.responses(c, &f, &patterns).expect("solved"));
                     lin.gaussian_update(&sv, &sd)
                 })
             };

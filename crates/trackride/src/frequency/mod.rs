@@ -16,21 +16,76 @@ pub fn dynamic_stiffness(model: &LinearModel, frequency_hz: f64) -> CMatrix {
     })
 }
 
+/// Why the frequency response at one frequency could not be solved: the dynamic stiffness
+/// K − ω²M + jωC (eq 4.8) is singular to working precision or holds a non-finite entry. Never
+/// replaced by a zero response: the caller must report it.
+#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
+#[error("the frequency response cannot be solved at {} Hz: {}", crate::numbers::compact(*.frequency_hz), .cause)]
+pub struct SolveError {
+    /// The frequency, Hz.
+    pub frequency_hz: f64,
+    /// What is wrong with the dynamic stiffness there.
+    pub cause: SolveCause,
+}
+
+/// What makes the dynamic stiffness K − ω²M + jωC unsolvable at a frequency.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SolveCause {
+    /// Singular to working precision (a pivot of the elimination below 1e-13 of the largest
+    /// entry of its own row, where rounding alone would move the solution by 0.2 % or more): an undamped resonance exactly on the frequency, or elements so far out of
+    /// proportion (a damping or stiffness many decades above the rest) that the matrix cannot
+    /// be solved in double precision.
+    Singular,
+    /// An entry (or the solution) is not a finite number: a mass, stiffness, damping or input
+    /// beyond the floating-point range.
+    NonFinite,
+}
+
+impl std::fmt::Display for SolveCause {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            SolveCause::Singular => {
+                "the dynamic stiffness K − ω²M + jωC is singular to working precision (an undamped resonance \
+                 exactly on this frequency, or a damping, stiffness or mass so many decades out of proportion \
+                 to the others that double precision cannot solve it); move the frequency, add damping, or \
+                 bring the extreme value back towards the physical range"
+            }
+            SolveCause::NonFinite => {
+                "the dynamic stiffness K − ω²M + jωC or its solution is not finite (a mass, stiffness, damping \
+                 or input beyond the floating-point range)"
+            }
+        })
+    }
+}
+
+impl SolveCause {
+    /// This cause at `frequency_hz` (Hz).
+    pub fn at(self, frequency_hz: f64) -> SolveError {
+        SolveError { frequency_hz, cause: self }
+    }
+}
+
 /// Frequency response matrix H (N × n): coordinates per unit ground input under each wheel.
-/// `None` at an undamped resonance (singular dynamic stiffness).
-pub fn response_matrix(model: &LinearModel, frequency_hz: f64) -> Option<CMatrix> {
+/// An error where the dynamic stiffness cannot be solved ([`SolveError`]: an undamped resonance,
+/// an ill-conditioned or a non-finite matrix).
+pub fn response_matrix(model: &LinearModel, frequency_hz: f64) -> Result<CMatrix, SolveError> {
     let kf = CMatrix::from_fn(model.input.nrows(), model.input.ncols(), |i, j| C64::new(model.input[(i, j)], 0.0));
-    linalg::solve_complex(&dynamic_stiffness(model, frequency_hz), &kf)
+    let a = dynamic_stiffness(model, frequency_hz);
+    let finite = |m: &CMatrix| m.iter().all(|z| z.re.is_finite() && z.im.is_finite());
+    if !(finite(&a) && finite(&kf)) {
+        return Err(SolveCause::NonFinite.at(frequency_hz));
+    }
+    let h = linalg::solve_complex(&a, &kf).ok_or(SolveCause::Singular.at(frequency_hz))?;
+    if finite(&h) { Ok(h) } else { Err(SolveCause::NonFinite.at(frequency_hz)) }
 }
 
 /// Response of the coordinates to a unit input at every wheel in phase (the thesis's
-/// transmissibility input, §4.6.2): H·[1 … 1]ᵀ. Zeros at an undamped resonance.
-pub fn in_phase_response(model: &LinearModel, frequency_hz: f64) -> Vec<C64> {
+/// transmissibility input, §4.6.2): H·[1 … 1]ᵀ. An error at an undamped resonance or where the
+/// dynamic stiffness cannot be solved ([`SolveError`]).
+pub fn in_phase_response(model: &LinearModel, frequency_hz: f64) -> Result<Vec<C64>, SolveError> {
     let n = model.mass.nrows();
-    match response_matrix(model, frequency_hz) {
-        Some(h) => (0..n).map(|i| (0..h.ncols()).map(|j| h[(i, j)]).sum()).collect(),
-        None => vec![C64::new(0.0, 0.0); n],
-    }
+    let h = response_matrix(model, frequency_hz)?;
+    Ok((0..n).map(|i| (0..h.ncols()).map(|j| h[(i, j)]).sum()).collect())
 }
 
 /// How the road wheels are excited.
@@ -65,20 +120,25 @@ pub fn input_vector(pattern: InputPattern, wheel_positions: &[f64], frequency_hz
 }
 
 /// Response of the coordinates to the input pattern `u` at `frequency_hz`: H·u, i.e. the
-/// solution of (K − ω²M + jωC) q = K_f u. `None` at an undamped resonance.
-pub fn coordinate_response(model: &LinearModel, frequency_hz: f64, u: &[C64]) -> Option<Vec<C64>> {
+/// solution of (K − ω²M + jωC) q = K_f u. An error at an undamped resonance or where the
+/// dynamic stiffness cannot be solved ([`SolveError`]).
+pub fn coordinate_response(model: &LinearModel, frequency_hz: f64, u: &[C64]) -> Result<Vec<C64>, SolveError> {
     match model.mass.nrows() {
         0..=8 => coordinate_response_in::<8>(model, frequency_hz, u),
         9..=SMALL => coordinate_response_in::<SMALL>(model, frequency_hz, u),
         _ => {
             let h = response_matrix(model, frequency_hz)?;
-            Some((0..h.nrows()).map(|i| (0..h.ncols()).map(|j| h[(i, j)] * u[j]).sum()).collect())
+            Ok((0..h.nrows()).map(|i| (0..h.ncols()).map(|j| h[(i, j)] * u[j]).sum()).collect())
         }
     }
 }
 
 /// [`coordinate_response`] solved on the stack in a [`SmallSystem`] of capacity N.
-fn coordinate_response_in<const N: usize>(model: &LinearModel, frequency_hz: f64, u: &[C64]) -> Option<Vec<C64>> {
+fn coordinate_response_in<const N: usize>(
+    model: &LinearModel,
+    frequency_hz: f64,
+    u: &[C64],
+) -> Result<Vec<C64>, SolveError> {
     let w = std::f64::consts::TAU * frequency_hz;
     let mut system = SmallSystem::<N>::new(model.mass.nrows());
     system.set_base(&model.stiffness, &model.mass, &model.input, w, u);
@@ -87,7 +147,7 @@ fn coordinate_response_in<const N: usize>(model: &LinearModel, frequency_hz: f64
             system.im[i][j] = w * model.damping[(i, j)];
         }
     }
-    system.solve()
+    system.solve().map_err(|cause| cause.at(frequency_hz))
 }
 
 /// Largest system solved on the stack.
@@ -128,20 +188,44 @@ impl<const N: usize> SmallSystem<N> {
     }
 
     /// Gaussian elimination with partial pivoting (squared moduli in the pivot search: no
-    /// square roots); the solution x, or `None` if A is singular to working precision or holds
-    /// a non-finite entry.
-    pub fn solve(mut self) -> Option<Vec<C64>> {
+    /// square roots); the solution x, or the cause of the failure: A singular to working
+    /// precision, or a non-finite entry in A, b or x. A system whose entries are so large (or so
+    /// small) that their squares would leave the floating-point range is first scaled, A and b
+    /// alike, by a power of two (exact: x is unchanged; systems within 1e-140..1e140 are not
+    /// touched).
+    pub fn solve(mut self) -> Result<Vec<C64>, SolveCause> {
         let n = self.n;
         let modulus2 = |s: &Self, i: usize, j: usize| s.re[i][j] * s.re[i][j] + s.im[i][j] * s.im[i][j];
-        let mut scale2 = 0.0_f64;
+        let mut largest = 0.0_f64;
         for i in 0..n {
             for j in 0..n {
-                let m = modulus2(&self, i, j);
-                if !m.is_finite() {
-                    return None;
+                let (re, im) = (self.re[i][j], self.im[i][j]);
+                if !(re.is_finite() && im.is_finite()) {
+                    return Err(SolveCause::NonFinite);
                 }
-                scale2 = scale2.max(m);
+                largest = largest.max(re.abs()).max(im.abs());
             }
+            if !(self.b_re[i].is_finite() && self.b_im[i].is_finite()) {
+                return Err(SolveCause::NonFinite);
+            }
+        }
+        if largest > 0.0 && !(1e-140..=1e140).contains(&largest) {
+            let factor = 2.0_f64.powi(-largest.log2().round() as i32);
+            for i in 0..n {
+                for j in 0..n {
+                    self.re[i][j] *= factor;
+                    self.im[i][j] *= factor;
+                }
+                self.b_re[i] *= factor;
+                self.b_im[i] *= factor;
+            }
+        }
+        // Each row's own scale (squared largest modulus): a pivot is judged against the row it
+        // comes from, so a damping many decades above the rest (whose rows dwarf the others)
+        // does not make a well-posed wheel row look singular.
+        let mut row_scale2 = [0.0_f64; N];
+        for (i, scale) in row_scale2.iter_mut().enumerate().take(n) {
+            *scale = (0..n).map(|j| modulus2(&self, i, j)).fold(0.0, f64::max);
         }
         for col in 0..n {
             let (mut pivot, mut best) = (col, modulus2(&self, col, col));
@@ -151,14 +235,15 @@ impl<const N: usize> SmallSystem<N> {
                     (pivot, best) = (row, m);
                 }
             }
-            if !(best > 1e-28 * scale2 && best.is_finite()) {
-                return None;
+            if !(best > 1e-26 * row_scale2[pivot] && best.is_finite()) {
+                return Err(SolveCause::Singular);
             }
             if pivot != col {
                 self.re.swap(col, pivot);
                 self.im.swap(col, pivot);
                 self.b_re.swap(col, pivot);
                 self.b_im.swap(col, pivot);
+                row_scale2.swap(col, pivot);
             }
             // 1 / pivot.
             let (inv_re, inv_im) = (self.re[col][col] / best, -self.im[col][col] / best);
@@ -183,7 +268,7 @@ impl<const N: usize> SmallSystem<N> {
             }
             x[row] = v / C64::new(self.re[row][row], self.im[row][row]);
         }
-        Some(x)
+        if x.iter().all(|z| z.re.is_finite() && z.im.is_finite()) { Ok(x) } else { Err(SolveCause::NonFinite) }
     }
 }
 

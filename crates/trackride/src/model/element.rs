@@ -2,6 +2,7 @@
 
 use super::{ModelKind, StationModel};
 use crate::vehicle::Vehicle;
+use crate::vehicle::geometry::SegmentEnd;
 
 /// What an element is and its whole-vehicle (both sides) coefficients.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -139,15 +140,14 @@ pub(crate) fn assemble(vehicle: &Vehicle, kind: ModelKind, stations: &[StationMo
             }
         }
         let last = stations.len() - 1;
-        for (k, (segment, wheel)) in [(&track.leading, 0), (&track.trailing, last)].into_iter().enumerate() {
-            if segment.stiffness_n_per_m > 0.0 {
+        let ends = [(&track.leading, 0, SegmentEnd::Leading), (&track.trailing, last, SegmentEnd::Trailing)];
+        for (k, (segment, wheel, end)) in ends.into_iter().enumerate() {
+            // Validation guarantees a clearance (given or derived) for every tracked vehicle.
+            if let (true, Some(clearance)) = (segment.stiffness_n_per_m > 0.0, vehicle.segment_clearance(end)) {
                 let mut row = vec![0.0; n];
                 row[2 + wheel] = 1.0;
                 out.push(Element {
-                    kind: ElementKind::TrackSegment {
-                        rate: 2.0 * segment.stiffness_n_per_m,
-                        clearance: segment.clearance_m,
-                    },
+                    kind: ElementKind::TrackSegment { rate: 2.0 * segment.stiffness_n_per_m, clearance },
                     row,
                     station: Some(wheel),
                     input: Some(stations.len() + k),

@@ -66,6 +66,34 @@ pub struct ForceLaws {
     pub track_segments: bool,
 }
 
+impl std::fmt::Display for ForceLaws {
+    /// E.g. `dampers piecewise, friction regularized (band 0.01 m/s), bump stops on, contact
+    /// unilateral, track segments on`.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let dampers = match self.dampers {
+            DamperLaw::Piecewise => "piecewise",
+            DamperLaw::Linear => "linear (C1bar)",
+            DamperLaw::Off => "off",
+        };
+        let friction = match self.friction {
+            FrictionLaw::Off => "off".to_string(),
+            FrictionLaw::Ideal => "ideal Coulomb".to_string(),
+            FrictionLaw::Regularized { band_m_per_s } => format!("regularized (band {band_m_per_s} m/s)"),
+        };
+        let on = |b: bool| if b { "on" } else { "off" };
+        let contact = match self.contact {
+            Contact::Bilateral => "bilateral",
+            Contact::Unilateral => "unilateral",
+        };
+        write!(
+            f,
+            "dampers {dampers}, friction {friction}, bump stops {}, contact {contact}, track segments {}",
+            on(self.bump_stops),
+            on(self.track_segments)
+        )
+    }
+}
+
 impl Default for ForceLaws {
     /// Everything on: piecewise dampers, regularized friction (0.01 m/s), bump stops,
     /// unilateral contact, track segments.

@@ -252,7 +252,7 @@ fn trailing_arm(arm: &TrailingArm, reading: LinkageReading) -> Suspension {
         damper: arm.damper_mount.as_ref().map(|m| DamperGeometry {
             a_s: m.a_s_m,
             b_s: m.b_s_m,
-            beta0: m.beta0_rad,
+            beta0: m.beta0_rad.unwrap_or_else(|| crate::vehicle::geometry::implied_beta0(arm, m)),
             overhang: m.overhang_m(),
             zeta0: m.zeta0(),
             reading,

@@ -343,16 +343,12 @@ fn unsupported(vehicle: &Vehicle, model: ModelKind, reason: impl Into<String>) -
 }
 
 fn hull_properties(vehicle: &Vehicle, kind: ModelKind) -> Result<(f64, f64), ModelError> {
-    if !kind.tracked() {
-        return Ok((vehicle.hull.mass_kg, vehicle.hull.pitch_inertia_kg_m2));
-    }
-    if vehicle.track.is_none() {
+    if kind.tracked() && vehicle.track.is_none() {
         return Err(unsupported(vehicle, kind, "it has no [track] table"));
     }
-    match (vehicle.hull.mass_tracked_kg, vehicle.hull.pitch_inertia_tracked_kg_m2) {
-        (Some(m), Some(i)) => Ok((m, i)),
-        _ => Err(unsupported(vehicle, kind, "hull.mass_tracked_kg and hull.pitch_inertia_tracked_kg_m2 are required")),
-    }
+    vehicle.hull.for_model(kind.tracked()).ok_or_else(|| {
+        unsupported(vehicle, kind, "hull.track_share_kg and hull.track_share_pitch_inertia_kg_m2 are required")
+    })
 }
 
 fn station_models(

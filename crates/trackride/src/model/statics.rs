@@ -38,15 +38,35 @@ pub(crate) fn solve(model: &RideModel) -> Result<StaticEquilibrium, ModelError> 
     let fail = |reason: String| ModelError::Statics { vehicle: model.vehicle.name.clone(), model: model.kind, reason };
     if let Some(e) = model.elements.iter().find(|e| e.kind.is_linear_spring() && !e.stiffness().is_finite()) {
         return Err(fail(format!(
-            "{} is not a finite number ({} N/m with both sides counted): a stiffness beyond the floating-point range",
+            "{} is not a finite number (it overflows once both sides are counted): a stiffness beyond the floating-point range",
             spring_name(model, e),
-            e.stiffness()
         )));
     }
     let k = model.stiffness_matrix();
     let gravity = model.gravity_force();
-    let u = linalg::solve(&k, &gravity)
-        .ok_or_else(|| fail("the stiffness matrix is singular (a wheel or the hull is not supported)".into()))?;
+    if let Some(j) = gravity.iter().position(|f| !f.is_finite()) {
+        use crate::numbers::compact;
+        let what = match j {
+            0 => format!("the hull's weight (hull.mass_kg = {} kg)", compact(model.vehicle.hull.mass_kg)),
+            _ => format!(
+                "the weight of the road wheels at station {} (stations[{}].wheel_mass_kg = {} kg)",
+                j - 1,
+                j - 1,
+                compact(model.vehicle.stations[j - 2].wheel_mass_kg)
+            ),
+        };
+        return Err(fail(format!(
+            "{what} is not a finite number ({} N): a mass beyond the floating-point range",
+            compact(gravity[j])
+        )));
+    }
+    if k.iter().any(|x| !x.is_finite()) {
+        return Err(fail(
+            "the stiffness matrix is not finite: a stiffness (or the geometry that scales one) beyond the floating-point range"
+                .into(),
+        ));
+    }
+    let u = linalg::solve(&k, &gravity).ok_or_else(|| fail(singular_reason(model, &k)))?;
     if u.iter().any(|x| !x.is_finite()) {
         return Err(fail(
             "the static displacement is not finite: a stiffness or mass beyond the floating-point range".into(),
@@ -82,6 +102,31 @@ pub(crate) fn solve(model: &RideModel) -> Result<StaticEquilibrium, ModelError> 
     Ok(statics)
 }
 
+/// Why the stiffness matrix `k` of `model` cannot be solved: entries so far out of proportion
+/// (more than 1e15 between the largest and the smallest diagonal entry) that double precision
+/// loses the rest, naming the stiffest spring; else a wheel or the hull without support.
+fn singular_reason(model: &RideModel, k: &linalg::Matrix) -> String {
+    use crate::numbers::compact;
+    let smallest = k.diagonal().iter().fold(f64::INFINITY, |m, x| m.min(x.abs()));
+    let spread = k.amax() / smallest;
+    let stiffest = model
+        .elements
+        .iter()
+        .filter(|e| e.kind.is_linear_spring())
+        .max_by(|a, b| a.stiffness().abs().total_cmp(&b.stiffness().abs()));
+    match stiffest {
+        Some(e) if spread.is_nan() || spread > 1e15 => format!(
+            "the stiffness matrix is singular to working precision: its entries span {} (largest {} N/m against {} N/m on its diagonal), so double precision loses the other springs; the stiffest is {} ({} N/m with both sides counted): bring it back towards the physical range",
+            compact(spread),
+            compact(k.amax()),
+            compact(smallest),
+            spring_name(model, e),
+            compact(e.stiffness())
+        ),
+        _ => "the stiffness matrix is singular (a wheel or the hull is not supported)".into(),
+    }
+}
+
 /// Largest unbalanced generalized force at the solved static state, relative to the weight,
 /// above which the solution is refused as inaccurate.
 const STATIC_TOLERANCE: f64 = 1e-6;
@@ -104,10 +149,10 @@ fn spring_name(model: &RideModel, e: &super::element::Element) -> String {
     };
     match e.kind {
         ElementKind::Ground { .. } => format!(
-            "the ground stiffness of station {} (stations[{}].tire_stiffness_n_per_m = {:e} N/m{})",
+            "the ground stiffness of station {} (stations[{}].tire_stiffness_n_per_m = {} N/m{})",
             i + 1,
             i + 1,
-            model.vehicle.stations[i].tire_stiffness_n_per_m,
+            crate::numbers::compact(model.vehicle.stations[i].tire_stiffness_n_per_m),
             if model.kind.tracked() { ", in series with the track pad" } else { "" }
         ),
         _ => format!("the suspension rate of station {}", i + 1),

@@ -5,6 +5,7 @@
 
 use super::quality::{QualityError, ride_quality};
 use crate::model::RideModel;
+use crate::numbers::compact;
 use crate::random::{RandomError, RandomOptions};
 use crate::terrain::spectrum::TerrainSpectrum;
 use serde::Serialize;
@@ -148,8 +149,12 @@ pub fn ride_limited_speed(
         return Err(QualityError::Random(RandomError::Invalid {
             option: "ride limit",
             reason: format!(
-                "needs a positive limit and a band within the bins {}..{} Hz, got {limit_w} W over {lo}..{hi} Hz",
-                options.step_hz, options.max_hz
+                "needs a positive limit and a band within the bins {}..{} Hz, got {} W over {}..{} Hz",
+                compact(options.step_hz),
+                compact(options.max_hz),
+                compact(limit_w),
+                compact(lo),
+                compact(hi)
             ),
         }));
     }

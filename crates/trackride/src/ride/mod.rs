@@ -44,7 +44,7 @@ use thiserror::Error;
 #[derive(Debug, Clone, Copy, PartialEq, Error)]
 pub enum RideError {
     /// A spectrum grid needs a finite start ≥ 0 and a positive finite step.
-    #[error("spectrum grid needs start >= 0 and step > 0 (finite), got start {start_hz} Hz, step {step_hz} Hz")]
+    #[error("spectrum grid needs start >= 0 and step > 0 (finite), got start {} Hz, step {} Hz", crate::numbers::compact(*.start_hz), crate::numbers::compact(*.step_hz))]
     SpectrumGrid {
         /// First frequency of the grid, Hz.
         start_hz: f64,
@@ -52,7 +52,7 @@ pub enum RideError {
         step_hz: f64,
     },
     /// A PSD value is negative or not finite.
-    #[error("PSD value {value} at bin {index} is negative or not finite")]
+    #[error("PSD value {} at bin {index} is negative or not finite", crate::numbers::compact(*.value))]
     SpectrumValue {
         /// Bin index.
         index: usize,
@@ -60,7 +60,7 @@ pub enum RideError {
         value: f64,
     },
     /// The frequency band is empty, reversed or not finite.
-    #[error("frequency band [{low_hz}, {high_hz}] Hz is empty or invalid")]
+    #[error("frequency band [{}, {}] Hz is empty or invalid", crate::numbers::compact(*.low_hz), crate::numbers::compact(*.high_hz))]
     Band {
         /// Lower edge, Hz.
         low_hz: f64,
@@ -68,7 +68,7 @@ pub enum RideError {
         high_hz: f64,
     },
     /// No grid frequency lies inside the band.
-    #[error("no spectrum bin lies in [{low_hz}, {high_hz}] Hz")]
+    #[error("no spectrum bin lies in [{}, {}] Hz", crate::numbers::compact(*.low_hz), crate::numbers::compact(*.high_hz))]
     EmptyBand {
         /// Lower edge, Hz.
         low_hz: f64,
@@ -76,14 +76,14 @@ pub enum RideError {
         high_hz: f64,
     },
     /// The sample rate is not positive and finite.
-    #[error("sample rate must be positive and finite, got {value} Hz")]
+    #[error("sample rate must be positive and finite, got {} Hz", crate::numbers::compact(*.value))]
     SampleRate {
         /// The value given, Hz.
         value: f64,
     },
     /// A frequency that the bilinear transform must preserve lies at or above the Nyquist
     /// frequency.
-    #[error("frequency {frequency_hz} Hz is at or above the Nyquist frequency {nyquist_hz} Hz")]
+    #[error("frequency {} Hz is at or above the Nyquist frequency {} Hz", crate::numbers::compact(*.frequency_hz), crate::numbers::compact(*.nyquist_hz))]
     AboveNyquist {
         /// The frequency, Hz.
         frequency_hz: f64,
@@ -99,7 +99,7 @@ pub enum RideError {
         discarded: usize,
     },
     /// The discarded start-up time is negative or not finite.
-    #[error("discarded start-up time must be >= 0 and finite, got {value} s")]
+    #[error("discarded start-up time must be >= 0 and finite, got {} s", crate::numbers::compact(*.value))]
     DiscardTime {
         /// The value given, s.
         value: f64,

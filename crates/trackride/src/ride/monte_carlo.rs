@@ -23,8 +23,9 @@ use crate::terrain::Terrain;
 use crate::terrain::spectrum::TerrainSpectrum;
 use crate::terrain::synthesis::{SynthesisOptions, synthesize_profile};
 use crate::transient::excitation::Excitation;
-use crate::transient::integrate::Method;
-use crate::transient::{Record, TransientOptions, simulate};
+use crate::transient::integrate::{Limits, Method, Progress};
+use crate::transient::stiffness::{count, short};
+use crate::transient::{Record, TransientOptions, simulate_monitored};
 use serde::Serialize;
 use std::borrow::Cow;
 
@@ -39,12 +40,14 @@ pub struct MonteCarloOptions {
     pub blocks: usize,
     /// Time discarded at the start (transient from rest), s.
     pub discard_s: f64,
+    /// Caps on the time-domain run's work and time (see [`Limits`]).
+    pub limits: Limits,
 }
 
 impl Default for MonteCarloOptions {
-    /// 1500 m, seed 1, 20 blocks, 3 s discarded.
+    /// 1500 m, seed 1, 20 blocks, 3 s discarded, the default [`Limits`].
     fn default() -> Self {
-        MonteCarloOptions { length_m: 1500.0, seed: 1, blocks: 20, discard_s: 3.0 }
+        MonteCarloOptions { length_m: 1500.0, seed: 1, blocks: 20, discard_s: 3.0, limits: Limits::default() }
     }
 }
 
@@ -179,7 +182,32 @@ pub fn time_domain_power(
     random: &RandomOptions,
     options: &MonteCarloOptions,
 ) -> Result<TimeDomainPower, QualityError> {
+    time_domain_power_monitored(model, spectrum, speed_kmh, random, options, &mut |_| {})
+}
+
+/// As [`time_domain_power`], calling `monitor` with the progress of the integration (see
+/// [`crate::transient::simulate_monitored`]).
+pub fn time_domain_power_monitored(
+    model: &RideModel,
+    spectrum: &TerrainSpectrum,
+    speed_kmh: f64,
+    random: &RandomOptions,
+    options: &MonteCarloOptions,
+    monitor: &mut dyn FnMut(&Progress),
+) -> Result<TimeDomainPower, QualityError> {
     let speed = speed_kmh / 3.6;
+    // Refused before the profile is synthesized (its points would fill the memory first).
+    let samples = options.length_m / speed / 1e-3;
+    if speed > 0.0 && samples > crate::transient::MAX_SAMPLES {
+        return Err(QualityError::Terrain(format!(
+            "{} m at {} km/h take {} s, {} samples at 1 ms, more than the {} a record may hold: shorten the length",
+            short(options.length_m),
+            short(speed_kmh),
+            short(options.length_m / speed),
+            short(samples),
+            count(crate::transient::MAX_SAMPLES as usize)
+        )));
+    }
     let synthesis = SynthesisOptions {
         length: options.length_m,
         spacing: (speed / (10.0 * random.max_hz)).min(0.05),
@@ -212,9 +240,11 @@ pub fn time_domain_power(
         output_interval_s: interval,
         laws,
         record: Record::Accelerations,
+        limits: options.limits,
     };
     let model = &with_frictions(model, &random.elements);
-    let run = simulate(model, &excitation, &transient).map_err(|e| QualityError::Transient(e.to_string()))?;
+    let initial = vec![0.0; 2 * model.dof()];
+    let run = simulate_monitored(model, &excitation, &transient, &initial, monitor)?;
     let pick = |name: &str| run.channel(name).map(|c| c.values.clone()).unwrap_or_default();
     let (av, ah) = (pick("driver_vertical_acc_m_s2"), pick("driver_longitudinal_acc_m_s2"));
     let fs = 1.0 / interval;

@@ -74,6 +74,18 @@ pub enum QualityError {
     /// The time-domain run of a Monte Carlo check failed.
     #[error("time domain: {0}")]
     Transient(String),
+    /// The time-domain simulation of a Monte Carlo check failed (diverged, could not finish,
+    /// or refused its options).
+    #[error("time domain: {0}")]
+    Simulation(#[from] crate::transient::TransientError),
+    /// A result is not a finite number: refused rather than reported.
+    #[error("the {what} is not a finite number ({}): the response or the terrain input overflowed", crate::numbers::compact(*.value))]
+    NonFinite {
+        /// Which result (e.g. "total absorbed power, W").
+        what: &'static str,
+        /// Its value.
+        value: f64,
+    },
 }
 
 /// Driver's vertical and fore-aft acceleration PSDs, (m/s²)²/Hz (eqs 4.33–4.34, 4.57).
@@ -110,7 +122,7 @@ pub fn ride_quality(
     let all_v = average_power(Axis::Vertical, &pv, wl, wh)?;
     let all_h = average_power(Axis::Horizontal, &ph, wl, wh)?;
     let rms = |s: &[f64]| (s.iter().sum::<f64>() * step).sqrt();
-    Ok(RideQuality {
+    let quality = RideQuality {
         speed_kmh,
         vertical_w: all_v.total_w,
         horizontal_w: all_h.total_w,
@@ -126,5 +138,28 @@ pub fn ride_quality(
         beyond_break: response.beyond_break,
         bump_contact: response.bump_contact,
         converged: response.converged.iter().all(|c| *c),
-    })
+    };
+    check_finite(&quality)?;
+    Ok(quality)
+}
+
+/// Refuses a ride quality with a non-finite number ([`QualityError::NonFinite`]).
+fn check_finite(q: &RideQuality) -> Result<(), QualityError> {
+    let bands = q.bands.iter().flat_map(|b| {
+        [("band absorbed power (vertical), W", b.vertical_w), ("band absorbed power (fore-aft), W", b.horizontal_w)]
+    });
+    let per_bin = q.vertical_contributions_w.iter().chain(&q.horizontal_contributions_w);
+    let scalars = [
+        ("vertical absorbed power, W", q.vertical_w),
+        ("fore-aft absorbed power, W", q.horizontal_w),
+        ("ISO 2631-1 Wk-weighted rms vertical acceleration, m/s²", q.iso_vertical_wk_m_s2),
+        ("ISO 2631-1 Wd-weighted rms fore-aft acceleration, m/s²", q.iso_horizontal_wd_m_s2),
+        ("rms vertical acceleration, m/s²", q.rms_vertical_m_s2),
+        ("rms fore-aft acceleration, m/s²", q.rms_horizontal_m_s2),
+    ];
+    let bins = per_bin.map(|v| ("absorbed power of a bin, W", *v));
+    match scalars.into_iter().chain(bands).chain(bins).find(|(_, v)| !v.is_finite()) {
+        Some((what, value)) => Err(QualityError::NonFinite { what, value }),
+        None => Ok(()),
+    }
 }

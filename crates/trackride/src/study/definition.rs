@@ -99,8 +99,9 @@ pub struct VaryEntry {
     pub from: f64,
     /// Last value.
     pub to: f64,
-    /// Number of values.
-    pub count: usize,
+    /// Number of values of a grid; omitted with `lhs` (the samples' count is `lhs`).
+    #[serde(default)]
+    pub count: Option<usize>,
 }
 
 /// One configuration of a study file.
@@ -119,6 +120,18 @@ impl StudyFile {
         toml::from_str(text).map_err(|e| format!("{file}: {}", e.message().trim()))
     }
 
+    /// The study with its `vehicle` path (a relative path, not a preset name) taken relative to
+    /// `dir`, the study file's directory, as a user writing the file next to its vehicle means
+    /// it.
+    pub fn relative_to(mut self, dir: &std::path::Path) -> Self {
+        let path = std::path::Path::new(&self.vehicle);
+        let is_preset = crate::vehicle::preset(&self.vehicle).is_some() && !self.vehicle.ends_with(".toml");
+        if !is_preset && path.is_relative() && !dir.as_os_str().is_empty() {
+            self.vehicle = dir.join(path).display().to_string();
+        }
+        self
+    }
+
     /// The sweep the file defines.
     pub fn sweep(&self) -> Result<Sweep, String> {
         let vehicle = Vehicle::load(&self.vehicle).map_err(|e| e.to_string())?;
@@ -127,7 +140,11 @@ impl StudyFile {
         let variations = self
             .vary
             .iter()
-            .map(|v| format!("{}={}:{}:{}", v.field, v.from, v.to, v.count).parse::<Variation>())
+            .map(|v| match v.count {
+                Some(n) => format!("{}={}:{}:{n}", v.field, v.from, v.to),
+                None => format!("{}={}:{}", v.field, v.from, v.to),
+            })
+            .map(|text| text.parse::<Variation>())
             .collect::<Result<Vec<_>, _>>()?;
         let configurations = self
             .configurations
@@ -149,13 +166,13 @@ impl StudyFile {
             other => return Err(format!("linearization `{other}`: use statistical, harmonic, thesis or linear")),
         };
         if !(self.max_hz.is_finite() && (1.0..=1000.0).contains(&self.max_hz)) {
-            return Err(format!("max_hz must lie in 1..1000 Hz, got {}", self.max_hz));
+            return Err(format!("max_hz must lie in 1..1000 Hz, got {}", crate::numbers::compact(self.max_hz)));
         }
         let design = match self.lhs {
             Some(samples) => Design::LatinHypercube { samples, seed: self.seed },
             None => Design::Grid,
         };
-        Ok(Sweep {
+        let sweep = Sweep {
             configurations,
             vehicle,
             model,
@@ -165,6 +182,8 @@ impl StudyFile {
             speeds: self.speeds_kmh.clone(),
             metrics,
             random: RandomOptions { linearization, max_hz: self.max_hz, ..RandomOptions::default() },
-        })
+        };
+        sweep.check_design()?;
+        Ok(sweep)
     }
 }

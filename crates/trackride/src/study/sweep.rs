@@ -23,7 +23,10 @@ use crate::transient::study::cross_obstacle;
 use crate::vehicle::Vehicle;
 use rayon::prelude::*;
 use serde::Serialize;
+use std::collections::BTreeMap;
+use std::ops::ControlFlow;
 use std::str::FromStr;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// One varied field: `field` from `from` to `to` in `count` values (linear).
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -34,28 +37,78 @@ pub struct Variation {
     pub from: f64,
     /// Last value.
     pub to: f64,
-    /// Number of values (grid) or samples' range (Latin hypercube).
+    /// Number of evenly spaced values from `from` to `to` (grid design); 0 for a range given
+    /// without a count (`FIELD=FROM:TO`, which only a Latin hypercube takes).
     pub count: usize,
 }
 
+/// Largest count a variation may have: more is almost surely a step written where the count
+/// belongs (`--vary` takes FROM:TO:COUNT, unlike the START:STOP:STEP of `--speeds`).
+pub const VARIATION_COUNT_MAX: usize = 1_000;
+
 impl FromStr for Variation {
     type Err = String;
-    /// Parses `FIELD=a:b:n`.
+    /// Parses `FIELD=FROM:TO:COUNT` (COUNT evenly spaced values, both ends included; a count,
+    /// not a step, unlike the START:STOP:STEP of `--speeds` and `--grid`) or `FIELD=FROM:TO`
+    /// (a range for a Latin hypercube, whose sample count is the design's).
     fn from_str(s: &str) -> Result<Self, Self::Err> {
-        let (field, range) = s.split_once('=').ok_or_else(|| format!("`{s}`: expected FIELD=from:to:count"))?;
-        let parts: Vec<&str> = range.split(':').collect();
-        let bad = || format!("`{s}`: expected FIELD=from:to:count with numbers and count >= 1");
-        if parts.len() != 3 {
-            return Err(bad());
+        let (field, range) = s.split_once('=').ok_or_else(|| format!("`{s}`: expected FIELD=FROM:TO:COUNT"))?;
+        let parts: Vec<&str> = range.split(':').map(str::trim).collect();
+        let bad = |why: &str| {
+            format!(
+                "`{s}`: {why}; expected FIELD=FROM:TO:COUNT (COUNT values from FROM to TO, e.g. 20000:60000:5 for 20, 30, 40, 50, 60 kN s/m) or FIELD=FROM:TO with --lhs"
+            )
+        };
+        if !(2..=3).contains(&parts.len()) {
+            return Err(bad("not two or three numbers separated by `:`"));
         }
-        let (from, to) =
-            (parts[0].trim().parse::<f64>().map_err(|_| bad())?, parts[1].trim().parse::<f64>().map_err(|_| bad())?);
-        let count = parts[2].trim().parse::<usize>().map_err(|_| bad())?;
-        if count == 0 || !from.is_finite() || !to.is_finite() {
-            return Err(bad());
-        }
+        let number = |t: &str, what: &str| match t.parse::<f64>() {
+            Ok(x) if x.is_finite() => Ok(x),
+            _ => Err(bad(&format!("{what} `{t}` is not a finite number"))),
+        };
+        let (from, to) = (number(parts[0], "FROM")?, number(parts[1], "TO")?);
+        let count = match parts.get(2) {
+            None => 0,
+            Some(t) => match t.parse::<usize>() {
+                Ok(0) => return Err(bad("COUNT must be at least 1")),
+                Ok(n) if n > VARIATION_COUNT_MAX => {
+                    return Err(bad(&format!(
+                        "COUNT {n} is more than {VARIATION_COUNT_MAX} values: was a step meant? (--vary takes a count, --speeds and --grid a step)"
+                    )));
+                }
+                Ok(n) => n,
+                Err(_) => {
+                    return Err(bad(&format!("COUNT `{t}` is not a whole number of values (a count, not a step)")));
+                }
+            },
+        };
         Override::number(field.trim(), from).map_err(|e| e.to_string())?;
         Ok(Variation { field: field.trim().to_string(), from, to, count })
+    }
+}
+
+impl Sweep {
+    /// Checks that the variations' counts fit the design: every variation of a grid has a
+    /// count; a Latin hypercube takes its ranges only (a count there would be ignored).
+    pub fn check_design(&self) -> Result<(), String> {
+        for v in &self.variations {
+            match (self.design, v.count) {
+                (Design::Grid, 0) => {
+                    return Err(format!(
+                        "--vary {}={}:{}: a grid needs FROM:TO:COUNT (or give --lhs N)",
+                        v.field, v.from, v.to
+                    ));
+                }
+                (Design::LatinHypercube { samples, .. }, n) if n > 0 => {
+                    return Err(format!(
+                        "--vary {}={}:{}:{n}: with a Latin hypercube ({samples} samples) give the range only, FROM:TO; a count would be ignored",
+                        v.field, v.from, v.to
+                    ));
+                }
+                _ => {}
+            }
+        }
+        Ok(())
     }
 }
 
@@ -382,7 +435,55 @@ impl Sweep {
             .collect()
     }
 
+    /// Runs the cases of shard `shard` of `shards` (as [`Sweep::run`]) after the first `skip`
+    /// of them, in parallel, and hands each result to `emit`, on the calling thread, in case
+    /// order: a case completed before an earlier one waits until that one is emitted. Cases are
+    /// started in case order, so few wait. When `emit` returns [`ControlFlow::Break`], no
+    /// further case is started and no further result is emitted. The results are those of
+    /// [`Sweep::run`], whatever the thread count.
+    pub fn run_in_order(
+        &self,
+        shard: usize,
+        shards: usize,
+        skip: usize,
+        emit: &mut dyn FnMut(CaseResult) -> ControlFlow<()>,
+    ) {
+        let cases: Vec<Case> =
+            self.cases().into_iter().filter(|c| c.index % shards.max(1) == shard).skip(skip).collect();
+        let stop = AtomicBool::new(false);
+        let (sender, receiver) = std::sync::mpsc::channel::<(usize, CaseResult)>();
+        std::thread::scope(|scope| {
+            let stop = &stop;
+            scope.spawn(move || {
+                // `par_bridge` takes the cases in order from the iterator as threads free up.
+                cases.into_iter().enumerate().par_bridge().for_each_with(sender, |sender, (k, case)| {
+                    if stop.load(Ordering::Relaxed) {
+                        return;
+                    }
+                    let outcome = self.evaluate(&case);
+                    let _ = sender.send((k, CaseResult { case, outcome }));
+                });
+            });
+            let mut waiting = BTreeMap::new();
+            let mut next = 0;
+            for (k, result) in receiver {
+                if stop.load(Ordering::Relaxed) {
+                    continue;
+                }
+                waiting.insert(k, result);
+                while let Some(result) = waiting.remove(&next) {
+                    next += 1;
+                    if emit(result).is_break() {
+                        stop.store(true, Ordering::Relaxed);
+                        break;
+                    }
+                }
+            }
+        });
+    }
+
     fn evaluate(&self, case: &Case) -> Result<Vec<Option<f64>>, String> {
+        crate::random::check_speed_kmh(case.speed_kmh).map_err(|r| format!("speed: {r}"))?;
         let fixed: Vec<Override> = self
             .configurations
             .iter()
@@ -485,7 +586,8 @@ fn transmissibility_peaks(model: &RideModel) -> Result<[Option<f64>; 3], String>
     let grid = frequency::thesis_grid();
     let n = model.station_count();
     let points = Linearizer::new(model, LinearizationOptions::default())
-        .over(&grid, &|f| frequency::input_vector(InputPattern::InPhase, &vec![0.0; n], f));
+        .over(&grid, &|f| frequency::input_vector(InputPattern::InPhase, &vec![0.0; n], f))
+        .map_err(|e| e.to_string())?;
     let curve = |kind: OutputKind| -> Result<Vec<f64>, String> {
         let row = model.output_row(kind)?;
         Ok(points.iter().map(|p| frequency::output(&row, &p.response).norm()).collect())

@@ -61,7 +61,11 @@ impl Profile {
                 return Err(ProfileError::Invalid {
                     file: file.into(),
                     line: lines[i + 1],
-                    reason: format!("distances must increase: {} after {}", w[1].0, w[0].0),
+                    reason: format!(
+                        "distances must increase: {} after {}",
+                        crate::numbers::compact(w[1].0),
+                        crate::numbers::compact(w[0].0)
+                    ),
                 });
             }
         }
@@ -71,24 +75,28 @@ impl Profile {
         })
     }
 
-    /// Parses CSV text: two columns `distance_m,height_m`; an optional header line and `#`
-    /// comment lines are skipped.
+    /// Parses CSV text: two columns `distance_m,height_m` (m), separated by a comma, plain or
+    /// quoted numbers (`"0.5"`) without units. `#` comment lines and blank lines are skipped,
+    /// and so is a header line, which must be the first and non-numeric in both cells; a
+    /// leading UTF-8 byte-order mark and CRLF line ends are accepted. Any other line that is not
+    /// two finite numbers is an error naming its line and the cell.
     pub fn from_csv_str(text: &str, file: &str) -> Result<Self, ProfileError> {
-        let rows = super::two_columns(text, |d, h| d.is_finite() && h.is_finite()).map_err(|(line, text)| {
-            ProfileError::Invalid {
-                file: file.into(),
-                line,
-                reason: format!("expected two finite numbers `distance_m,height_m`, got `{text}`"),
-            }
-        })?;
+        let columns = super::CsvColumns {
+            names: ["distance_m", "height_m"],
+            expected: "expected two finite numbers `distance_m,height_m`",
+            units: "m",
+        };
+        let rows = super::two_columns(text, &columns, |d, h| d.is_finite() && h.is_finite())
+            .map_err(|(line, reason)| ProfileError::Invalid { file: file.into(), line, reason })?;
         let (points, lines): (Vec<(f64, f64)>, Vec<usize>) = rows.into_iter().unzip();
         Self::with_lines(&points, &lines, file)
     }
 
-    /// Reads a CSV profile file.
+    /// Reads a CSV profile file (see [`Profile::from_csv_str`]), at most
+    /// [`crate::io::PROFILE_CSV_CAP_BYTES`] (64 MiB) of a regular file.
     pub fn from_file(path: &std::path::Path) -> Result<Self, ProfileError> {
         let file = path.display().to_string();
-        let text = std::fs::read_to_string(path)
+        let text = crate::io::read_capped_text(path, crate::io::PROFILE_CSV_CAP_BYTES, "a profile CSV")
             .map_err(|e| ProfileError::Io { file: file.clone(), message: e.to_string() })?;
         Self::from_csv_str(&text, &file)
     }

@@ -87,7 +87,7 @@ pub enum SpectrumError {
         count: usize,
     },
     /// A parameter of a power-law spectrum (or a scale factor) is out of range.
-    #[error("invalid spectrum parameter {field} = {value}: {reason}")]
+    #[error("invalid spectrum parameter {field} = {}: {reason}", crate::numbers::compact(*.value))]
     Parameter {
         /// Which parameter, e.g. `bands[1].start`.
         field: String,
@@ -293,19 +293,40 @@ impl TabulatedSpectrum {
         let invalid = |i: usize, reason: String| SpectrumError::Invalid { file: file.into(), line: lines[i], reason };
         for (i, &(f, p)) in points.iter().enumerate() {
             if !(f.is_finite() && f > 0.0) {
-                return Err(invalid(i, format!("spatial frequency must be positive and finite, got {f}")));
+                return Err(invalid(
+                    i,
+                    format!("spatial frequency must be positive and finite, got {}", crate::numbers::compact(f)),
+                ));
             }
             if !(p.is_finite() && p > 0.0) {
-                return Err(invalid(i, format!("PSD must be positive and finite for log-log interpolation, got {p}")));
+                return Err(invalid(
+                    i,
+                    format!(
+                        "PSD must be positive and finite for log-log interpolation, got {}",
+                        crate::numbers::compact(p)
+                    ),
+                ));
             }
             if i > 0 && f <= points[i - 1].0 {
-                return Err(invalid(i, format!("spatial frequencies must increase: {f} after {}", points[i - 1].0)));
+                return Err(invalid(
+                    i,
+                    format!(
+                        "spatial frequencies must increase: {} after {}",
+                        crate::numbers::compact(f),
+                        crate::numbers::compact(points[i - 1].0)
+                    ),
+                ));
             }
         }
         Ok(TabulatedSpectrum {
             frequencies: points.iter().map(|p| p.0).collect(),
             psd: points.iter().map(|p| p.1).collect(),
         })
+    }
+
+    /// The tabulated range [Ω_first, Ω_last], cycles/m: Φ is zero outside it.
+    pub fn range(&self) -> (f64, f64) {
+        (self.frequencies[0], self.frequencies[self.frequencies.len() - 1])
     }
 
     /// The points (cycles/m, m³).
@@ -507,24 +528,40 @@ impl TerrainSpectrum {
         Self::power_law(IsoClass::REFERENCE, class.coefficient(), IsoClass::WAVINESS)
     }
 
-    /// Parses CSV text: two columns `spatial_frequency_cpm,psd_m3` (cycles/m, m³); an optional
-    /// header line and `#` comment lines are skipped. Log-log interpolated, zero outside.
+    /// Parses CSV text: two columns `spatial_frequency_cpm,psd_m3` (cycles/m, m³), separated by
+    /// a comma, plain or quoted numbers (`"0.5"`) without units. `#` comment lines and blank
+    /// lines are skipped, and so is a header line, which must be the first and non-numeric in
+    /// both cells; a leading UTF-8 byte-order mark and CRLF line ends are accepted. Any other
+    /// line that is not two numbers is an error naming its line and the cell. Log-log
+    /// interpolated, zero outside.
     pub fn from_csv_str(text: &str, file: &str) -> Result<Self, SpectrumError> {
-        let rows = super::two_columns(text, |_, _| true).map_err(|(line, text)| SpectrumError::Invalid {
-            file: file.into(),
-            line,
-            reason: format!("expected two numbers `spatial_frequency_cpm,psd_m3`, got `{text}`"),
-        })?;
+        let columns = super::CsvColumns {
+            names: ["spatial_frequency_cpm", "psd_m3"],
+            expected: "expected two numbers `spatial_frequency_cpm,psd_m3`",
+            units: "cycles/m and m³",
+        };
+        let rows = super::two_columns(text, &columns, |f, p| f.is_finite() && p.is_finite())
+            .map_err(|(line, reason)| SpectrumError::Invalid { file: file.into(), line, reason })?;
         let (points, lines): (Vec<(f64, f64)>, Vec<usize>) = rows.into_iter().unzip();
         Ok(TerrainSpectrum::Tabulated(TabulatedSpectrum::with_lines(&points, &lines, file)?))
     }
 
-    /// Reads a CSV spectrum file (see [`TerrainSpectrum::from_csv_str`]).
+    /// Reads a CSV spectrum file (see [`TerrainSpectrum::from_csv_str`]), at most
+    /// [`crate::io::SPECTRUM_CSV_CAP_BYTES`] (64 MiB) of a regular file.
     pub fn from_file(path: &std::path::Path) -> Result<Self, SpectrumError> {
         let file = path.display().to_string();
-        let text = std::fs::read_to_string(path)
+        let text = crate::io::read_capped_text(path, crate::io::SPECTRUM_CSV_CAP_BYTES, "a spectrum CSV")
             .map_err(|e| SpectrumError::Io { file: file.clone(), message: e.to_string() })?;
         Self::from_csv_str(&text, &file)
+    }
+
+    /// The spatial frequencies over which the spectrum is given, cycles/m: a table's range
+    /// (Φ is zero outside it), `None` for a power law (given for every Ω > 0).
+    pub fn tabulated_range(&self) -> Option<(f64, f64)> {
+        match self {
+            TerrainSpectrum::PowerLaw(_) => None,
+            TerrainSpectrum::Tabulated(t) => Some(t.range()),
+        }
     }
 
     /// Spatial PSD Φ(Ω), m³ (Ω in cycles/m; 0 for Ω < 0).

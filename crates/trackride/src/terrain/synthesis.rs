@@ -68,7 +68,7 @@ impl SplitMix64 {
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum SynthesisError {
     /// An option is out of range.
-    #[error("invalid synthesis option {field} = {value}: {reason}")]
+    #[error("invalid synthesis option {field} = {}: {reason}", crate::numbers::compact(*.value))]
     Parameter {
         /// Which option.
         field: &'static str,
@@ -78,7 +78,7 @@ pub enum SynthesisError {
         reason: String,
     },
     /// The spectrum's power in a frequency bin is infinite or not a number.
-    #[error("spectrum power over [{lo}, {hi}] cycles/m is not finite ({power}); raise the band's lower edge")]
+    #[error("spectrum power over [{}, {}] cycles/m is not finite ({}); raise the band's lower edge", crate::numbers::compact(*.lo), crate::numbers::compact(*.hi), crate::numbers::compact(*.power))]
     InfinitePower {
         /// Bin lower edge, cycles/m.
         lo: f64,

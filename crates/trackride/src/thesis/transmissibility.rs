@@ -139,7 +139,12 @@ fn configuration_peaks(c: &Configuration, linearized: bool, reading: LinkageRead
     let n = m.station_count();
     let u = |f: f64| frequency::input_vector(InputPattern::InPhase, &vec![0.0; n], f);
     let responses: Vec<Vec<frequency::C64>> = if linearized {
-        Linearizer::new(&m, LinearizationOptions::default()).over(&grid, &u).into_iter().map(|p| p.response).collect()
+        Linearizer::new(&m, LinearizationOptions::default())
+            .over(&grid, &u)
+            .map_err(|e| format!("{}: {e}", c.key))?
+            .into_iter()
+            .map(|p| p.response)
+            .collect()
     } else {
         let damping = match c.damping {
             RowDamping::Constant(x) => LinearDamping::Constant(x),
@@ -147,10 +152,7 @@ fn configuration_peaks(c: &Configuration, linearized: bool, reading: LinkageRead
         };
         let lin = m.linear(damping);
         grid.iter()
-            .map(|&f| {
-                frequency::coordinate_response(&lin, f, &u(f))
-                    .ok_or_else(|| format!("{}: singular dynamic stiffness at {f} Hz", c.key))
-            })
+            .map(|&f| frequency::coordinate_response(&lin, f, &u(f)).map_err(|e| format!("{}: {e}", c.key)))
             .collect::<Result<_, _>>()?
     };
     let mut out = HashMap::new();

@@ -9,8 +9,8 @@
 //! (or at `max_duration_s`, reported as not settled).
 
 use super::excitation::Excitation;
-use super::integrate::{self, Method};
-use super::{Motion, TransientError, rk4_stable_step};
+use super::integrate::{self, Halt, Limits, Method};
+use super::{Motion, TransientError, diagnose, halt_error, rk4_stable_step};
 use crate::frequency;
 use crate::linalg;
 use crate::model::forces::{ForceLaws, NonlinearModel};
@@ -31,11 +31,15 @@ pub struct HarmonicOptions {
     pub max_duration_s: f64,
     /// Largest RK4 step, s (the step also divides the cycle into whole samples).
     pub max_step_s: f64,
+    /// Caps on the work: a model whose stability needs a shorter step than `max_step_s` and
+    /// more than [`Limits::max_steps_per_second`] steps is refused before integrating (it
+    /// could not finish); the wall-clock limit applies to each frequency.
+    pub limits: Limits,
 }
 
 impl Default for HarmonicOptions {
     /// 0.01 m, all nonlinearities with bilateral contact (the thesis's assumption), 1e-4, 60 s,
-    /// 2e-4 s.
+    /// 2e-4 s, the default [`Limits`].
     fn default() -> Self {
         HarmonicOptions {
             amplitude_m: 0.01,
@@ -43,6 +47,7 @@ impl Default for HarmonicOptions {
             tolerance: 1e-4,
             max_duration_s: 60.0,
             max_step_s: 2e-4,
+            limits: Limits::default(),
         }
     }
 }
@@ -112,6 +117,16 @@ pub fn steady_state_with_progress(
     }
     let nonlinear = NonlinearModel::new(model, options.laws);
     let stable = rk4_stable_step(&nonlinear);
+    // A step forced by stability (not asked for by `max_step_s`) so short that the run could not
+    // finish: refused, naming the element that needs it.
+    let forced = 0.9 * stable;
+    if !(forced >= options.max_step_s || forced * options.limits.max_steps_per_second >= 1.0) {
+        return Err(TransientError::TooStiff {
+            step_s: forced,
+            max_steps_per_second: options.limits.max_steps_per_second,
+            diagnosis: Box::new(diagnose(model, &options.laws, options.max_duration_s)),
+        });
+    }
     let linear = model.linear(LinearDamping::Nominal);
     frequencies_hz
         .par_iter()
@@ -146,7 +161,8 @@ fn one_frequency(
     let mut simulated = 0.0;
     loop {
         let Block { end, amplitude, half_pp } =
-            run_block(&motion, &state, block, dt, sample, cycles, frequency_hz, rows)?;
+            run_block(&motion, &state, block, dt, sample, cycles, frequency_hz, rows, &options.limits)
+                .map_err(|h| halt_error(h, model, &options.laws, block))?;
         simulated += block;
         state = end;
         let settled = previous.as_ref().is_some_and(|p| agree(p, &amplitude, options.tolerance));
@@ -171,7 +187,9 @@ fn agree(a: &[f64], b: &[f64], tolerance: f64) -> bool {
 /// (downward ground input y_0 = −A sin ωt = Im(−A e^{jωt})): q = Im(−A H·1 e^{jωt}).
 fn linear_steady_state(linear: &crate::model::LinearModel, amplitude: f64, frequency_hz: f64, n: usize) -> Vec<f64> {
     let omega = std::f64::consts::TAU * frequency_hz;
-    let h = frequency::in_phase_response(linear, frequency_hz);
+    // Only the starting state of the integration: from rest where the linear model cannot be
+    // solved (the integration, not this guess, gives the result).
+    let h = frequency::in_phase_response(linear, frequency_hz).unwrap_or_else(|_| vec![linalg::C64::new(0.0, 0.0); n]);
     let mut y = vec![0.0; 2 * n];
     for j in 0..n {
         let z = h[j] * linalg::C64::new(-amplitude, 0.0);
@@ -193,7 +211,8 @@ fn run_block(
     cycles: usize,
     frequency_hz: f64,
     rows: &[Vec<f64>],
-) -> Result<Block, TransientError> {
+    limits: &Limits,
+) -> Result<Block, Halt> {
     let n = motion.model.dof();
     let count = cycles * SAMPLES_PER_CYCLE;
     let outputs: Vec<f64> = (0..=count).map(|k| k as f64 * sample).collect();
@@ -217,11 +236,15 @@ fn run_block(
         }
     };
     let schedule = integrate::Schedule { outputs: &outputs, stops: &[], limit: 1e3 };
-    integrate::integrate(motion, state, duration, Method::Rk4 { dt }, &schedule, &mut observe).map_err(
-        |h| match h {
-            integrate::Halt::Diverged { time } => TransientError::Diverged { time },
-            integrate::Halt::StepTooSmall { time } => TransientError::StepTooSmall { time },
-        },
+    integrate::integrate_limited(
+        motion,
+        state,
+        duration,
+        Method::Rk4 { dt },
+        &schedule,
+        limits,
+        &mut observe,
+        &mut |_| {},
     )?;
     let scale = 2.0 / count as f64;
     let amplitude = sin_sum.iter().zip(&cos_sum).map(|(s, c)| scale * s.hypot(*c)).collect();

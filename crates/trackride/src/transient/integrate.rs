@@ -5,8 +5,15 @@
 //!
 //! Both feed an observer at the requested output times, using cubic Hermite interpolation
 //! between steps (from the states and derivatives at both ends).
+//!
+//! A run that cannot finish stops with a [`Halt`] instead of running for hours: the adaptive
+//! step may not collapse below a minimum, the adaptive integrator may not sustain more than a
+//! set number of its own steps per simulated second, and an optional wall-clock limit applies
+//! to both methods (see [`Limits`]). A monitor receives the [`Progress`] of a run every
+//! [`PROGRESS_EVERY`] steps, for a progress display.
 
 use serde::Serialize;
+use std::time::Instant;
 
 /// A first-order system y' = f(t, y).
 pub trait OdeSystem {
@@ -54,6 +61,73 @@ pub struct Stats {
     pub events: usize,
 }
 
+/// Caps on the work of one integration, so that a run which cannot finish stops with a
+/// [`Halt`] naming why.
+///
+/// The adaptive method's own steps are those that do not end at a landing time (an output
+/// sample or an obstacle edge), counted with the rejected ones. They are checked over a window
+/// of the last [`Limits::window_steps`] of them (sliding by a sixteenth of it): a window that
+/// advances the simulated time by less than `window_steps / max_steps_per_second` stops the
+/// run. So at most `window_steps + max_steps_per_second × t_end` own steps are taken (with the
+/// defaults 100 000 + 50 000 per simulated second: 306 500 for a 4.13 s crossing of the
+/// 20.32 cm semicircle at 15 km/h, which takes 5 847 steps in all, most of them landing on its
+/// 4 135 samples), plus one step per landing time, and a stiff run stops after the first window
+/// (about 100 000 steps, 1–2 s of computing) however long its duration. The standard runs take at most 4 000 steps per simulated second (tight
+/// tolerances included), a twelfth of the cap.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Limits {
+    /// Smallest step the adaptive error control may ask for after a rejection, relative to the
+    /// simulated time: below `min_step_relative × t_end` (s) the run stops with
+    /// [`Halt::StepTooSmall`]. Default 1e-12 (4e-12 s for a 4 s run).
+    pub min_step_relative: f64,
+    /// Largest sustained rate of the adaptive method's own steps, per simulated second (1/s).
+    /// Default 50 000 (a mean step of 20 µs; the standard runs' mean step is 0.25–0.7 ms).
+    pub max_steps_per_second: f64,
+    /// Own steps per window of the rate check (a multiple of 16). Default 100 000.
+    pub window_steps: usize,
+    /// Wall-clock limit of the integration, s (both methods); `None`, the default: none.
+    pub max_wall_s: Option<f64>,
+}
+
+impl Default for Limits {
+    /// Minimum step 1e-12 of the duration, at most 50 000 own steps per simulated second over
+    /// windows of 100 000 steps, no wall-clock limit.
+    fn default() -> Self {
+        Limits { min_step_relative: 1e-12, max_steps_per_second: 5e4, window_steps: 100_000, max_wall_s: None }
+    }
+}
+
+impl Limits {
+    /// No limits at all (for comparisons; a run that cannot finish then runs forever).
+    pub fn none() -> Self {
+        Limits {
+            min_step_relative: 0.0,
+            max_steps_per_second: f64::INFINITY,
+            window_steps: usize::MAX,
+            max_wall_s: None,
+        }
+    }
+}
+
+/// How far a run has got, for a progress display.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Progress {
+    /// Simulated time reached, s.
+    pub time_s: f64,
+    /// Simulated time at the end of the run, s.
+    pub end_s: f64,
+    /// Accepted steps so far.
+    pub steps: usize,
+    /// Wall-clock time since the integration started, s.
+    pub elapsed_s: f64,
+}
+
+/// Steps (accepted or rejected) between two calls of the monitor.
+pub const PROGRESS_EVERY: usize = 1024;
+
+/// Receives the progress of a run every [`PROGRESS_EVERY`] steps.
+pub type Monitor<'a> = dyn FnMut(&Progress) + 'a;
+
 /// Why an integration stopped early.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Halt {
@@ -62,10 +136,45 @@ pub enum Halt {
         /// Time, s.
         time: f64,
     },
-    /// The adaptive step fell below the resolvable minimum at `time`.
+    /// The adaptive step fell below the minimum of [`Limits::min_step_relative`] at `time`.
     StepTooSmall {
         /// Time, s.
         time: f64,
+        /// The step the error control asked for, s (NaN if the error was not finite).
+        step_s: f64,
+        /// The minimum step, s.
+        min_step_s: f64,
+        /// Accepted steps until then.
+        steps: usize,
+    },
+    /// The adaptive method took more of its own steps per simulated second than
+    /// [`Limits::max_steps_per_second`] over a window of [`Limits::window_steps`].
+    TooManySteps {
+        /// Time, s.
+        time: f64,
+        /// Accepted steps until then.
+        steps: usize,
+        /// Own steps in the window (accepted and rejected).
+        window_steps: usize,
+        /// Simulated time the window advanced, s.
+        window_s: f64,
+        /// Own steps in the last sixteenth of the window.
+        recent_steps: usize,
+        /// Simulated time they advanced, s.
+        recent_s: f64,
+        /// The limit, 1/s.
+        max_steps_per_second: f64,
+    },
+    /// The wall-clock limit [`Limits::max_wall_s`] was reached.
+    WallClock {
+        /// Time, s.
+        time: f64,
+        /// Accepted steps until then.
+        steps: usize,
+        /// Wall-clock time, s.
+        elapsed_s: f64,
+        /// The limit, s.
+        limit_s: f64,
     },
 }
 
@@ -83,7 +192,8 @@ pub struct Schedule<'a> {
     pub limit: f64,
 }
 
-/// Integrates from t = 0, y0 to `t_end`, calling `observe(t, y, dy)` at each output time.
+/// Integrates from t = 0, y0 to `t_end`, calling `observe(t, y, dy)` at each output time,
+/// under the default [`Limits`].
 pub fn integrate<S: OdeSystem>(
     sys: &S,
     y0: &[f64],
@@ -92,14 +202,31 @@ pub fn integrate<S: OdeSystem>(
     schedule: &Schedule,
     observe: &mut Observer,
 ) -> Result<Stats, Halt> {
+    integrate_limited(sys, y0, t_end, method, schedule, &Limits::default(), observe, &mut |_| {})
+}
+
+/// As [`integrate`], under `limits`, calling `monitor` with the progress every
+/// [`PROGRESS_EVERY`] steps.
+#[allow(clippy::too_many_arguments)]
+pub fn integrate_limited<S: OdeSystem>(
+    sys: &S,
+    y0: &[f64],
+    t_end: f64,
+    method: Method,
+    schedule: &Schedule,
+    limits: &Limits,
+    observe: &mut Observer,
+    monitor: &mut Monitor,
+) -> Result<Stats, Halt> {
     let (outputs, stops, limit) = (schedule.outputs, schedule.stops, schedule.limit);
     let mut run = Run::new(sys, y0, outputs, limit);
+    run.guard = Guard::new(*limits, t_end);
     match method {
-        Method::Rk4 { dt } => run.rk4(t_end, dt, observe)?,
+        Method::Rk4 { dt } => run.rk4(t_end, dt, observe, monitor)?,
         Method::Adaptive { rtol, atol, max_step, events } => {
             run.rtol = rtol;
             run.atol = atol;
-            run.dopri(t_end, max_step, events, stops, observe)?
+            run.dopri(t_end, max_step, events, stops, (observe, monitor))?
         }
     }
     Ok(run.stats)
@@ -117,6 +244,71 @@ struct Run<'a, S: OdeSystem> {
     rtol: f64,
     atol: f64,
     stages: Vec<Vec<f64>>,
+    guard: Guard,
+}
+
+/// Enforces the [`Limits`] and calls the monitor.
+struct Guard {
+    limits: Limits,
+    t_end: f64,
+    started: Instant,
+    /// Steps attempted (accepted and rejected), for the monitor's period.
+    attempts: usize,
+    /// Own steps of the adaptive method (not ending at a landing time).
+    own: usize,
+    /// (own steps, time) every sixteenth of a window, the last 17 of them.
+    marks: std::collections::VecDeque<(usize, f64)>,
+}
+
+impl Guard {
+    fn new(limits: Limits, t_end: f64) -> Self {
+        let marks = std::collections::VecDeque::from([(0, 0.0)]);
+        Guard { limits, t_end, started: Instant::now(), attempts: 0, own: 0, marks }
+    }
+
+    /// Counts one attempted step at time `t` (after `steps` accepted ones), `own` if it is one
+    /// of the adaptive method's own; every [`PROGRESS_EVERY`] attempts reports the progress and
+    /// checks the wall clock.
+    fn attempt(&mut self, t: f64, steps: usize, own: bool, monitor: &mut Monitor) -> Result<(), Halt> {
+        self.attempts += 1;
+        if own {
+            self.own += 1;
+            let sub = (self.limits.window_steps / 16).max(1);
+            if self.own % sub == 0 {
+                let (recent_own, recent_t) = self.marks.back().copied().unwrap_or((0, 0.0));
+                self.marks.push_back((self.own, t));
+                if self.marks.len() > 17 {
+                    self.marks.pop_front();
+                }
+                let (first_own, first_t) = self.marks.front().copied().unwrap_or((0, 0.0));
+                let (window_steps, window_s) = (self.own - first_own, t - first_t);
+                if window_steps >= 16 * sub && window_s * self.limits.max_steps_per_second < window_steps as f64 {
+                    return Err(Halt::TooManySteps {
+                        time: t,
+                        steps,
+                        window_steps,
+                        window_s,
+                        recent_steps: self.own - recent_own,
+                        recent_s: t - recent_t,
+                        max_steps_per_second: self.limits.max_steps_per_second,
+                    });
+                }
+            }
+        }
+        if self.attempts % PROGRESS_EVERY == 0 {
+            let elapsed_s = self.started.elapsed().as_secs_f64();
+            monitor(&Progress { time_s: t, end_s: self.t_end, steps, elapsed_s });
+            if let Some(limit_s) = self.limits.max_wall_s.filter(|l| elapsed_s > *l) {
+                return Err(Halt::WallClock { time: t, steps, elapsed_s, limit_s });
+            }
+        }
+        Ok(())
+    }
+
+    /// The smallest step the error control may ask for, s.
+    fn min_step(&self) -> f64 {
+        self.limits.min_step_relative * self.t_end
+    }
 }
 
 impl<'a, S: OdeSystem> Run<'a, S> {
@@ -135,6 +327,7 @@ impl<'a, S: OdeSystem> Run<'a, S> {
             rtol: 1e-6,
             atol: 1e-9,
             stages: Vec::new(),
+            guard: Guard::new(Limits::none(), 0.0),
         }
     }
 
@@ -162,7 +355,7 @@ impl<'a, S: OdeSystem> Run<'a, S> {
         Ok(())
     }
 
-    fn rk4(&mut self, t_end: f64, dt: f64, observe: &mut Observer) -> Result<(), Halt> {
+    fn rk4(&mut self, t_end: f64, dt: f64, observe: &mut Observer, monitor: &mut Monitor) -> Result<(), Halt> {
         let n = self.y.len();
         let steps = (t_end / dt - 1e-9).ceil().max(1.0) as usize;
         let (mut k2, mut k3, mut k4, mut tmp) = (vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]);
@@ -183,6 +376,8 @@ impl<'a, S: OdeSystem> Run<'a, S> {
             self.sys.rhs(t + h, &y1, &mut f1);
             self.stats.rhs_evaluations += 4;
             self.advance(t + h, y1, f1, observe)?;
+            // RK4's steps are fixed in advance: only the monitor and the wall clock apply.
+            self.guard.attempt(self.t, self.stats.steps, false, monitor)?;
         }
         Ok(())
     }
@@ -200,7 +395,7 @@ impl<'a, S: OdeSystem> Run<'a, S> {
         max_step: f64,
         events: bool,
         stops: &[f64],
-        observe: &mut Observer,
+        (observe, monitor): (&mut Observer, &mut Monitor),
     ) -> Result<(), Halt> {
         self.emit_start(observe);
         // Land on the output times too: samples are then step ends (fifth order), not
@@ -240,7 +435,9 @@ impl<'a, S: OdeSystem> Run<'a, S> {
                         self.stats.rejected += 1;
                         just_rejected = true;
                         h = short * (0.9 * err_s.powf(-0.2)).clamp(0.2, 1.0);
+                        self.check_step(h)?;
                     }
+                    self.guard.attempt(self.t, self.stats.steps, true, monitor)?;
                     continue;
                 }
             }
@@ -249,8 +446,10 @@ impl<'a, S: OdeSystem> Run<'a, S> {
                 just_rejected = true;
                 h = step * (0.9 * err.powf(-0.2)).clamp(0.2, 1.0);
                 if !h.is_finite() || h < 1e-14 * t_end.max(1.0) {
-                    return Err(Halt::StepTooSmall { time: self.t });
+                    return Err(self.step_too_small(h));
                 }
+                self.check_step(h)?;
+                self.guard.attempt(self.t, self.stats.steps, true, monitor)?;
                 continue;
             }
             // No growth right after a rejection (avoids accept/reject cycling at kinks).
@@ -259,9 +458,24 @@ impl<'a, S: OdeSystem> Run<'a, S> {
             let factor = if err > 0.0 { (0.9 * err.powf(-0.2)).clamp(0.2, growth) } else { growth };
             let t1 = if landing { stops[next_stop] } else { self.t + step };
             self.advance(t1, y1, f1, observe)?;
+            self.guard.attempt(self.t, self.stats.steps, !landing, monitor)?;
             h = (step * factor).min(max_step);
         }
         Ok(())
+    }
+
+    /// Stops when the error control asks for a step below the minimum of the limits.
+    fn check_step(&self, h: f64) -> Result<(), Halt> {
+        if h < self.guard.min_step() { Err(self.step_too_small(h)) } else { Ok(()) }
+    }
+
+    fn step_too_small(&self, h: f64) -> Halt {
+        Halt::StepTooSmall {
+            time: self.t,
+            step_s: h,
+            min_step_s: self.guard.min_step().max(1e-14 * self.guard.t_end.max(1.0)),
+            steps: self.stats.steps,
+        }
     }
 
     /// Earliest time in (t, t + step) where a switching function changes sign, located by
@@ -409,6 +623,49 @@ mod tests {
         fn rhs(&self, t: f64, _y: &[f64], dy: &mut [f64]) {
             dy[0] = if t > 0.5 { f64::NAN } else { 0.0 };
         }
+    }
+
+    /// y' = −1e10 y: explicit steps must stay below about 3e-10 s, a billion a second.
+    struct Stiff;
+    impl OdeSystem for Stiff {
+        fn dim(&self) -> usize {
+            1
+        }
+        fn rhs(&self, _t: f64, y: &[f64], dy: &mut [f64]) {
+            dy[0] = -1e10 * y[0];
+        }
+    }
+
+    #[test]
+    fn a_stiff_system_stops_after_one_window_of_steps() {
+        let schedule = Schedule { outputs: &[0.0, 1.0], stops: &[], limit: 1e3 };
+        let method = Method::Adaptive { rtol: 1e-6, atol: 1e-9, max_step: 0.1, events: true };
+        let (mut reports, limits) = (0, Limits::default());
+        let halt = integrate_limited(&Stiff, &[1.0], 1.0, method, &schedule, &limits, &mut |_, _, _| {}, &mut |_| {
+            reports += 1
+        });
+        match halt {
+            Err(Halt::TooManySteps { window_steps, window_s, recent_steps, .. }) => {
+                assert_eq!(window_steps, limits.window_steps);
+                assert!(window_s < 1e-4 && recent_steps == limits.window_steps / 16, "{window_s}");
+            }
+            other => panic!("{other:?}"),
+        }
+        assert!(reports >= limits.window_steps / PROGRESS_EVERY, "{reports}");
+        // Without limits the same run would take billions of steps; with the RK4 method only the
+        // wall clock applies.
+        let wall = Limits { max_wall_s: Some(0.05), ..Limits::default() };
+        let halt = integrate_limited(
+            &Growth,
+            &[0.0],
+            1e9,
+            Method::Rk4 { dt: 1e-3 },
+            &schedule,
+            &wall,
+            &mut |_, _, _| {},
+            &mut |_| {},
+        );
+        assert!(matches!(halt, Err(Halt::WallClock { limit_s, .. }) if limit_s == 0.05), "{halt:?}");
     }
 
     #[test]

@@ -9,6 +9,7 @@
 pub mod excitation;
 pub mod harmonic;
 pub mod integrate;
+pub mod stiffness;
 pub mod study;
 
 use crate::linalg;
@@ -16,9 +17,14 @@ use crate::model::RideModel;
 use crate::model::element::ElementKind;
 use crate::model::forces::{ElementForces, ForceLaws, NonlinearModel};
 use excitation::Excitation;
-use integrate::{Halt, Method, OdeSystem, Schedule, Stats};
+use integrate::{Halt, Limits, Method, Monitor, OdeSystem, Progress, Schedule, Stats};
 use serde::Serialize;
+use stiffness::{Diagnosis, count, short};
 use thiserror::Error;
+
+/// Most samples per channel a simulation records (the record of every channel of Model IV is
+/// then about 2.4 GB).
+pub const MAX_SAMPLES: f64 = 5e6;
 
 /// Options of a simulation.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -33,6 +39,9 @@ pub struct TransientOptions {
     pub laws: ForceLaws,
     /// Which channels to record.
     pub record: Record,
+    /// Caps on the integration's work and time (see [`Limits`]; the defaults never stop a
+    /// run that can finish).
+    pub limits: Limits,
 }
 
 /// Which channels a simulation records.
@@ -45,7 +54,8 @@ pub enum Record {
 }
 
 impl Default for TransientOptions {
-    /// 6 s, adaptive (rtol 1e-6, atol 1e-9, events on), samples every 1 ms, all nonlinearities.
+    /// 6 s, adaptive (rtol 1e-6, atol 1e-9, events on), samples every 1 ms, all nonlinearities,
+    /// the default [`Limits`].
     fn default() -> Self {
         TransientOptions {
             duration_s: 6.0,
@@ -53,6 +63,7 @@ impl Default for TransientOptions {
             output_interval_s: 1e-3,
             laws: ForceLaws::default(),
             record: Record::All,
+            limits: Limits::default(),
         }
     }
 }
@@ -84,12 +95,134 @@ pub enum TransientError {
         /// Time, s.
         time: f64,
     },
-    /// The adaptive integrator could not meet the tolerance.
-    #[error("the adaptive step size fell below the resolvable minimum at t = {time:.6} s; loosen --rtol or use rk4")]
+    /// The adaptive step size collapsed below the minimum of [`Limits::min_step_relative`].
+    #[error(
+        "the adaptive step size collapsed below its minimum of {} s at t = {} s of {} s after {} steps ({}){diagnosis}",
+        short(*min_step_s), time_text(*time), short(diagnosis.duration_s), count(*steps), step_note(*step_s)
+    )]
     StepTooSmall {
         /// Time, s.
         time: f64,
+        /// The step the error control asked for, s (NaN when its error estimate was not finite).
+        step_s: f64,
+        /// The minimum step, s.
+        min_step_s: f64,
+        /// Accepted steps until then.
+        steps: usize,
+        /// The stiffest element and what it needs.
+        diagnosis: Box<Diagnosis>,
     },
+    /// The adaptive integrator took more steps per simulated second than
+    /// [`Limits::max_steps_per_second`]: it crawls, and would take hours.
+    #[error(
+        "the adaptive integrator stalled at t = {} s of {} s after {} steps: its last {} steps advanced the time by only {} s, more than the {} steps per simulated second allowed (the last {} by {} s, a mean step of {} s){diagnosis}",
+        time_text(*time), short(diagnosis.duration_s), count(*steps), count(*window_steps), short(*window_s),
+        count(*max_steps_per_second as usize), count(*recent_steps), short(*recent_s),
+        short(recent_s / *recent_steps as f64)
+    )]
+    TooManySteps {
+        /// Time, s.
+        time: f64,
+        /// Accepted steps until then.
+        steps: usize,
+        /// Steps of the window checked.
+        window_steps: usize,
+        /// Simulated time the window advanced, s.
+        window_s: f64,
+        /// Steps of the last sixteenth of the window.
+        recent_steps: usize,
+        /// Simulated time they advanced, s.
+        recent_s: f64,
+        /// The limit, steps per simulated second.
+        max_steps_per_second: f64,
+        /// The stiffest element and what it needs.
+        diagnosis: Box<Diagnosis>,
+    },
+    /// The wall-clock limit [`Limits::max_wall_s`] was reached (the message names the stiffest
+    /// element only if the model is stiff: see [`Diagnosis::if_stiff`]).
+    #[error(
+        "the run reached its wall-clock limit of {} s (--max-seconds) at t = {} s of {} s after {} steps{}",
+        short(*limit_s), time_text(*time), short(diagnosis.duration_s), count(*steps), diagnosis.if_stiff()
+    )]
+    WallClock {
+        /// Time, s.
+        time: f64,
+        /// Accepted steps until then.
+        steps: usize,
+        /// The limit, s.
+        limit_s: f64,
+        /// The stiffest element and what it needs.
+        diagnosis: Box<Diagnosis>,
+    },
+    /// A fixed-step run would need steps so short for stability that it could not finish
+    /// (more than [`Limits::max_steps_per_second`]); refused before integrating.
+    #[error(
+        "the model needs integration steps below {} s to stay stable, {} steps per simulated second, more than the {} allowed{diagnosis}",
+        short(*step_s), short(1.0 / step_s), count(*max_steps_per_second as usize)
+    )]
+    TooStiff {
+        /// The step stability needs, s.
+        step_s: f64,
+        /// The limit, steps per simulated second.
+        max_steps_per_second: f64,
+        /// The stiffest element and what it needs.
+        diagnosis: Box<Diagnosis>,
+    },
+}
+
+impl TransientError {
+    /// Whether the error is a failed solve (diverged or could not finish), not a refused input.
+    pub fn is_failed_solve(&self) -> bool {
+        !matches!(self, TransientError::Invalid { .. } | TransientError::StepTooLarge { .. })
+    }
+}
+
+/// A time of the run, s: six decimals, or three significant digits below a millisecond.
+fn time_text(t: f64) -> String {
+    if t > 0.0 && t < 1e-3 { short(t) } else { format!("{t:.6}") }
+}
+
+fn step_note(step_s: f64) -> String {
+    if step_s.is_finite() {
+        format!("the error control asked for {} s", short(step_s))
+    } else {
+        "the error estimate was not finite".into()
+    }
+}
+
+/// The cause of a run of `model` under `laws` over `duration_s` that could not finish.
+pub fn diagnose(model: &RideModel, laws: &ForceLaws, duration_s: f64) -> Diagnosis {
+    Diagnosis {
+        duration_s,
+        stiffest: stiffness::stiffest_element(model, laws),
+        rk4_stable_step_s: rk4_stable_step(&NonlinearModel::new(model, *laws)),
+    }
+}
+
+/// The error of an integration of `model` under `laws` over `duration_s` that stopped with `halt`.
+pub(crate) fn halt_error(halt: Halt, model: &RideModel, laws: &ForceLaws, duration_s: f64) -> TransientError {
+    let diagnosis = || Box::new(diagnose(model, laws, duration_s));
+    match halt {
+        Halt::Diverged { time } => TransientError::Diverged { time },
+        Halt::StepTooSmall { time, step_s, min_step_s, steps } => {
+            TransientError::StepTooSmall { time, step_s, min_step_s, steps, diagnosis: diagnosis() }
+        }
+        Halt::TooManySteps { time, steps, window_steps, window_s, recent_steps, recent_s, max_steps_per_second } => {
+            TransientError::TooManySteps {
+                time,
+                steps,
+                window_steps,
+                window_s,
+                recent_steps,
+                recent_s,
+                max_steps_per_second,
+                diagnosis: diagnosis(),
+            }
+        }
+        Halt::WallClock { time, steps, limit_s, .. } => {
+            TransientError::WallClock { time, steps, limit_s, diagnosis: diagnosis() }
+        }
+    }
 }
 
 /// One recorded channel.
@@ -245,6 +378,30 @@ pub fn simulate_observed(
     initial: &[f64],
     progress: &mut dyn FnMut(f64),
 ) -> Result<TransientResult, TransientError> {
+    run(model, excitation, options, initial, progress, &mut |_| {})
+}
+
+/// As [`simulate_from`], calling `monitor` with the [`Progress`] of the integration every
+/// [`integrate::PROGRESS_EVERY`] steps (simulated time, steps, wall-clock time: for a progress
+/// display; the library prints nothing).
+pub fn simulate_monitored(
+    model: &RideModel,
+    excitation: &Excitation,
+    options: &TransientOptions,
+    initial: &[f64],
+    monitor: &mut dyn FnMut(&Progress),
+) -> Result<TransientResult, TransientError> {
+    run(model, excitation, options, initial, &mut |_| {}, monitor)
+}
+
+fn run(
+    model: &RideModel,
+    excitation: &Excitation,
+    options: &TransientOptions,
+    initial: &[f64],
+    progress: &mut dyn FnMut(f64),
+    monitor: &mut Monitor,
+) -> Result<TransientResult, TransientError> {
     check_options(excitation, options)?;
     if initial.len() != 2 * model.dof() || initial.iter().any(|v| !v.is_finite()) {
         return Err(TransientError::Invalid {
@@ -279,18 +436,17 @@ pub fn simulate_observed(
             values.push((probe.read)(&sample));
         }
     };
-    let stats = integrate::integrate(
+    let stats = integrate::integrate_limited(
         &motion,
         initial,
         options.duration_s,
         options.method,
         &Schedule { outputs: &outputs, stops: &stops, limit: 1e3 },
+        &options.limits,
         &mut observe,
+        monitor,
     )
-    .map_err(|h| match h {
-        Halt::Diverged { time } => TransientError::Diverged { time },
-        Halt::StepTooSmall { time } => TransientError::StepTooSmall { time },
-    })?;
+    .map_err(|h| halt_error(h, model, &options.laws, options.duration_s))?;
     let channels = probes
         .into_iter()
         .zip(recorder.values)
@@ -307,17 +463,42 @@ fn check_options(excitation: &Excitation, o: &TransientOptions) -> Result<(), Tr
     if !(o.output_interval_s.is_finite() && o.output_interval_s > 0.0) {
         return bad("output interval", format!("must be positive, got {} s", o.output_interval_s));
     }
-    if o.duration_s / o.output_interval_s > 5e6 {
+    if o.duration_s / o.output_interval_s > MAX_SAMPLES {
         return bad(
-            "output interval",
-            format!("{} s gives more than 5 million samples over {} s", o.output_interval_s, o.duration_s),
+            "record",
+            format!(
+                "{} s of simulated time sampled every {} s is {} samples per channel, more than the {} a record may hold: shorten the duration or lengthen the output interval",
+                short(o.duration_s),
+                short(o.output_interval_s),
+                short(o.duration_s / o.output_interval_s),
+                count(MAX_SAMPLES as usize)
+            ),
         );
+    }
+    match o.limits {
+        Limits { min_step_relative, max_steps_per_second, window_steps, max_wall_s }
+            if !(min_step_relative >= 0.0
+                && max_steps_per_second > 0.0
+                && window_steps > 0
+                && max_wall_s.is_none_or(|w| w > 0.0)) =>
+        {
+            return bad(
+                "limits",
+                format!(
+                    "need a minimum step >= 0, positive steps per second and window, and a positive wall-clock limit, got {:?}",
+                    o.limits
+                ),
+            );
+        }
+        _ => {}
     }
     match o.method {
         Method::Rk4 { dt } if !(dt.is_finite() && dt > 0.0) => {
             return bad("dt", format!("must be positive, got {dt} s"));
         }
-        Method::Rk4 { dt } if o.duration_s / dt > 1e8 => return bad("dt", format!("{dt} s needs more than 1e8 steps")),
+        Method::Rk4 { dt } if o.duration_s / dt > stiffness::RK4_MAX_STEPS => {
+            return bad("dt", format!("{dt} s needs more than 1e8 steps"));
+        }
         Method::Adaptive { rtol, atol, max_step, .. } => {
             if !(rtol.is_finite() && rtol > 0.0 && rtol < 1.0) {
                 return bad("rtol", format!("must lie in (0, 1), got {rtol}"));

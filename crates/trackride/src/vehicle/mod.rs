@@ -23,7 +23,8 @@
 //! plausibility warning (`trackride::plausibility`), not an error. A negative static wheel
 //! load is refused (`ModelError::Statics`).
 
-mod error;
+pub(crate) mod error;
+pub mod geometry;
 mod presets;
 mod source_map;
 mod validate;
@@ -61,19 +62,43 @@ pub struct Vehicle {
 }
 
 /// Hull (sprung mass) of the whole vehicle.
+///
+/// One hull for every model: Models I and III use `mass_kg` and `pitch_inertia_kg_m2`; the
+/// tracked Models II and IV add the share of the tracks the hull carries (the thesis's Table 4.1
+/// lists the two totals, e.g. 8351 and 8869 kg for the A1: a share of 518 kg). So a change of
+/// `mass_kg` changes every model, and the share is a property of the tracks.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Hull {
-    /// Sprung mass without the track's share, kg (Models I and III).
+    /// Sprung mass of the hull without any track, kg.
     pub mass_kg: f64,
-    /// Pitch moment of inertia about the hull c.g. without the track's share, kg·m² (Models I, III).
+    /// Pitch moment of inertia about the hull c.g. without any track, kg·m².
     pub pitch_inertia_kg_m2: f64,
-    /// Sprung mass including the lumped share of the track, kg (Models II and IV).
+    /// Mass of both tracks lumped into the hull by Models II and IV, kg (≥ 0; required with a
+    /// `[track]`). Models II/IV use `mass_kg + track_share_kg`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub track_share_kg: Option<f64>,
+    /// Pitch inertia of that share about the hull c.g., kg·m² (≥ 0; required with a `[track]`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub track_share_pitch_inertia_kg_m2: Option<f64>,
+    /// Earlier form of the schema (the hull *with* the track's share); refused with the value of
+    /// `track_share_kg` to give instead. Never written.
+    #[serde(default, skip_serializing)]
     pub mass_tracked_kg: Option<f64>,
-    /// Pitch inertia including the lumped share of the track, kg·m² (Models II and IV).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    /// Earlier form (pitch inertia with the track's share); refused like `mass_tracked_kg`.
+    #[serde(default, skip_serializing)]
     pub pitch_inertia_tracked_kg_m2: Option<f64>,
+}
+
+impl Hull {
+    /// Hull mass and pitch inertia a model uses (kg, kg·m²): with the tracks' share when
+    /// `tracked`; `None` when tracked and the share is not given.
+    pub fn for_model(&self, tracked: bool) -> Option<(f64, f64)> {
+        if !tracked {
+            return Some((self.mass_kg, self.pitch_inertia_kg_m2));
+        }
+        Some((self.mass_kg + self.track_share_kg?, self.pitch_inertia_kg_m2 + self.track_share_pitch_inertia_kg_m2?))
+    }
 }
 
 /// Driver's seat location relative to the hull c.g.
@@ -196,8 +221,11 @@ pub struct DamperMount {
     pub a_s_m: f64,
     /// Vertical distance b_s of the hull end B from the hull c.g., m, + below.
     pub b_s_m: f64,
-    /// Shock-absorber inclination β0 to the hull floor, rad.
-    pub beta0_rad: f64,
+    /// Shock-absorber inclination β0 to the hull floor, rad. If omitted, the inclination of
+    /// the line from B to the arm mount A (`geometry::implied_beta0`); if given, it is checked
+    /// against that line (a warning beyond 5°). A change of β0 turns the damper about B.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub beta0_rad: Option<f64>,
     /// Arm overhang: component S_L of hinge → end A along the arm centreline, m.
     pub s_l_m: f64,
     /// Arm overhang: component S_P of hinge → end A perpendicular to the arm, m.
@@ -221,6 +249,12 @@ impl DamperMount {
 }
 
 /// Piecewise-linear asymmetric shock absorber (eq 2.5 / 2.23), fitted at one or more stations.
+///
+/// The time domain uses every slope and both break velocities as given. The frequency domain
+/// uses the thesis's symmetric averages (eq 4.37): the linear model only C̄1 = (C1 + C3)/2, the
+/// local equivalent linearization C̄1, C̄2 = (C2 + C4)/2 and vp1 — never vp2, and the asymmetry
+/// between extension and compression is lost (a `--set` of these fields with a frequency-domain
+/// analysis warns so).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ShockAbsorber {
@@ -287,12 +321,19 @@ pub struct Track {
 pub struct TrackSegment {
     /// Equivalent vertical stiffness μ_S (leading) or μ_I (trailing), N/m.
     pub stiffness_n_per_m: f64,
-    /// Segment length L_S or L_I, m.
-    pub length_m: f64,
-    /// Inclination to the ground α_S or α_I, rad.
-    pub inclination_rad: f64,
-    /// Clearance of the segment midpoint above the ground d_S or d_I at static equilibrium, m.
-    pub clearance_m: f64,
+    /// Segment length L_S or L_I, m: the horizontal distance between the guide wheel's and
+    /// the road wheel's centres. Descriptive (checked against the positions); if omitted, that
+    /// distance.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub length_m: Option<f64>,
+    /// Inclination to the ground α_S or α_I, rad. Descriptive (checked against the lower
+    /// common tangent of road wheel and guide wheel); if omitted, that tangent's.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub inclination_rad: Option<f64>,
+    /// Clearance of the segment midpoint above the ground d_S or d_I, m (what the models use).
+    /// If omitted, (L/2) tan α (`geometry::implied_segment`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub clearance_m: Option<f64>,
 }
 
 /// Sprocket or idler position.
@@ -327,10 +368,11 @@ impl Vehicle {
         Ok(vehicle)
     }
 
-    /// Reads, parses and validates a vehicle file.
+    /// Reads, parses and validates a vehicle file: at most [`crate::io::VEHICLE_TOML_CAP_BYTES`]
+    /// (1 MiB) of a regular file, UTF-8 (a byte-order mark is ignored).
     pub fn from_file(path: &Path) -> Result<Self, VehicleError> {
         let file = path.display().to_string();
-        let text = std::fs::read_to_string(path)
+        let text = crate::io::read_capped_text(path, crate::io::VEHICLE_TOML_CAP_BYTES, "a vehicle file")
             .map_err(|e| VehicleError::Io { file: file.clone(), message: e.to_string() })?;
         Self::from_toml_str(&text, &file)
     }

@@ -111,13 +111,37 @@ fn hull(h: &Hull, tracked: bool) -> Check {
     let p = |k| vec![Key("hull"), Key(k)];
     positive(p("mass_kg"), h.mass_kg)?;
     positive(p("pitch_inertia_kg_m2"), h.pitch_inertia_kg_m2)?;
+    for (old, new, value, base) in [
+        ("mass_tracked_kg", "track_share_kg", h.mass_tracked_kg, h.mass_kg),
+        (
+            "pitch_inertia_tracked_kg_m2",
+            "track_share_pitch_inertia_kg_m2",
+            h.pitch_inertia_tracked_kg_m2,
+            h.pitch_inertia_kg_m2,
+        ),
+    ] {
+        if let Some(x) = value {
+            return Err(Issue::new(
+                p(old),
+                format!(
+                    "is the earlier form of the schema (the hull with the tracks' share): give `{new} = {}` instead (= {} − {}), the share Models II and IV add to the hull",
+                    compact(x - base),
+                    compact(x),
+                    compact(base)
+                ),
+            ));
+        }
+    }
     for (key, value) in
-        [("mass_tracked_kg", h.mass_tracked_kg), ("pitch_inertia_tracked_kg_m2", h.pitch_inertia_tracked_kg_m2)]
+        [("track_share_kg", h.track_share_kg), ("track_share_pitch_inertia_kg_m2", h.track_share_pitch_inertia_kg_m2)]
     {
         match value {
-            Some(x) => positive(p(key), x)?,
+            Some(x) => non_negative(p(key), x)?,
             None if tracked => {
-                return Err(Issue::new(p(key), "is required when the vehicle has a [track] (Models II and IV use it)"));
+                return Err(Issue::new(
+                    p(key),
+                    "is required when the vehicle has a [track]: the share of the tracks the hull carries in Models II and IV (0 if none)",
+                ));
             }
             None => {}
         }
@@ -177,7 +201,9 @@ fn trailing_arm(arm: &TrailingArm, base: Vec<Segment>) -> Check {
 fn damper_mount(m: &DamperMount, base: Vec<Segment>) -> Check {
     finite(at(&base, &[Key("a_s_m")]), m.a_s_m)?;
     finite(at(&base, &[Key("b_s_m")]), m.b_s_m)?;
-    angle_within(at(&base, &[Key("beta0_rad")]), m.beta0_rad, 90.0)?;
+    if let Some(beta0) = m.beta0_rad {
+        angle_within(at(&base, &[Key("beta0_rad")]), beta0, 90.0)?;
+    }
     non_negative(at(&base, &[Key("s_l_m")]), m.s_l_m)?;
     non_negative(at(&base, &[Key("s_p_m")]), m.s_p_m)?;
     if m.overhang_m() <= 0.0 {
@@ -297,9 +323,33 @@ fn shock_absorbers(v: &Vehicle) -> Check {
 fn segment(s: &TrackSegment, name: &'static str) -> Check {
     let base = vec![Key("track"), Key(name)];
     non_negative(at(&base, &[Key("stiffness_n_per_m")]), s.stiffness_n_per_m)?;
-    positive(at(&base, &[Key("length_m")]), s.length_m)?;
-    angle_within(at(&base, &[Key("inclination_rad")]), s.inclination_rad, 90.0)?;
-    non_negative(at(&base, &[Key("clearance_m")]), s.clearance_m)
+    if let Some(length) = s.length_m {
+        positive(at(&base, &[Key("length_m")]), length)?;
+    }
+    if let Some(angle) = s.inclination_rad {
+        angle_within(at(&base, &[Key("inclination_rad")]), angle, 90.0)?;
+    }
+    if let Some(clearance) = s.clearance_m {
+        non_negative(at(&base, &[Key("clearance_m")]), clearance)?;
+    }
+    Ok(())
+}
+
+/// A segment without a clearance needs one derivable from the positions.
+fn segment_clearance_derivable(v: &Vehicle) -> Check {
+    use super::geometry::SegmentEnd;
+    for end in [SegmentEnd::Leading, SegmentEnd::Trailing] {
+        if v.segment_clearance(end).is_none() {
+            let station = if end == SegmentEnd::Leading { 1 } else { v.stations.len() };
+            return Err(Issue::new(
+                vec![Key("track"), Key(end.name()), Key("clearance_m")],
+                format!(
+                    "is omitted and cannot be derived: give it, or `inclination_rad`, or the wheel geometry it follows from (station {station} as a trailing arm with `wheel_diameter_m`)"
+                ),
+            ));
+        }
+    }
+    Ok(())
 }
 
 fn track(t: &Track, v: &Vehicle) -> Check {
@@ -341,5 +391,5 @@ fn track(t: &Track, v: &Vehicle) -> Check {
             ),
         ));
     }
-    Ok(())
+    segment_clearance_derivable(v)
 }
