@@ -1405,8 +1405,8 @@ fn huge_grids_are_refused_unless_forced() {
     let out = semicircle_run(&dir, &["--speed-kmh", "0.01", "--force", "--max-seconds", "0.5"]);
     assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
     assert!(stderr(&out).contains("wall-clock limit"), "{}", stderr(&out));
-    // 0.001 km/h: beyond what a record may hold even with --force.
-    let out = semicircle_run(&dir, &["--speed-kmh", "0.001", "--force"]);
+    // Sampled every 0.1 ms: beyond what a record may hold even with --force.
+    let out = semicircle_run(&dir, &["--speed-kmh", "0.01", "--output-interval", "1e-4", "--force"]);
     assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
     assert!(stderr(&out).contains("more than the 5,000,000 a record may hold"), "{}", stderr(&out));
 }
@@ -1570,4 +1570,92 @@ fn small_traps_are_refused_or_resolved() {
         dir.join("rel.csv").to_str().unwrap(),
     ]);
     assert!(r.status.success(), "{}", stderr(&r));
+}
+
+/// What the robustness suite found (each a hang, a panic or an unnamed failure before): refused
+/// at once naming the flag, or (the tiny spectrum value) solved.
+#[test]
+fn robustness_suite_findings_are_refused_naming_the_flag() {
+    let ride = ["ride", "--vehicle", "m113a1", "--model", "IV", "--terrain", "pasture"];
+    let harmonic = ["harmonic", "--vehicle", "m113a1", "--model", "I"];
+    for (args, says) in [
+        ([&harmonic[..], &["--freqs", "1e-4"]].concat(), "--freqs: 0.0001 Hz: its first two cycles take 20000 s"),
+        ([&harmonic[..], &["--freqs", "1e300"]].concat(), "--freqs: must be at most 1000 Hz"),
+        ([&ride[..], &["--speed-kmh", "1e-306"]].concat(), "--speed-kmh must be at least 0.01 km/h"),
+        ([&ride[..], &["--friction-band", "1e-308"]].concat(), "--friction-band must be at least 1e-9 m/s"),
+        ([&ride[..], &["--roughness-scale", "1e308"]].concat(), "--roughness-scale: invalid spectrum parameter"),
+    ] {
+        let started = std::time::Instant::now();
+        let out = trackride(&args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {}", stderr(&out));
+        assert!(stderr(&out).contains(says), "{args:?}: {}", stderr(&out));
+        assert!(started.elapsed() < std::time::Duration::from_secs(10), "{args:?}");
+    }
+    // A spectrum value of 5e-324 beside 0.1 overflowed the log-log interpolation (inf W).
+    let dir = scratch("robustness_findings");
+    let table = "spatial_frequency_cpm,psd_m3\n0.01,5e-324\n0.0251188643151,0.108923416431\n0.063095734448,0.0249529131331\n10,1e-9\n";
+    let path = dir.join("tiny.csv");
+    std::fs::write(&path, table).unwrap();
+    let text =
+        ok(&["ride", "--vehicle", "m113a1", "--model", "I", "--terrain", path.to_str().unwrap(), "--format", "csv"]);
+    let row: Vec<f64> = without_run(&text).lines().nth(1).unwrap().split(',').filter_map(|c| c.parse().ok()).collect();
+    assert!(row.len() >= 8 && row.iter().all(|v| v.is_finite()), "{text}");
+}
+
+/// `--roughness-scale nan` was read as 1 and `-5` as an unknown flag: every numeric flag refuses
+/// NaN and infinities naming itself, and a negative value is read as a value (then refused or
+/// used by its range).
+#[test]
+fn non_finite_flags_are_refused_and_negative_values_are_read() {
+    let ride = ["ride", "--vehicle", "m113a1", "--model", "IV", "--terrain", "pasture"];
+    for (flag, value) in [
+        ("--roughness-scale", "nan"),
+        ("--roughness-scale", "inf"),
+        ("--speed-kmh", "NaN"),
+        ("--amplitude-m", "-inf"),
+        ("--friction-band", "1e999"),
+        ("--max-hz", "nan"),
+    ] {
+        let out = trackride(&[&ride[..], &[flag, value]].concat());
+        assert_eq!(out.status.code(), Some(2), "{flag} {value}: {}", stderr(&out));
+        assert!(stderr(&out).contains(flag) && stderr(&out).contains("finite"), "{flag} {value}: {}", stderr(&out));
+    }
+    let out = trackride(&[&ride[..], &["--roughness-scale", "-5"]].concat());
+    assert_eq!(out.status.code(), Some(2));
+    assert!(stderr(&out).contains("--roughness-scale must not be negative, got -5"), "{}", stderr(&out));
+    // A meaningful negative value is taken as written: the driver 0.1 m above the c.g.
+    let out = trackride(&["modes", "--vehicle", "m113a1", "--model", "I", "--set", "driver.b_m=-0.1"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+}
+
+/// `--set`/`--vary` of a field the frequency domain does not read apart (vp2, C3/C4 beyond their
+/// averages) is warned about on stderr.
+#[test]
+fn frequency_domain_warns_about_fields_it_averages_away() {
+    let out = trackride(&[
+        "ride",
+        "--vehicle",
+        "m113a1",
+        "--model",
+        "IV",
+        "--terrain",
+        "pasture",
+        "--set",
+        "shock_absorbers[1].vp2_m_per_s=-0.5",
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert!(stderr(&out).contains("warning:") && stderr(&out).contains("vp2 is not used"), "{}", stderr(&out));
+    let out = trackride(&[
+        "frf",
+        "--vehicle",
+        "m113a1",
+        "--model",
+        "IV",
+        "--set",
+        "shock_absorbers[1].c3_ns_per_m=30000",
+        "--format",
+        "csv",
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert!(stderr(&out).contains("C1 and C3 enter only through their average"), "{}", stderr(&out));
 }

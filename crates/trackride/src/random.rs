@@ -149,22 +149,29 @@ pub enum RandomError {
     },
 }
 
-/// Highest speed any analysis takes, km/h: every speed V must satisfy 0 < V ≤ this (a ground
+/// Highest speed any analysis takes, km/h: every speed V must satisfy V ≤ this (a ground
 /// vehicle's speed; far beyond, the terrain's temporal spectrum Φ(f/V)/V leaves the
 /// floating-point range).
 pub const MAX_SPEED_KMH: f64 = 1000.0;
 
-/// Checks a speed in km/h: finite, positive and at most [`MAX_SPEED_KMH`]; the reason otherwise
-/// (e.g. "must be positive, got -5 km/h").
+/// Lowest speed any analysis takes, km/h (far below, Φ(f/V)/V leaves the floating-point range
+/// and a terrain's wavelengths stretch beyond any tabulated spectrum).
+pub const MIN_SPEED_KMH: f64 = 0.01;
+
+/// Checks a speed in km/h: finite, at least [`MIN_SPEED_KMH`] and at most [`MAX_SPEED_KMH`];
+/// the reason otherwise (e.g. "must be positive, got -5 km/h").
 pub fn check_speed_kmh(speed_kmh: f64) -> Result<(), String> {
     if !speed_kmh.is_finite() {
         Err(format!("must be a finite number, got {} km/h", compact(speed_kmh)))
     } else if speed_kmh <= 0.0 {
         Err(format!("must be positive, got {} km/h", compact(speed_kmh)))
+    } else if speed_kmh < MIN_SPEED_KMH {
+        Err(format!("must be at least {} km/h, got {} km/h", compact(MIN_SPEED_KMH), compact(speed_kmh)))
     } else if speed_kmh > MAX_SPEED_KMH {
         Err(format!(
-            "must be at most {} km/h (0 < V <= {} km/h), got {} km/h",
+            "must be at most {} km/h ({} <= V <= {} km/h), got {} km/h",
             compact(MAX_SPEED_KMH),
+            compact(MIN_SPEED_KMH),
             compact(MAX_SPEED_KMH),
             compact(speed_kmh)
         ))

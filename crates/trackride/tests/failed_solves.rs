@@ -183,14 +183,16 @@ fn statics_name_the_mass_or_stiffness_beyond_the_range() {
     assert!(track.contains("2e300 N/m"), "{track}");
 }
 
-/// `psd --speed-kmh 1e300` printed rows of inf: every speed must satisfy 0 < V <= 1000 km/h.
+/// `psd --speed-kmh 1e300` printed rows of inf: every speed must satisfy 0.01 <= V <= 1000 km/h.
 #[test]
 fn impossible_speeds_are_refused_with_the_range() {
     let m = model(&[], ModelKind::IV);
     let pasture = TerrainSpectrum::named("pasture").unwrap();
     let o = options(RandomLinearization::Statistical);
     for (kmh, expected) in [
-        (1e300, "must be at most 1000 km/h (0 < V <= 1000 km/h), got 1e300 km/h"),
+        (1e300, "must be at most 1000 km/h (0.01 <= V <= 1000 km/h), got 1e300 km/h"),
+        // `ride --speed-kmh 1e-306` failed with a non-finite input spectrum (robustness suite).
+        (1e-306, "must be at least 0.01 km/h, got 1e-306 km/h"),
         (1000.5, "got 1000.5 km/h"),
         (-5.0, "must be positive, got -5 km/h"),
         (0.0, "must be positive, got 0 km/h"),

@@ -173,7 +173,10 @@ fn a_negative_static_wheel_load_is_refused() {
     }
     for kind in [ModelKind::I, ModelKind::III] {
         let text = RideModel::new(&v, kind).unwrap_err().to_string();
-        assert!(text.contains("no physical static equilibrium: station 4 carries a static load of -"), "{text}");
+        assert!(
+            text.contains("no physical static equilibrium: station 4 (stations[4]) carries a static load of -"),
+            "{text}"
+        );
     }
 }
 

@@ -165,6 +165,24 @@ fn the_harmonic_steady_state_refuses_a_too_stiff_damper_at_once() {
     assert!(steady_state(&normal, &rows, &[2.0], &HarmonicOptions::default()).is_ok());
 }
 
+/// A frequency of 1e-4 Hz ran its first block of two cycles (20,000 s of simulated time, 40
+/// million steps) whatever the maximum duration: now refused at once, naming the frequency.
+#[test]
+fn the_harmonic_steady_state_refuses_a_frequency_whose_cycles_exceed_the_duration() {
+    let m = model_with(&[]);
+    let rows = vec![m.output_row(OutputKind::HullBounce).unwrap()];
+    let started = Instant::now();
+    let err = steady_state(&m, &rows, &[2.0, 1e-4], &HarmonicOptions::default()).unwrap_err();
+    assert!(started.elapsed() < Duration::from_secs(2), "took {:?}", started.elapsed());
+    assert!(matches!(err, TransientError::Invalid { option: "frequency", .. }), "{err:?}");
+    assert!(err.to_string().contains("0.0001 Hz: its first two cycles take 20000 s"), "{err}");
+    // 1e300 Hz overflowed the cycle count (a panic the robustness suite found): refused too.
+    let err = steady_state(&m, &rows, &[1e300], &HarmonicOptions::default()).unwrap_err();
+    assert!(err.to_string().contains("must be at most 1000 Hz"), "{err}");
+    let longer = HarmonicOptions { max_duration_s: 1e5, ..HarmonicOptions::default() };
+    assert!(steady_state(&m, &rows, &[0.05], &longer).is_ok());
+}
+
 #[test]
 fn the_monte_carlo_check_stops_with_the_typed_error() {
     let m = model_with(&["shock_absorbers[1].c1_ns_per_m=1e12"]);

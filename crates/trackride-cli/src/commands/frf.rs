@@ -36,7 +36,7 @@ pub struct FrequencyArgs {
     /// Input: in-phase (all wheels), wheel:K (one wheel), moving (delays at --speed-kmh).
     #[arg(long, default_value = "in-phase")]
     pub input: String,
-    /// Speed for `--input moving`, km/h (0 < V <= 1000).
+    /// Speed for `--input moving`, km/h (0.01 <= V <= 1000).
     #[arg(long, allow_hyphen_values = true, value_parser = Number::speed())]
     pub speed_kmh: Option<f64>,
     /// Frequencies, Hz: start:stop:step or a list (default: the thesis's 0.1:20:0.1).
@@ -168,12 +168,7 @@ impl FrequencyArgs {
                 trackride::numbers::compact(self.amplitude)
             )));
         }
-        if !(self.friction_band.is_finite() && self.friction_band > 0.0) {
-            return Err(bad(format!(
-                "--friction-band must be positive, got {} m/s",
-                trackride::numbers::compact(self.friction_band)
-            )));
-        }
+        super::check_linearized_friction_band(self.friction_band)?;
         Ok(LinearizationOptions {
             amplitude_m: self.amplitude,
             friction_band_m_per_s: self.friction_band,

@@ -10,6 +10,7 @@ use crate::run_info::RunInfo;
 use trackride::model::OutputKind;
 use trackride::model::forces::Contact;
 use trackride::ride::criteria::{SinusoidalComfort, sinusoidal_comfort};
+use trackride::transient::TransientError;
 use trackride::transient::harmonic::{HarmonicOptions, steady_state_with_progress};
 
 /// Options of `trackride harmonic`.
@@ -67,6 +68,12 @@ pub fn run(args: &Args) -> CliResult {
     if let Some(path) = &args.plot {
         crate::plot::file_kind(path)?;
     }
+    if let Some(f) = args.freqs.0.iter().find(|f| !(f.is_finite() && **f > 0.0)) {
+        return Err(CliError::BadInput(format!(
+            "--freqs: frequencies must be positive, got {} Hz",
+            trackride::numbers::compact(*f)
+        )));
+    }
     let options = HarmonicOptions {
         amplitude_m: args.amplitude,
         laws,
@@ -81,7 +88,10 @@ pub fn run(args: &Args) -> CliResult {
     let points = steady_state_with_progress(&model, &rows, &args.freqs.0, &options, &|| bar.inc(1));
     bar.finish_and_clear();
     // A failed solve (too stiff to finish, diverged) exits with 1, a refused option with 2.
-    let points = points.map_err(CliError::from)?;
+    let points = points.map_err(|e| match e {
+        TransientError::Invalid { option: "frequency", reason } => CliError::BadInput(format!("--freqs: {reason}")),
+        other => CliError::from(other),
+    })?;
     let comfort: Vec<SinusoidalComfort> = if args.comfort {
         points.iter().map(|p| sinusoidal_comfort(p.amplitude[kinds.len()], p.frequency_hz)).collect()
     } else {

@@ -44,7 +44,7 @@ pub enum Range {
     Positive,
     /// Finite and not below zero.
     NonNegative,
-    /// A speed: 0 < V ≤ [`trackride::random::MAX_SPEED_KMH`] km/h.
+    /// A speed: [`trackride::random::MIN_SPEED_KMH`] ≤ V ≤ [`trackride::random::MAX_SPEED_KMH`] km/h.
     Speed,
 }
 
@@ -70,7 +70,7 @@ impl Number {
         Number { range: Range::NonNegative, unit }
     }
 
-    /// A speed in km/h, 0 < V ≤ [`trackride::random::MAX_SPEED_KMH`].
+    /// A speed in km/h, [`trackride::random::MIN_SPEED_KMH`] ≤ V ≤ [`trackride::random::MAX_SPEED_KMH`].
     pub fn speed() -> Self {
         Number { range: Range::Speed, unit: "km/h" }
     }
@@ -94,6 +94,27 @@ impl Number {
             None => Ok(x),
         }
     }
+}
+
+/// Narrowest friction band the frequency domain takes, m/s: its equivalent damping of a
+/// Coulomb friction F is up to F/v_f, which beyond this leaves the range a solve can resolve
+/// (1e-308 m/s made it infinite). The time domain takes narrower bands and stops, naming the
+/// friction, when they stall the integration.
+pub const MIN_LINEARIZED_FRICTION_BAND_M_PER_S: f64 = 1e-9;
+
+/// Checks `--friction-band` (m/s) of a frequency-domain analysis: finite and at least
+/// [`MIN_LINEARIZED_FRICTION_BAND_M_PER_S`] (bad input, exit 2, otherwise).
+pub fn check_linearized_friction_band(band: f64) -> Result<(), CliError> {
+    use trackride::numbers::compact;
+    if band.is_finite() && band >= MIN_LINEARIZED_FRICTION_BAND_M_PER_S {
+        return Ok(());
+    }
+    let why = if band.is_finite() && band > 0.0 {
+        format!("at least {} m/s in the frequency domain", compact(MIN_LINEARIZED_FRICTION_BAND_M_PER_S))
+    } else {
+        "positive".to_string()
+    };
+    Err(CliError::BadInput(format!("--friction-band must be {why}, got {} m/s", compact(band))))
 }
 
 /// Checks every speed (km/h) of the flag `flag` (e.g. `--speeds`): finite, positive and at most

@@ -63,7 +63,7 @@ pub struct RandomArgs {
     /// Multiply the terrain's roughness coefficient.
     #[arg(long, default_value_t = 1.0, allow_hyphen_values = true, value_parser = Number::non_negative(""))]
     pub roughness_scale: f64,
-    /// Speed, km/h (0 < V <= 1000).
+    /// Speed, km/h (0.01 <= V <= 1000).
     #[arg(long, default_value_t = 15.0, allow_hyphen_values = true, value_parser = Number::speed())]
     pub speed_kmh: f64,
     /// Speeds, km/h (start:stop:step or a list), instead of --speed-kmh.
@@ -118,8 +118,11 @@ pub fn terrain(name: &str, scale: f64) -> Result<TerrainSpectrum, CliError> {
     } else {
         TerrainSpectrum::named(name).map_err(|e| bad(e.to_string()))?
     };
-    let spectrum =
-        if (scale - 1.0).abs() > 0.0 { spectrum.scaled(scale).map_err(|e| bad(e.to_string()))? } else { spectrum };
+    let spectrum = if (scale - 1.0).abs() > 0.0 {
+        spectrum.scaled(scale).map_err(|e| bad(format!("--roughness-scale: {e}")))?
+    } else {
+        spectrum
+    };
     crate::warn::spectrum(name, &spectrum);
     Ok(spectrum)
 }
@@ -180,12 +183,7 @@ pub fn check_bands(bands: &[(f64, f64)], max_hz: f64) -> Result<(), CliError> {
 
 impl RandomArgs {
     fn options(&self) -> Result<RandomOptions, CliError> {
-        if !(self.friction_band.is_finite() && self.friction_band > 0.0) {
-            return Err(bad(format!(
-                "--friction-band must be positive, got {} m/s",
-                trackride::numbers::compact(self.friction_band)
-            )));
-        }
+        super::check_linearized_friction_band(self.friction_band)?;
         check_max_hz(self.max_hz)?;
         Ok(RandomOptions {
             max_hz: self.max_hz,

@@ -981,7 +981,7 @@ pub struct MonteCarloArgs {
     /// Terrain name or CSV.
     #[arg(long)]
     pub terrain: String,
-    /// Speed, km/h (0 < V <= 1000).
+    /// Speed, km/h (0.01 <= V <= 1000).
     #[arg(long, default_value_t = 15.0, allow_hyphen_values = true, value_parser = super::Number::speed())]
     pub speed_kmh: f64,
     /// Length of the synthesized terrain, m.

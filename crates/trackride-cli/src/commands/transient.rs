@@ -63,7 +63,7 @@ pub struct Args {
     /// Terrain profile CSV (distance_m,height_m), instead of an obstacle.
     #[arg(long)]
     pub profile: Option<PathBuf>,
-    /// Vehicle speed, km/h (0 < V <= 1000).
+    /// Vehicle speed, km/h (0.01 <= V <= 1000).
     #[arg(long, allow_hyphen_values = true, value_parser = Number::speed())]
     pub speed_kmh: f64,
     /// Simulated time, s (default: until the vehicle has crossed the terrain, plus 3 s).
@@ -130,10 +130,11 @@ fn check_record(args: &Args, model: &RideModel, terrain: &Terrain, channels: usi
             let front = points.iter().copied().fold(f64::NEG_INFINITY, f64::max);
             let rear = points.iter().copied().fold(f64::INFINITY, f64::min);
             format!(
-                "the duration {} s is the crossing time (1 m lead-in + {} m between the foremost and rearmost contact points + {} m of terrain) / {} m/s (--speed-kmh {}) + 3 s to settle",
+                "the duration {} s is the crossing time (1 m lead-in + {} m between the foremost and rearmost contact points + {} m of terrain{}) / {} m/s (--speed-kmh {}) + 3 s to settle",
                 short(duration_s),
                 short(front - rear),
                 short(terrain.end() - terrain.start()),
+                args.profile.as_ref().map_or(String::new(), |p| format!(", the length of {}", p.display())),
                 short(args.speed_kmh / 3.6),
                 args.speed_kmh
             )

@@ -79,8 +79,15 @@ pub(crate) fn solve(model: &RideModel) -> Result<StaticEquilibrium, ModelError> 
         .collect();
     let unbalanced = unbalanced_force(model, &gravity, &element_forces);
     if unbalanced.is_nan() || unbalanced > STATIC_TOLERANCE {
+        let stiffest = stiffest_spring(model).map_or(String::new(), |e| {
+            format!(
+                "; the stiffest is {} ({} N/m): bring it back towards the physical range",
+                spring_name(model, e),
+                crate::numbers::compact(e.stiffness())
+            )
+        });
         return Err(fail(format!(
-            "the static equilibrium cannot be solved accurately (unbalanced force {unbalanced:.1e} of the weight): the stiffnesses span too many orders of magnitude for double precision"
+            "the static equilibrium cannot be solved accurately (unbalanced force {unbalanced:.1e} of the weight): the stiffnesses span too many orders of magnitude for double precision{stiffest}"
         )));
     }
     let mut statics = StaticEquilibrium { displacement: u.clone(), element_forces, ..Default::default() };
@@ -93,7 +100,8 @@ pub(crate) fn solve(model: &RideModel) -> Result<StaticEquilibrium, ModelError> 
         statics.wheel_load_n.push(st.ground_stiffness * ground);
         if ground <= 0.0 {
             return Err(fail(format!(
-                "station {} carries a static load of {:.1} N: the ground would have to pull the wheel down",
+                "station {} (stations[{}]) carries a static load of {:.1} N: the ground would have to pull the wheel down (the hull's weight acts outside the span of the stations that carry it: check the stations' positions and the hull and driver positions)",
+                i + 1,
                 i + 1,
                 st.ground_stiffness * ground
             )));
@@ -109,12 +117,7 @@ fn singular_reason(model: &RideModel, k: &linalg::Matrix) -> String {
     use crate::numbers::compact;
     let smallest = k.diagonal().iter().fold(f64::INFINITY, |m, x| m.min(x.abs()));
     let spread = k.amax() / smallest;
-    let stiffest = model
-        .elements
-        .iter()
-        .filter(|e| e.kind.is_linear_spring())
-        .max_by(|a, b| a.stiffness().abs().total_cmp(&b.stiffness().abs()));
-    match stiffest {
+    match stiffest_spring(model) {
         Some(e) if spread.is_nan() || spread > 1e15 => format!(
             "the stiffness matrix is singular to working precision: its entries span {} (largest {} N/m against {} N/m on its diagonal), so double precision loses the other springs; the stiffest is {} ({} N/m with both sides counted): bring it back towards the physical range",
             compact(spread),
@@ -125,6 +128,15 @@ fn singular_reason(model: &RideModel, k: &linalg::Matrix) -> String {
         ),
         _ => "the stiffness matrix is singular (a wheel or the hull is not supported)".into(),
     }
+}
+
+/// The linear spring of largest stiffness (with both sides counted).
+fn stiffest_spring(model: &RideModel) -> Option<&super::element::Element> {
+    model
+        .elements
+        .iter()
+        .filter(|e| e.kind.is_linear_spring())
+        .max_by(|a, b| a.stiffness().abs().total_cmp(&b.stiffness().abs()))
 }
 
 /// Largest unbalanced generalized force at the solved static state, relative to the weight,
@@ -155,7 +167,23 @@ fn spring_name(model: &RideModel, e: &super::element::Element) -> String {
             crate::numbers::compact(model.vehicle.stations[i].tire_stiffness_n_per_m),
             if model.kind.tracked() { ", in series with the track pad" } else { "" }
         ),
-        _ => format!("the suspension rate of station {}", i + 1),
+        _ => {
+            let station = &model.vehicle.stations[i];
+            let field = match (&station.trailing_arm, &station.idealized) {
+                (Some(arm), _) => format!(
+                    "from stations[{}].trailing_arm.k_theta_nm_per_rad = {} N·m/rad",
+                    i + 1,
+                    crate::numbers::compact(arm.k_theta_nm_per_rad)
+                ),
+                (None, Some(ideal)) => format!(
+                    "stations[{}].idealized.stiffness_n_per_m = {} N/m",
+                    i + 1,
+                    crate::numbers::compact(ideal.stiffness_n_per_m)
+                ),
+                (None, None) => "no suspension given".into(),
+            };
+            format!("the suspension rate of station {} ({field})", i + 1)
+        }
     }
 }
 

@@ -98,6 +98,9 @@ pub enum SpectrumError {
     },
 }
 
+/// Largest factor [`TerrainSpectrum::scaled`] takes (on the PSD).
+pub const MAX_SCALE: f64 = 1e6;
+
 fn parameter(field: impl Into<String>, value: f64, reason: &str) -> SpectrumError {
     SpectrumError::Parameter { field: field.into(), value, reason: reason.into() }
 }
@@ -119,7 +122,14 @@ fn power_integral(c: f64, r: f64, w: f64, a: f64, b: f64) -> f64 {
     // c r (a/r)^e ((b/a)^e − 1)/e, written with expm1 so that w → 1 (the log case) stays accurate.
     let l = (b / a).ln();
     let shape = if e == 0.0 { l } else { (e * l).exp_m1() / e };
-    c * r * (a / r).powf(e) * shape
+    let direct = c * r * (a / r).powf(e) * shape;
+    if direct.is_finite() || e <= 0.0 {
+        return direct;
+    }
+    // The power overflowed (a segment rising by hundreds of decades from a tiny level): in logs,
+    // ln shape = e l + ln(1 − e^(−e l)) − ln e.
+    let ln_shape = e * l + (-(-e * l).exp()).ln_1p() - e.ln();
+    (c.ln() + r.ln() + e * (a / r).ln() + ln_shape).exp()
 }
 
 /// One band of a multi-band power law (eq 3.1): Φ(Ω) = C (Ω/Ω_ref)^(−w) for Ω in the band.
@@ -336,7 +346,11 @@ impl TabulatedSpectrum {
 
     /// Waviness of segment i (between points i and i + 1).
     fn segment_waviness(&self, i: usize) -> f64 {
-        -(self.psd[i + 1] / self.psd[i]).ln() / (self.frequencies[i + 1] / self.frequencies[i]).ln()
+        let ratio = self.psd[i + 1] / self.psd[i];
+        // A ratio beyond the floating-point range (5e-324 beside 0.1): the logs apart.
+        let ln_ratio =
+            if ratio.is_finite() && ratio > 0.0 { ratio.ln() } else { self.psd[i + 1].ln() - self.psd[i].ln() };
+        -ln_ratio / (self.frequencies[i + 1] / self.frequencies[i]).ln()
     }
 
     /// Φ(Ω), m³: log-log interpolation inside the table, 0 outside.
@@ -347,7 +361,11 @@ impl TabulatedSpectrum {
             return 0.0;
         }
         let i = (f.partition_point(|&x| x <= omega) - 1).min(n - 2);
-        self.psd[i] * (omega / f[i]).powf(-self.segment_waviness(i))
+        let w = self.segment_waviness(i);
+        let direct = self.psd[i] * (omega / f[i]).powf(-w);
+        // A segment spanning hundreds of decades of level (a value of 5e-324 beside 0.1)
+        // overflows the power before the tiny factor brings it back: the same law in logs.
+        if direct.is_finite() { direct } else { (self.psd[i].ln() - w * (omega / f[i]).ln()).exp() }
     }
 
     /// ∫_lo^hi Φ dΩ in closed form (each segment is a power law), m².
@@ -606,9 +624,18 @@ impl TerrainSpectrum {
 
     /// The same spectrum with every roughness coefficient (every PSD value) multiplied by
     /// `factor` ≥ 0; elevations then scale by √factor.
+    /// (A factor above [`MAX_SCALE`] is refused: it leaves any terrain and, far above, the
+    /// floating-point range of the input spectrum.)
     pub fn scaled(&self, factor: f64) -> Result<Self, SpectrumError> {
         if !(factor.is_finite() && factor >= 0.0) {
             return Err(parameter("scale factor", factor, "must be non-negative and finite"));
+        }
+        if factor > MAX_SCALE {
+            return Err(parameter(
+                "scale factor",
+                factor,
+                "must be at most 1e6 (a PSD a million times the terrain's, elevations a thousand times): beyond any terrain",
+            ));
         }
         Ok(match self {
             TerrainSpectrum::PowerLaw(p) => TerrainSpectrum::PowerLaw(p.scaled(factor)),

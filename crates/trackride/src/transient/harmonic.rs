@@ -115,6 +115,31 @@ pub fn steady_state_with_progress(
     if let Some(f) = frequencies_hz.iter().find(|f| !(f.is_finite() && **f > 0.0)) {
         return Err(TransientError::Invalid { option: "frequency", reason: format!("must be positive, got {f} Hz") });
     }
+    if let Some(f) = frequencies_hz.iter().find(|f| **f > MAX_FREQUENCY_HZ) {
+        return Err(TransientError::Invalid {
+            option: "frequency",
+            reason: format!(
+                "must be at most {} Hz (a block holds half a second of cycles, {} samples each), got {} Hz",
+                crate::numbers::compact(MAX_FREQUENCY_HZ),
+                SAMPLES_PER_CYCLE,
+                crate::numbers::compact(*f)
+            ),
+        });
+    }
+    // The first block of whole cycles always runs: one longer than the allowed duration (a
+    // frequency so low that two cycles take hours) would run unbounded.
+    if let Some(f) = frequencies_hz.iter().find(|f| first_block_s(**f) > options.max_duration_s) {
+        return Err(TransientError::Invalid {
+            option: "frequency",
+            reason: format!(
+                "{} Hz: its first two cycles take {} s, more than the maximum duration {} s; give a higher \
+                 frequency or a longer maximum duration",
+                crate::numbers::compact(*f),
+                crate::numbers::compact(first_block_s(*f)),
+                crate::numbers::compact(options.max_duration_s)
+            ),
+        });
+    }
     let nonlinear = NonlinearModel::new(model, options.laws);
     let stable = rk4_stable_step(&nonlinear);
     // A step forced by stability (not asked for by `max_step_s`) so short that the run could not
@@ -154,7 +179,7 @@ fn one_frequency(
     let sample = period / SAMPLES_PER_CYCLE as f64;
     let sub = (sample / options.max_step_s.min(0.9 * stable_step)).ceil().max(1.0);
     let dt = sample / sub;
-    let cycles = (0.5 * frequency_hz).ceil().max(2.0) as usize;
+    let cycles = block_cycles(frequency_hz);
     let block = cycles as f64 * period;
     let mut state = linear_steady_state(linear, options.amplitude_m, frequency_hz, n);
     let mut previous: Option<Vec<f64>> = None;
@@ -177,6 +202,20 @@ fn one_frequency(
         }
         previous = Some(amplitude);
     }
+}
+
+/// Highest frequency of a harmonic run, Hz: fifty times the thesis's 20 Hz, far beyond the
+/// in-plane models' range (a block of half a second then holds 32,000 samples).
+pub const MAX_FREQUENCY_HZ: f64 = 1000.0;
+
+/// Whole cycles per block at `frequency_hz` (Hz): about half a second's worth, at least two.
+fn block_cycles(frequency_hz: f64) -> usize {
+    (0.5 * frequency_hz).ceil().max(2.0) as usize
+}
+
+/// Duration of the first block at `frequency_hz` (Hz), s.
+fn first_block_s(frequency_hz: f64) -> f64 {
+    block_cycles(frequency_hz) as f64 / frequency_hz
 }
 
 fn agree(a: &[f64], b: &[f64], tolerance: f64) -> bool {
