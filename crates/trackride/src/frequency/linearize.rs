@@ -638,6 +638,7 @@ impl Linearizer {
         mut g: impl FnMut(&[f64]) -> Vec<f64>,
     ) -> (Vec<f64>, bool, usize) {
         let mut coeffs = start;
+        let ranges = self.ranges(o);
         let mut history = Anderson::new(ANDERSON_DEPTH);
         for iterations in 1..=o.max_iterations {
             let target = g(&coeffs);
@@ -648,7 +649,7 @@ impl Linearizer {
             // The accelerated step extrapolates and can leave the coefficients' physical range
             // by many decades (2e17 N·s/m of friction damping seen), which makes the next solve
             // singular: keep every iterate within the range its equivalent can take.
-            for (c, (lo, hi)) in coeffs.iter_mut().zip(self.ranges(o)) {
+            for (c, &(lo, hi)) in coeffs.iter_mut().zip(&ranges) {
                 *c = c.clamp(lo, hi);
             }
         }

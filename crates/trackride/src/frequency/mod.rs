@@ -196,19 +196,26 @@ impl<const N: usize> SmallSystem<N> {
     pub fn solve(mut self) -> Result<Vec<C64>, SolveCause> {
         let n = self.n;
         let modulus2 = |s: &Self, i: usize, j: usize| s.re[i][j] * s.re[i][j] + s.im[i][j] * s.im[i][j];
-        let mut largest = 0.0_f64;
-        for i in 0..n {
+        // One pass: every entry finite, and each row's scale (its largest |Re| or |Im|). A pivot
+        // is judged against the row it comes from, so a damping many decades above the rest
+        // (whose rows dwarf the others) does not make a well-posed wheel row look singular.
+        let mut row_scale = [0.0_f64; N];
+        for (i, scale) in row_scale.iter_mut().enumerate().take(n) {
+            let mut m = 0.0_f64;
             for j in 0..n {
-                let (re, im) = (self.re[i][j], self.im[i][j]);
-                if !(re.is_finite() && im.is_finite()) {
+                let (re, im) = (self.re[i][j].abs(), self.im[i][j].abs());
+                // `!(x <= MAX)` is also true for NaN.
+                if !(re <= f64::MAX && im <= f64::MAX) {
                     return Err(SolveCause::NonFinite);
                 }
-                largest = largest.max(re.abs()).max(im.abs());
+                m = m.max(re).max(im);
             }
             if !(self.b_re[i].is_finite() && self.b_im[i].is_finite()) {
                 return Err(SolveCause::NonFinite);
             }
+            *scale = m;
         }
+        let largest = row_scale[..n].iter().fold(0.0_f64, |a, b| a.max(*b));
         if largest > 0.0 && !(1e-140..=1e140).contains(&largest) {
             let factor = 2.0_f64.powi(-largest.log2().round() as i32);
             for i in 0..n {
@@ -219,14 +226,13 @@ impl<const N: usize> SmallSystem<N> {
                 self.b_re[i] *= factor;
                 self.b_im[i] *= factor;
             }
+            for scale in &mut row_scale[..n] {
+                *scale *= factor;
+            }
         }
-        // Each row's own scale (squared largest modulus): a pivot is judged against the row it
-        // comes from, so a damping many decades above the rest (whose rows dwarf the others)
-        // does not make a well-posed wheel row look singular.
-        let mut row_scale2 = [0.0_f64; N];
-        for (i, scale) in row_scale2.iter_mut().enumerate().take(n) {
-            *scale = (0..n).map(|j| modulus2(&self, i, j)).fold(0.0, f64::max);
-        }
+        // Squared, as the pivot search compares squared moduli (the largest modulus of a row
+        // lies within √2 of its largest |Re| or |Im|).
+        let mut row_scale2 = row_scale.map(|x| x * x);
         for col in 0..n {
             let (mut pivot, mut best) = (col, modulus2(&self, col, col));
             for row in col + 1..n {
