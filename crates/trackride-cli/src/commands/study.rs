@@ -35,6 +35,29 @@ fn random_options(choice: LinearizationChoice, amplitude_m: Option<f64>) -> Resu
     })
 }
 
+/// Where and how `sweep` and `sweep-study` write their result.
+#[derive(Debug, Clone, clap::Args)]
+pub struct SweepOutputArgs {
+    /// Output file: CSV, or Parquet for a `.parquet` name (needs the `parquet` feature). A CSV
+    /// is written as the cases complete, to `OUT.partial`, renamed to OUT at the end.
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Complete the partial file of an interrupted run (`OUT.partial`, or any prefix of a CSV
+    /// result of the same sweep and shard): its rows are kept and the remaining cases run; the
+    /// result is that of an uninterrupted run, byte for byte. Needs a CSV output.
+    #[arg(long, value_name = "FILE")]
+    pub resume: Option<PathBuf>,
+    /// Run a sweep beyond the caps: more than 1,000,000 cases or an estimated 24 hours of
+    /// computing (up to 10,000,000 cases).
+    #[arg(long)]
+    pub force: bool,
+    /// Write OUT as a plain CSV (the header and the rows only, for any CSV reader) and the
+    /// identity, run line and SHA-256 to the sidecar OUT.meta.json, which `sweep-merge` reads
+    /// with it.
+    #[arg(long)]
+    pub plain_csv: bool,
+}
+
 /// Options of `trackride sweep`.
 #[derive(Debug, Clone, clap::Args)]
 pub struct SweepArgs {
@@ -82,24 +105,8 @@ pub struct SweepArgs {
     /// Run shard i of N (i from 1), e.g. `--shard 2/8`, for a cluster job array.
     #[arg(long)]
     pub shard: Option<String>,
-    /// Output file: CSV, or Parquet for a `.parquet` name (needs the `parquet` feature). A CSV
-    /// is written as the cases complete, to `OUT.partial`, renamed to OUT at the end.
-    #[arg(long)]
-    pub out: PathBuf,
-    /// Complete the partial file of an interrupted run (`OUT.partial`, or any prefix of a CSV
-    /// result of the same sweep and shard): its rows are kept and the remaining cases run; the
-    /// result is that of an uninterrupted run, byte for byte. Needs a CSV output.
-    #[arg(long, value_name = "FILE")]
-    pub resume: Option<PathBuf>,
-    /// Run a sweep beyond the caps: more than 1,000,000 cases or an estimated 24 hours of
-    /// computing (up to 10,000,000 cases).
-    #[arg(long)]
-    pub force: bool,
-    /// Write OUT as a plain CSV (the header and the rows only, for any CSV reader) and the
-    /// identity, run line and SHA-256 to the sidecar OUT.meta.json, which `sweep-merge` reads
-    /// with it.
-    #[arg(long)]
-    pub plain_csv: bool,
+    #[command(flatten)]
+    pub output: SweepOutputArgs,
 }
 
 /// The fingerprint of a sweep, so that shards of different sweeps are not merged: the SHA-256
@@ -246,11 +253,11 @@ pub fn run_sweep(args: &SweepArgs) -> CliResult {
         metrics,
         random: RandomOptions { max_hz: args.max_hz, ..random_options(args.linearization, args.amplitude_m)? },
     };
-    check_sweep_size(&sweep, shards, args.force)?;
+    check_sweep_size(&sweep, shards, args.output.force)?;
     validate(&sweep)?;
     let spec = fingerprint("sweep", &sweep, &args.target.sets, LinkageReading::Physical)?;
     let run = sweep_run(RunInfo::for_model("sweep", &args.target, &vehicle.name), &sweep);
-    let out = Output { path: &args.out, resume: args.resume.as_deref(), plain: args.plain_csv };
+    let out = Output { path: &args.output.out, resume: args.output.resume.as_deref(), plain: args.output.plain_csv };
     run_and_write(&sweep, &spec, &run, (shard, shards), out)
 }
 
@@ -573,24 +580,8 @@ pub struct StudyArgs {
     /// Run shard i of N (i from 1).
     #[arg(long)]
     pub shard: Option<String>,
-    /// Output file: CSV, or Parquet for a `.parquet` name (needs the `parquet` feature). A CSV
-    /// is written as the cases complete, to `OUT.partial`, renamed to OUT at the end.
-    #[arg(long)]
-    pub out: PathBuf,
-    /// Complete the partial file of an interrupted run (`OUT.partial`, or any prefix of a CSV
-    /// result of the same sweep and shard): its rows are kept and the remaining cases run; the
-    /// result is that of an uninterrupted run, byte for byte. Needs a CSV output.
-    #[arg(long, value_name = "FILE")]
-    pub resume: Option<PathBuf>,
-    /// Run a sweep beyond the caps: more than 1,000,000 cases or an estimated 24 hours of
-    /// computing (up to 10,000,000 cases).
-    #[arg(long)]
-    pub force: bool,
-    /// Write OUT as a plain CSV (the header and the rows only, for any CSV reader) and the
-    /// identity, run line and SHA-256 to the sidecar OUT.meta.json, which `sweep-merge` reads
-    /// with it.
-    #[arg(long)]
-    pub plain_csv: bool,
+    #[command(flatten)]
+    pub output: SweepOutputArgs,
 }
 
 /// Runs `sweep-study`: a sweep defined by a study file.
@@ -609,7 +600,7 @@ pub fn run_study(args: &StudyArgs) -> CliResult {
     let sweep = study.sweep().map_err(|e| bad(format!("{file}: {e}")))?;
     crate::warn::vehicle(&sweep.vehicle);
     let (shard, shards) = parse_shard(args.shard.as_deref())?;
-    check_sweep_size(&sweep, shards, args.force)?;
+    check_sweep_size(&sweep, shards, args.output.force)?;
     validate(&sweep).map_err(|e| bad(format!("{file}: {e}")))?;
     // The fingerprint covers what the study file and the files it names say, not their text:
     // the vehicle's description, the terrains' spectra, every option.
@@ -625,7 +616,7 @@ pub fn run_study(args: &StudyArgs) -> CliResult {
         settings: vec![("study".into(), format!("{file} ({})", study.name))],
     };
     let run = sweep_run(run, &sweep);
-    let out = Output { path: &args.out, resume: args.resume.as_deref(), plain: args.plain_csv };
+    let out = Output { path: &args.output.out, resume: args.output.resume.as_deref(), plain: args.output.plain_csv };
     run_and_write(&sweep, &spec, &run, (shard, shards), out)
 }
 
