@@ -3,7 +3,7 @@
 //!
 //! Undamped: K ψ = ω² M ψ, solved as a symmetric generalized problem (the thesis writes
 //! A = M⁻¹K, eq 4.12; same eigenvalues). Damped: the 2N state matrix
-//! A_D = [[0, I], [−M⁻¹K, −M⁻¹C]] (eq 4.15 with [m*]⁻¹[K*]); each complex pair λ = −σ ± jω_d is
+//! A_D = [[0, I], [−M⁻¹K, −M⁻¹C]] (eq 4.15 with `[m*]⁻¹[K*]`); each complex pair λ = −σ ± jω_d is
 //! an underdamped mode with damped frequency ω_d and damping ratio ζ = σ/|λ| (eq 4.16 with
 //! ω_n = |λ|, the mode's own undamped frequency in the damped system); modes that give real
 //! eigenvalues are overdamped. Damped modes are matched to undamped ones by the modal assurance

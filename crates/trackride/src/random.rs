@@ -21,7 +21,7 @@
 //!   such an amplitude for every terrain, so this is a finding about the published numbers,
 //!   not a derivation.
 //! - [`RandomLinearization::Statistical`]: the Gaussian equivalent linearization, every
-//!   element's coefficient E[F v]/E[v²] for the total rms of its relative velocity over the
+//!   element's coefficient E\[F v\]/E\[v²\] for the total rms of its relative velocity over the
 //!   whole band, iterated to convergence. The physically consistent reading: it agrees with
 //!   direct integration over a synthesized terrain (Monte Carlo) to 2 %.
 

@@ -465,7 +465,7 @@ pub fn gaussian_equivalent(force: &dyn Fn(f64) -> f64, sigma: f64) -> f64 {
 
 impl Linearizer {
     /// Statistical (Gaussian) equivalent linearization under a random input: each element's
-    /// coefficient is E[F v]/E[v²] for the Gaussian relative velocity (displacement for bump
+    /// coefficient is E\[F v\]/E\[v²\] for the Gaussian relative velocity (displacement for bump
     /// stops) whose variance is the integral of its response spectrum over `frequencies`
     /// (bins of width `step_hz`), for the input PSD `input_psd` (m²/Hz, at the first wheel) and
     /// the input pattern `pattern(f)` (the wheelbase delays); iterated to a fixed point. An
