@@ -36,7 +36,7 @@ fn env_number(name: &str, default: u64) -> u64 {
 /// is replaced) for odd ones.
 fn delay(trial: usize, full: Duration, rng: &mut Rng) -> Duration {
     let u = rng.next_f64();
-    full.mul_f64(if trial % 2 == 0 { 1.25 * u } else { 0.8 + 0.45 * u })
+    full.mul_f64(if trial.is_multiple_of(2) { 1.25 * u } else { 0.8 + 0.45 * u })
 }
 
 /// SplitMix64, for reproducible delays.

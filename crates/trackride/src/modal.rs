@@ -316,10 +316,10 @@ pub fn modes(model: &LinearModel) -> Result<Vec<Mode>, ModalError> {
         if oscillating(&lambda) {
             let v = linalg::eigenvector(&state, lambda).ok_or(ModalError::NoConvergence)?;
             candidates.push((lambda, v[..n].to_vec()));
-        } else if lambda.im.abs() <= 1e-7 * lambda.norm().max(1e-12) {
-            if let Some(v) = linalg::eigenvector(&state, C64::new(lambda.re, 0.0)) {
-                real_modes.push((lambda, v[..n].to_vec()));
-            }
+        } else if lambda.im.abs() <= 1e-7 * lambda.norm().max(1e-12)
+            && let Some(v) = linalg::eigenvector(&state, C64::new(lambda.re, 0.0))
+        {
+            real_modes.push((lambda, v[..n].to_vec()));
         }
     }
     let assignment = match_by_mac(&modes, &candidates, &model.mass);

@@ -239,9 +239,10 @@ fn segment_geometry_warnings(v: &Vehicle, out: &mut Vec<Warning>) {
                          implied: Option<f64>,
                          off: &dyn Fn(f64, f64) -> bool,
                          unit: &str| {
-            if let (Some(g), Some(i)) = (given, implied) {
-                if off(g, i) {
-                    out.push(warning(
+            if let (Some(g), Some(i)) = (given, implied)
+                && off(g, i)
+            {
+                out.push(warning(
                         WarningKind::Geometry,
                         format!("track.{name}.{key}"),
                         None,
@@ -251,7 +252,6 @@ fn segment_geometry_warnings(v: &Vehicle, out: &mut Vec<Warning>) {
                             num(i)
                         ),
                     ));
-                }
             }
         };
         let relative = |tolerance: f64| move |g: f64, i: f64| (g - i).abs() > tolerance * i.abs().max(1e-9);

@@ -196,10 +196,10 @@ impl FrequencyArgs {
         // Measured with --linearize (2 outputs): 64 µs of computing and 0.75 kB per frequency.
         check_grid_size(grid.len(), GRID_POINTS_WITHOUT_FORCE, self.force, 6.4e-5, 750.0)?;
         let pattern = self.pattern()?;
-        if let InputPattern::Wheel(k) = pattern {
-            if k == 0 || k > model.station_count() {
-                return Err(bad(format!("--input wheel:{k}: stations are 1 to {}", model.station_count())));
-            }
+        if let InputPattern::Wheel(k) = pattern
+            && (k == 0 || k > model.station_count())
+        {
+            return Err(bad(format!("--input wheel:{k}: stations are 1 to {}", model.station_count())));
         }
         let wheels: Vec<f64> = model.contact_points()[..model.station_count()].to_vec();
         let u = |f: f64| frequency::input_vector(pattern, &wheels, f);

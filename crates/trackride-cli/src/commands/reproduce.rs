@@ -786,10 +786,10 @@ fn comparison_section(t: &trackride::thesis::TableComparison) -> Section {
             trackride::thesis::Verdict::KnownDeviation => Status::KnownDeviation,
             trackride::thesis::Verdict::Outside => Status::Outside,
         });
-        if let Some(r) = &e.reason {
-            if !reasons.contains(r) {
-                reasons.push(r.clone());
-            }
+        if let Some(r) = &e.reason
+            && !reasons.contains(r)
+        {
+            reasons.push(r.clone());
         }
     }
     let mut notes = t.notes.clone();

@@ -92,10 +92,10 @@ impl FromStr for OutputKind {
             ("wheel-", OutputKind::WheelBounce),
         ];
         for (prefix, make) in per_station {
-            if let Some(rest) = s.strip_prefix(prefix) {
-                if let Ok(k) = rest.parse::<usize>() {
-                    return Ok(make(k));
-                }
+            if let Some(rest) = s.strip_prefix(prefix)
+                && let Ok(k) = rest.parse::<usize>()
+            {
+                return Ok(make(k));
             }
         }
         Err(format!(

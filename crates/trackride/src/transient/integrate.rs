@@ -274,7 +274,7 @@ impl Guard {
         if own {
             self.own += 1;
             let sub = (self.limits.window_steps / 16).max(1);
-            if self.own % sub == 0 {
+            if self.own.is_multiple_of(sub) {
                 let (recent_own, recent_t) = self.marks.back().copied().unwrap_or((0, 0.0));
                 self.marks.push_back((self.own, t));
                 if self.marks.len() > 17 {
@@ -295,7 +295,7 @@ impl Guard {
                 }
             }
         }
-        if self.attempts % PROGRESS_EVERY == 0 {
+        if self.attempts.is_multiple_of(PROGRESS_EVERY) {
             let elapsed_s = self.started.elapsed().as_secs_f64();
             monitor(&Progress { time_s: t, end_s: self.t_end, steps, elapsed_s });
             if let Some(limit_s) = self.limits.max_wall_s.filter(|l| elapsed_s > *l) {

@@ -278,13 +278,13 @@ fn shock_absorbers(v: &Vehicle) -> Check {
                 ));
             }
             let station = &v.stations[st - 1];
-            if let Some(arm) = &station.trailing_arm {
-                if arm.damper_mount.is_none() {
-                    return Err(Issue::new(
-                        vec![Key("stations"), Number(st), Key("trailing_arm"), Key("damper_mount")],
-                        format!("is required: shock_absorbers[{}] is fitted at this trailing-arm station", k + 1),
-                    ));
-                }
+            if let Some(arm) = &station.trailing_arm
+                && arm.damper_mount.is_none()
+            {
+                return Err(Issue::new(
+                    vec![Key("stations"), Number(st), Key("trailing_arm"), Key("damper_mount")],
+                    format!("is required: shock_absorbers[{}] is fitted at this trailing-arm station", k + 1),
+                ));
             }
         }
         for (key, value) in [
