@@ -63,12 +63,12 @@ impl From<trackride::frequency::SolveError> for CliError {
     }
 }
 
-impl From<trackride::random::RandomError> for CliError {
+impl From<trackride::random_response::RandomError> for CliError {
     /// A frequency response that cannot be solved is a failed solve (exit 1); an impossible
     /// option, speed or spectrum bad input (exit 2).
-    fn from(e: trackride::random::RandomError) -> Self {
+    fn from(e: trackride::random_response::RandomError) -> Self {
         match e {
-            trackride::random::RandomError::Solve(s) => s.into(),
+            trackride::random_response::RandomError::Solve(s) => s.into(),
             _ => CliError::BadInput(e.to_string()),
         }
     }

@@ -5,7 +5,7 @@
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 use trackride::model::{LinearDamping, ModelKind, RideModel};
-use trackride::random::{RandomLinearization, RandomOptions};
+use trackride::random_response::{RandomLinearization, RandomOptions};
 use trackride::ride::quality::ride_quality;
 use trackride::terrain::spectrum::TerrainSpectrum;
 use trackride::vehicle::Vehicle;
@@ -17,7 +17,10 @@ fn bench_ride(c: &mut Criterion) {
     for (name, lin) in [
         ("linear", RandomLinearization::Linear(LinearDamping::Nominal)),
         ("thesis eq 4.59", RandomLinearization::Thesis),
-        ("harmonic 0.0254 m", RandomLinearization::Harmonic { amplitude_m: trackride::random::HARMONIC_AMPLITUDE_M }),
+        (
+            "harmonic 0.0254 m",
+            RandomLinearization::Harmonic { amplitude_m: trackride::random_response::HARMONIC_AMPLITUDE_M },
+        ),
         ("statistical", RandomLinearization::Statistical),
     ] {
         let o = RandomOptions { linearization: lin, ..RandomOptions::default() };

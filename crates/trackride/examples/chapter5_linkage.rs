@@ -1,7 +1,7 @@
 //! Tables 5.4/5.5 (Models III/IV) under both linkage readings, harmonic reading at 1 inch.
 #![allow(clippy::unwrap_used, missing_docs)]
 use trackride::model::{LinkageReading, ModelKind, RideModel};
-use trackride::random::{RandomLinearization, RandomOptions};
+use trackride::random_response::{RandomLinearization, RandomOptions};
 use trackride::ride::quality::ride_quality;
 use trackride::terrain::spectrum::TerrainSpectrum;
 use trackride::thesis::tables::TABLES_5_2_TO_5_5;
@@ -9,7 +9,7 @@ use trackride::vehicle::Vehicle;
 
 fn main() {
     let o = RandomOptions {
-        linearization: RandomLinearization::Harmonic { amplitude_m: trackride::random::HARMONIC_AMPLITUDE_M },
+        linearization: RandomLinearization::Harmonic { amplitude_m: trackride::random_response::HARMONIC_AMPLITUDE_M },
         ..RandomOptions::default()
     };
     for reading in [LinkageReading::Physical, LinkageReading::Thesis] {

@@ -7,7 +7,7 @@
 use trackride::frequency::linearize::{LinearizationOptions, Linearizer, amplitude};
 use trackride::frequency::{self, InputPattern};
 use trackride::model::{LinkageReading, ModelKind, OutputKind, RideModel};
-use trackride::study::Override;
+use trackride::vehicle::Override;
 use trackride::vehicle::Vehicle;
 
 fn peaks(v: &Vehicle, reading: LinkageReading) -> [f64; 3] {

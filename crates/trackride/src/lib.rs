@@ -19,12 +19,12 @@
 
 pub mod frequency;
 pub mod io;
-pub mod linalg;
 pub mod modal;
 pub mod model;
 pub mod numbers;
+pub mod numeric;
 pub mod plausibility;
-pub mod random;
+pub mod random_response;
 pub mod ride;
 pub mod signal;
 pub mod study;

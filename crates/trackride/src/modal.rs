@@ -9,9 +9,9 @@
 //! eigenvalues are overdamped. Damped modes are matched to undamped ones by the modal assurance
 //! criterion of their displacement parts.
 
-use crate::linalg::{self, C64, Matrix};
 use crate::model::LinearModel;
 use crate::numbers::compact;
+use crate::numeric::linalg::{self, C64, Matrix};
 use serde::{Serialize, Serializer};
 use std::fmt;
 use thiserror::Error;

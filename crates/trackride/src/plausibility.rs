@@ -33,7 +33,7 @@
 //! - a tabulated terrain spectrum against an analysis, [`TerrainSpectrum::coverage_warnings`]:
 //!   at some speed V, some analysed bins f lie outside the table (f/V outside its range in
 //!   cycles/m), where the spectrum is zero; a table with no bin inside is refused instead
-//!   ([`crate::random::RandomError::OutsideSpectrum`]).
+//!   ([`crate::random_response::RandomError::OutsideSpectrum`]).
 //!
 //! The presets pass every check with every model they support (test `plausibility.rs`).
 //!
@@ -54,7 +54,7 @@
 
 use crate::modal;
 use crate::model::{LinearDamping, ModelKind, RideModel, Suspension};
-use crate::random::{RandomOptions, spectrum_coverage};
+use crate::random_response::{RandomOptions, spectrum_coverage};
 use crate::terrain::spectrum::TerrainSpectrum;
 use crate::vehicle::{Station, Vehicle};
 use serde::Serialize;
@@ -700,7 +700,7 @@ impl TerrainSpectrum {
     /// of the bins of `options`: it names the speed with the smallest covered share, the table's
     /// range (cycles/m), the spatial band the bins need (f/V) and the bins that get input (Hz),
     /// and counts the other speeds. Empty for a power law, for complete coverage, and for speeds
-    /// without any coverage (refused by [`crate::random::random_response`]).
+    /// without any coverage (refused by [`crate::random_response::random_response`]).
     pub fn coverage_warnings(&self, speeds_m_per_s: &[f64], options: &RandomOptions) -> Vec<Warning> {
         let partial: Vec<_> = speeds_m_per_s
             .iter()

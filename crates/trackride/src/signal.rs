@@ -18,7 +18,7 @@
 //!
 //! All results are deterministic (no threads, fixed operation order).
 
-use crate::linalg::C64;
+use crate::numeric::linalg::C64;
 use thiserror::Error;
 
 /// Why a transform or spectral estimate could not be computed.

@@ -8,7 +8,7 @@ use trackride::frequency::linearize::{LinearizationOptions, Linearizer};
 use trackride::frequency::{self, C64, InputPattern, SolveCause, SolveError};
 use trackride::modal::{self, ModalError};
 use trackride::model::{LinearDamping, ModelError, ModelKind, RideModel};
-use trackride::random::{self, RandomError, RandomLinearization, RandomOptions};
+use trackride::random_response::{self, RandomError, RandomLinearization, RandomOptions};
 use trackride::ride::quality::{QualityError, ride_quality};
 use trackride::study::sweep::{Design, Metric, Sweep, Variation};
 use trackride::terrain::spectrum::TerrainSpectrum;
@@ -30,7 +30,7 @@ fn options(linearization: RandomLinearization) -> RandomOptions {
 
 const READINGS: [RandomLinearization; 4] = [
     RandomLinearization::Statistical,
-    RandomLinearization::Harmonic { amplitude_m: random::HARMONIC_AMPLITUDE_M },
+    RandomLinearization::Harmonic { amplitude_m: random_response::HARMONIC_AMPLITUDE_M },
     RandomLinearization::Thesis,
     RandomLinearization::Linear(LinearDamping::Nominal),
 ];
@@ -199,11 +199,11 @@ fn impossible_speeds_are_refused_with_the_range() {
         (f64::NAN, "must be a finite number, got NaN km/h"),
         (f64::INFINITY, "must be a finite number, got inf km/h"),
     ] {
-        let e = random::random_response(&m, &pasture, kmh / 3.6, &o).unwrap_err();
+        let e = random_response::random_response(&m, &pasture, kmh / 3.6, &o).unwrap_err();
         assert!(matches!(e, RandomError::Invalid { option: "speed", .. }), "{kmh}: {e:?}");
         assert!(e.to_string().contains(expected), "{kmh}: {e}");
     }
-    assert!(random::check_speed_kmh(1000.0).is_ok() && random::check_speed_kmh(0.01).is_ok());
+    assert!(random_response::check_speed_kmh(1000.0).is_ok() && random_response::check_speed_kmh(0.01).is_ok());
     let q = ride_quality(&m, &pasture, 1000.0, &o, &[(0.1, 10.0)]).unwrap();
     assert!(q.total_w.is_finite());
 }
@@ -246,7 +246,7 @@ fn numbers_in_messages_are_compact() {
     assert_eq!(e.to_string(), "sample rate must be positive and finite, got 1234.57 Hz");
     let e = trackride::ride::RideError::Band { low_hz: 0.1 + 0.2, high_hz: 1.0 / 3.0 };
     assert_eq!(e.to_string(), "frequency band [0.3, 0.333333] Hz is empty or invalid");
-    let o: trackride::study::Override = "shock_absorbers[1].c1_ns_per_m=1e308".parse().unwrap();
+    let o: trackride::vehicle::Override = "shock_absorbers[1].c1_ns_per_m=1e308".parse().unwrap();
     assert_eq!(format!("{o:#}"), "shock_absorbers[1].c1_ns_per_m=1e308");
     assert!(format!("{o}").len() > 300, "the plain form stays the TOML value");
 }
@@ -262,7 +262,8 @@ fn the_per_bin_linearization_solves_at_every_bin() {
     let o = options(RandomLinearization::Thesis);
     for c in ["1e4", "2e4", "22520", "1e5", "1e6"] {
         let m = model(&[&format!("shock_absorbers[1].c1_ns_per_m={c}")], ModelKind::IV);
-        let r = random::random_response(&m, &pasture, 15.0 / 3.6, &o).unwrap_or_else(|e| panic!("c1 = {c}: {e}"));
+        let r =
+            random_response::random_response(&m, &pasture, 15.0 / 3.6, &o).unwrap_or_else(|e| panic!("c1 = {c}: {e}"));
         assert!(r.responses.iter().all(|q| q.iter().any(|z| z.norm() > 0.0)), "c1 = {c}: a zero response");
     }
 }

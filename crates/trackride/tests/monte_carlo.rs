@@ -3,7 +3,7 @@
 #![allow(clippy::unwrap_used, clippy::expect_used, missing_docs)]
 
 use trackride::model::{ModelKind, RideModel};
-use trackride::random::{RandomLinearization, RandomOptions};
+use trackride::random_response::{RandomLinearization, RandomOptions};
 use trackride::ride::monte_carlo::{MonteCarloOptions, PowerDensity, time_domain_power};
 use trackride::ride::quality::{RideQuality, ride_quality};
 use trackride::terrain::spectrum::TerrainSpectrum;
@@ -66,7 +66,7 @@ fn frequency_domain_against_direct_integration() {
     assert!(td.relative_standard_error < 0.03, "scatter {}", td.relative_standard_error);
     assert!(((td.welch_total_w - total) / total).abs() < 0.05, "filter {total} vs Welch {}", td.welch_total_w);
     let mut best = f64::INFINITY;
-    let harmonic = RandomLinearization::Harmonic { amplitude_m: trackride::random::HARMONIC_AMPLITUDE_M };
+    let harmonic = RandomLinearization::Harmonic { amplitude_m: trackride::random_response::HARMONIC_AMPLITUDE_M };
     for lin in [RandomLinearization::Thesis, harmonic, RandomLinearization::Statistical] {
         let fd =
             ride_quality(&m, &pasture, 15.0, &RandomOptions { linearization: lin, ..base }, &[(0.1, 20.0)]).unwrap();

@@ -8,9 +8,9 @@
 
 use std::f64::consts::TAU;
 
-use trackride::linalg::{self, Matrix};
 use trackride::modal::{self, Mode, ModeLabel};
 use trackride::model::{LinearDamping, ModelKind, OutputKind, RideModel};
+use trackride::numeric::linalg::{self, Matrix};
 use trackride::vehicle::{
     Driver, GuideWheel, GuideWheelRole, Hull, IdealizedSuspension, PRESETS, ShockAbsorber, Station, Track,
     TrackSegment, TrailingArm, Vehicle,

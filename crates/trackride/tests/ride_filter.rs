@@ -2,9 +2,10 @@
 //! the bilinear transform with prewarping.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
-use trackride::linalg::C64;
+use trackride::numeric::linalg::C64;
+use trackride::numeric::roots::polynomial_roots;
 use trackride::ride::RideError;
-use trackride::ride::filter::{AnalogFilter, AnalogSection, DigitalFilter, Prewarp, polynomial_roots};
+use trackride::ride::filter::{AnalogFilter, AnalogSection, DigitalFilter, Prewarp};
 
 fn close(a: C64, b: C64, tol: f64) -> bool {
     (a - b).norm() <= tol * b.norm().max(1.0)

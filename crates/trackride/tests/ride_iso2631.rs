@@ -83,8 +83,8 @@ mod ride {
         // Direct evaluation of the Annex A formulas, independent of the section representation.
         let annex_a = |w: Weighting, f: f64| {
             let p = w.parameters();
-            let s = trackride::linalg::C64::new(0.0, TAU * f);
-            let one = trackride::linalg::C64::new(1.0, 0.0);
+            let s = trackride::numeric::linalg::C64::new(0.0, TAU * f);
+            let one = trackride::numeric::linalg::C64::new(1.0, 0.0);
             let (w1, w2, w3, w4) = (TAU * p.f1_hz, TAU * p.f2_hz, TAU * p.f3_hz, TAU * p.f4_hz);
             let hh = one / (one + std::f64::consts::SQRT_2 * w1 / s + (w1 / s) * (w1 / s));
             let hl = one / (one + std::f64::consts::SQRT_2 * s / w2 + (s / w2) * (s / w2));

@@ -3,7 +3,7 @@
 #![allow(clippy::unwrap_used, clippy::expect_used, missing_docs)]
 
 use trackride::model::{LinearDamping, ModelKind, RideModel};
-use trackride::random::{RandomLinearization, RandomOptions};
+use trackride::random_response::{RandomLinearization, RandomOptions};
 use trackride::ride::limit::{PowerLimit, ride_limited_speed, total_power};
 use trackride::terrain::spectrum::TerrainSpectrum;
 use trackride::vehicle::Vehicle;

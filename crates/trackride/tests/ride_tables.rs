@@ -6,7 +6,7 @@ mod common;
 use common::{absorbed_power_deviation_classes, num, read_table, rel_err};
 use std::collections::HashMap;
 use trackride::model::{LinearDamping, ModelKind, RideModel};
-use trackride::random::{RandomLinearization, RandomOptions};
+use trackride::random_response::{RandomLinearization, RandomOptions};
 use trackride::ride::quality::ride_quality;
 use trackride::terrain::spectrum::TerrainSpectrum;
 use trackride::vehicle::Vehicle;
@@ -60,7 +60,7 @@ fn summary(label: &str, e: &[(String, String, f64)]) -> Vec<f64> {
 /// 1 inch. Not fitted to Chapter 5: 0.0254 m is the thesis-era unit harmonic amplitude, and
 /// Table 4.10's fit (0.0267 m) gives medians 25.7 / 8.0 / 9.1 / 6.3 % instead.
 const HARMONIC: RandomLinearization =
-    RandomLinearization::Harmonic { amplitude_m: trackride::random::HARMONIC_AMPLITUDE_M };
+    RandomLinearization::Harmonic { amplitude_m: trackride::random_response::HARMONIC_AMPLITUDE_M };
 
 /// Tables 5.2–5.5, all 192 entries, with the harmonic reading. Measured: medians 21.9 / 6.0 /
 /// 9.3 / 3.3 % (Tables 5.2 / 5.3 / 5.4 / 5.5), 123 of 192 within 10 %. Held: the medians; every
@@ -217,8 +217,11 @@ vp2_m_per_s = -1.0
     for j in 1..=200 {
         let f = 0.1 * j as f64;
         let w = std::f64::consts::TAU * f;
-        let h = trackride::linalg::C64::new(k, w * c) / trackride::linalg::C64::new(k - w * w * mass, w * c);
-        let filter = (trackride::linalg::C64::new(1.0, 0.0) + trackride::linalg::C64::from_polar(1.0, -w * tau)) * 0.5;
+        let h = trackride::numeric::linalg::C64::new(k, w * c)
+            / trackride::numeric::linalg::C64::new(k - w * w * mass, w * c);
+        let filter = (trackride::numeric::linalg::C64::new(1.0, 0.0)
+            + trackride::numeric::linalg::C64::from_polar(1.0, -w * tau))
+            * 0.5;
         let sa = h.norm_sqr() * filter.norm_sqr() * w.powi(4) * terrain.temporal_psd(f, speed);
         power +=
             trackride::ride::absorbed_power::coefficient(trackride::ride::absorbed_power::Axis::Vertical, f) * sa * 0.1;

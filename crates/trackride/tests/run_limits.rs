@@ -7,10 +7,9 @@
 use std::time::{Duration, Instant};
 use trackride::model::forces::{ForceLaws, FrictionLaw};
 use trackride::model::{ModelKind, OutputKind, RideModel};
-use trackride::random::RandomOptions;
+use trackride::random_response::RandomOptions;
 use trackride::ride::monte_carlo::{MonteCarloOptions, time_domain_power};
 use trackride::ride::quality::QualityError;
-use trackride::study::Override;
 use trackride::study::sweep::{Design, Metric, Sweep, Variation};
 use trackride::terrain::Terrain;
 use trackride::terrain::spectrum::TerrainSpectrum;
@@ -18,6 +17,7 @@ use trackride::transient::excitation::Excitation;
 use trackride::transient::harmonic::{HarmonicOptions, steady_state};
 use trackride::transient::integrate::Limits;
 use trackride::transient::{TransientError, TransientOptions, simulate, simulate_monitored};
+use trackride::vehicle::Override;
 use trackride::vehicle::Vehicle;
 
 /// Longest a stopped run may take (debug build, shared machine).
@@ -129,8 +129,12 @@ fn a_wall_clock_limit_stops_a_long_run_with_progress_reported() {
 fn normal_runs_are_unchanged() {
     let m = model_with(&[]);
     let ex = semicircle(&m);
-    let duration_s =
-        trackride::transient::study::crossing_duration(&m, &Terrain::Semicircle { height_m: 0.2032 }, 15.0 / 3.6, 3.0);
+    let duration_s = trackride::transient::crossing::crossing_duration(
+        &m,
+        &Terrain::Semicircle { height_m: 0.2032 },
+        15.0 / 3.6,
+        3.0,
+    );
     let base = TransientOptions { duration_s, ..TransientOptions::default() };
     let limited = simulate(&m, &ex, &base).unwrap();
     let free = simulate(&m, &ex, &TransientOptions { limits: Limits::none(), ..base }).unwrap();

@@ -3,9 +3,9 @@
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 use std::f64::consts::PI;
-use trackride::linalg::C64;
+use trackride::numeric::linalg::C64;
+use trackride::numeric::rng::SplitMix64;
 use trackride::signal::{SignalError, fft, hann, ifft, rfft, welch_csd, welch_psd};
-use trackride::terrain::synthesis::SplitMix64;
 
 fn dft(x: &[C64]) -> Vec<C64> {
     let n = x.len();

@@ -2,9 +2,10 @@
 //! spectrum over a band, the rms elevation matches ∫Φ dΩ, results are seeded and deterministic.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
+use trackride::numeric::rng::SplitMix64;
 use trackride::signal::welch_psd;
 use trackride::terrain::spectrum::{PowerLawSpectrum, TerrainSpectrum};
-use trackride::terrain::synthesis::{SplitMix64, SynthesisError, SynthesisOptions, synthesize, synthesize_profile};
+use trackride::terrain::synthesis::{SynthesisError, SynthesisOptions, synthesize, synthesize_profile};
 
 const SPACING: f64 = 0.05; // m: Nyquist 10 cycles/m
 const LENGTH: f64 = 1600.0; // m: 32 001 points, synthesis period 32 768 · 0.05 = 1638.4 m

@@ -379,7 +379,9 @@ fn damaged_first_row_is_refused_not_skipped() {
 fn a_spectrum_outside_the_analysed_band_is_refused() {
     use trackride::model::{LinearDamping, ModelKind, RideModel};
     use trackride::plausibility::WarningKind;
-    use trackride::random::{RandomError, RandomLinearization, RandomOptions, random_response, spectrum_coverage};
+    use trackride::random_response::{
+        RandomError, RandomLinearization, RandomOptions, random_response, spectrum_coverage,
+    };
     use trackride::ride::quality::{QualityError, ride_quality};
     let model = RideModel::new(&trackride::vehicle::Vehicle::load("m113a1").unwrap(), ModelKind::IV).unwrap();
     let options = RandomOptions {

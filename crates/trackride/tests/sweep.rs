@@ -2,7 +2,7 @@
 #![allow(clippy::unwrap_used, clippy::expect_used, missing_docs)]
 
 use trackride::model::{LinearDamping, ModelKind};
-use trackride::random::{RandomLinearization, RandomOptions};
+use trackride::random_response::{RandomLinearization, RandomOptions};
 use trackride::study::sweep::{Design, Metric, Sweep, Variation};
 use trackride::vehicle::Vehicle;
 

@@ -100,7 +100,8 @@ fn linear_time_domain_matches_the_frequency_response() {
         for p in &points {
             let h = frequency::in_phase_response(&lin, p.frequency_hz).unwrap();
             for (row, amp) in rows.iter().zip(&p.amplitude) {
-                let expected = row.iter().zip(&h).map(|(r, hj)| hj * *r).sum::<trackride::linalg::C64>().norm() * 0.01;
+                let expected =
+                    row.iter().zip(&h).map(|(r, hj)| hj * *r).sum::<trackride::numeric::linalg::C64>().norm() * 0.01;
                 let err = (amp - expected) / expected;
                 assert!(
                     err.abs() < 5e-3,
@@ -170,7 +171,7 @@ fn bad_options_are_clear_errors() {
 }
 
 fn driver_peak(vehicle: &str, kind: ModelKind, terrain: Terrain, speed_kmh: f64) -> (f64, f64, f64) {
-    use trackride::transient::study::cross_obstacle;
+    use trackride::transient::crossing::cross_obstacle;
     let m = model(vehicle, kind);
     let options = TransientOptions { laws: ForceLaws::thesis(), ..TransientOptions::default() };
     let (_, r) = cross_obstacle(&m, &terrain, speed_kmh / 3.6, &options).unwrap();
@@ -181,7 +182,7 @@ fn driver_peak(vehicle: &str, kind: ModelKind, terrain: Terrain, speed_kmh: f64)
 /// for every vehicle and model at 15 km/h (semicircles 20.32 → 30.49 cm, blocks 6.35 → 12.7 cm).
 #[test]
 fn larger_obstacles_give_larger_peaks() {
-    use trackride::transient::study::THESIS_BLOCK_LENGTH_M as L;
+    use trackride::transient::crossing::THESIS_BLOCK_LENGTH_M as L;
     for vehicle in PRESETS {
         for kind in ModelKind::ALL {
             let pairs = [

@@ -9,8 +9,8 @@ use std::collections::HashMap;
 use trackride::frequency::linearize::{LinearizationOptions, Linearizer, amplitude};
 use trackride::frequency::{self, InputPattern};
 use trackride::model::{ModelKind, OutputKind, RideModel};
-use trackride::study::Override;
 use trackride::thesis::{PEAK_TABLES, Verdict};
+use trackride::vehicle::Override;
 use trackride::vehicle::Vehicle;
 
 /// (response, low|high) → (peak value, peak frequency).

@@ -1,5 +1,5 @@
 //! Overrides of a field the selected model never reads are refused (a sweep over one would be
-//! silently flat). The rules (`trackride::study::overrides::unread_reason`) are checked against
+//! silently flat). The rules (`trackride::model::read_fields::unread_reason`) are checked against
 //! what the analyses actually do: every numeric field of the A1 is perturbed in turn, for each
 //! model, and the response (modes, linear and linearized frequency response of every output, a
 //! nonlinear transient over a semicircle and a block) must change exactly when the rules say the
@@ -9,12 +9,12 @@
 use trackride::frequency::linearize::{BumpStopTreatment, LinearizationOptions, Linearizer, amplitude};
 use trackride::frequency::{self, InputPattern};
 use trackride::modal;
+use trackride::model::read_fields::unread_reason;
 use trackride::model::{LinearDamping, LinkageReading, ModelKind, RideModel};
-use trackride::study::Override;
-use trackride::study::overrides::unread_reason;
 use trackride::terrain::Terrain;
 use trackride::transient::excitation::Excitation;
 use trackride::transient::{Record, TransientOptions, simulate};
+use trackride::vehicle::Override;
 use trackride::vehicle::Vehicle;
 
 /// Every float leaf of the description as an override path (1-based indices) and its value.

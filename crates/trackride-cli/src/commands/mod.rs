@@ -44,7 +44,7 @@ pub enum Range {
     Positive,
     /// Finite and not below zero.
     NonNegative,
-    /// A speed: [`trackride::random::MIN_SPEED_KMH`] ≤ V ≤ [`trackride::random::MAX_SPEED_KMH`] km/h.
+    /// A speed: [`trackride::random_response::MIN_SPEED_KMH`] ≤ V ≤ [`trackride::random_response::MAX_SPEED_KMH`] km/h.
     Speed,
 }
 
@@ -70,7 +70,7 @@ impl Number {
         Number { range: Range::NonNegative, unit }
     }
 
-    /// A speed in km/h, [`trackride::random::MIN_SPEED_KMH`] ≤ V ≤ [`trackride::random::MAX_SPEED_KMH`].
+    /// A speed in km/h, [`trackride::random_response::MIN_SPEED_KMH`] ≤ V ≤ [`trackride::random_response::MAX_SPEED_KMH`].
     pub fn speed() -> Self {
         Number { range: Range::Speed, unit: "km/h" }
     }
@@ -87,7 +87,7 @@ impl Number {
         let reason = match self.range {
             Range::Positive => (x <= 0.0).then(|| format!("must be positive, got {}{unit}", compact(x))),
             Range::NonNegative => (x < 0.0).then(|| format!("must not be negative, got {}{unit}", compact(x))),
-            Range::Speed => trackride::random::check_speed_kmh(x).err(),
+            Range::Speed => trackride::random_response::check_speed_kmh(x).err(),
         };
         match reason {
             Some(r) => Err(format!("{flag} {r}")),
@@ -118,10 +118,11 @@ pub fn check_linearized_friction_band(band: f64) -> Result<(), CliError> {
 }
 
 /// Checks every speed (km/h) of the flag `flag` (e.g. `--speeds`): finite, positive and at most
-/// [`trackride::random::MAX_SPEED_KMH`] (bad input, exit 2, otherwise).
+/// [`trackride::random_response::MAX_SPEED_KMH`] (bad input, exit 2, otherwise).
 pub fn check_speeds(flag: &str, speeds: &[f64]) -> Result<(), CliError> {
     for &v in speeds {
-        trackride::random::check_speed_kmh(v).map_err(|r| CliError::BadInput(format!("{flag}: a speed {r}")))?;
+        trackride::random_response::check_speed_kmh(v)
+            .map_err(|r| CliError::BadInput(format!("{flag}: a speed {r}")))?;
     }
     Ok(())
 }
@@ -154,7 +155,7 @@ pub fn linear_model(
     damping: LinearDamping,
 ) -> Result<trackride::model::LinearModel, CliError> {
     let lin = model.linear(damping);
-    let bad = |m: &trackride::linalg::Matrix| m.iter().any(|x| !x.is_finite());
+    let bad = |m: &trackride::numeric::linalg::Matrix| m.iter().any(|x| !x.is_finite());
     if bad(&lin.damping) {
         return Err(CliError::BadInput(match damping {
             LinearDamping::Constant(c) => format!(
@@ -303,12 +304,15 @@ impl RunProgress {
 }
 
 /// Parses `--set FIELD=VALUE`.
-pub fn parse_override(s: &str) -> Result<trackride::study::Override, String> {
-    s.parse().map_err(|e: trackride::study::OverrideError| e.to_string())
+pub fn parse_override(s: &str) -> Result<trackride::vehicle::Override, String> {
+    s.parse().map_err(|e: trackride::vehicle::OverrideError| e.to_string())
 }
 
 /// Loads a vehicle (preset or file) and applies the `--set` overrides.
-pub fn load_vehicle(name: &str, sets: &[trackride::study::Override]) -> Result<trackride::vehicle::Vehicle, CliError> {
+pub fn load_vehicle(
+    name: &str,
+    sets: &[trackride::vehicle::Override],
+) -> Result<trackride::vehicle::Vehicle, CliError> {
     crate::inputs::register_name(name);
     let vehicle = trackride::vehicle::Vehicle::load(name)?;
     let vehicle = if sets.is_empty() {
@@ -333,7 +337,7 @@ pub struct ModelArgs {
     /// `stations[*].trailing_arm.k_theta_nm_per_rad=9000` or `shock_absorbers[1].stations=[1,2,4,5]`.
     /// A field the model never reads is refused (naming the field it reads).
     #[arg(long = "set", value_parser = parse_override)]
-    pub sets: Vec<trackride::study::Override>,
+    pub sets: Vec<trackride::vehicle::Override>,
     /// How the trailing arms' shock absorbers stroke (Models III/IV): `physical` (one lever about
     /// the torsion bar) or `thesis` (a reading of the thesis's published numbers, not physics:
     /// see docs/thesis-reading.md#damper-lever).
@@ -351,7 +355,7 @@ impl ModelArgs {
     /// others and prints the vehicle's warnings.
     pub fn load_vehicle(&self) -> Result<trackride::vehicle::Vehicle, CliError> {
         let base = trackride::vehicle::Vehicle::load(&self.vehicle)?;
-        trackride::study::overrides::check_read_by(&self.sets, &base, self.model, self.linkage_reading)
+        trackride::model::read_fields::check_read_by(&self.sets, &base, self.model, self.linkage_reading)
             .map_err(|e| CliError::BadInput(e.to_string()))?;
         load_vehicle(&self.vehicle, &self.sets)
     }

@@ -18,12 +18,12 @@ use trackride::model::OutputKind;
 use trackride::model::forces::ForceLaws;
 use trackride::model::forces::{Contact, DamperLaw, FrictionLaw};
 use trackride::model::{ModelKind, RideModel};
-use trackride::random::{HARMONIC_AMPLITUDE_M, RandomLinearization, RandomOptions};
+use trackride::random_response::{HARMONIC_AMPLITUDE_M, RandomLinearization, RandomOptions};
 use trackride::ride::absorbed_power::Axis as SeatAxis;
 use trackride::ride::iso2631::Weighting;
 use trackride::ride::record::{AxisEvaluation, evaluate_axis};
+use trackride::transient::crossing::{ObstacleResponse, THESIS_BLOCK_LENGTH_M, cross_obstacle, thesis_obstacles};
 use trackride::transient::harmonic::{HarmonicOptions, steady_state};
-use trackride::transient::study::{ObstacleResponse, THESIS_BLOCK_LENGTH_M, cross_obstacle, thesis_obstacles};
 use trackride::transient::{TransientOptions, TransientResult};
 use trackride::vehicle::Vehicle;
 

@@ -8,7 +8,7 @@ use crate::plot::{Axis, Chart, Series, Style};
 use crate::run_info::RunInfo;
 use trackride::frequency::linearize::LinearizationOptions;
 use trackride::model::{LinearDamping, OutputKind};
-use trackride::random::{HARMONIC_AMPLITUDE_M, RandomLinearization, RandomOptions, random_response};
+use trackride::random_response::{HARMONIC_AMPLITUDE_M, RandomLinearization, RandomOptions, random_response};
 use trackride::ride::quality::{RideQuality, ride_quality};
 use trackride::terrain::spectrum::{NAMES, TerrainSpectrum};
 
@@ -139,10 +139,13 @@ pub fn check_coverage(
 ) -> Result<(), CliError> {
     let speeds: Vec<f64> = speeds_kmh.iter().map(|v| v / 3.6).collect();
     for &v in &speeds {
-        if let Some(c) = trackride::random::spectrum_coverage(spectrum, v, options)
+        if let Some(c) = trackride::random_response::spectrum_coverage(spectrum, v, options)
             && c.covered_hz.is_none()
         {
-            return Err(bad(format!("terrain {name}: {}", trackride::random::RandomError::OutsideSpectrum(c))));
+            return Err(bad(format!(
+                "terrain {name}: {}",
+                trackride::random_response::RandomError::OutsideSpectrum(c)
+            )));
         }
     }
     crate::warn::print(&format!("terrain `{name}`: "), &spectrum.coverage_warnings(&speeds, options));
@@ -228,7 +231,7 @@ impl RandomArgs {
         };
         let reading = match (self.linearization, self.amplitude_m) {
             (LinearizationChoice::Harmonic, a) => {
-                format!("harmonic, amplitude {} m", a.unwrap_or(trackride::random::HARMONIC_AMPLITUDE_M))
+                format!("harmonic, amplitude {} m", a.unwrap_or(trackride::random_response::HARMONIC_AMPLITUDE_M))
             }
             (c, _) => format!("{c:?}").to_lowercase(),
         };

@@ -11,15 +11,15 @@ use std::collections::BTreeMap;
 use std::path::PathBuf;
 use trackride::frequency::linearize::LinearizationOptions;
 use trackride::model::LinkageReading;
-use trackride::random::RandomLinearization;
-use trackride::random::RandomOptions;
+use trackride::random_response::RandomLinearization;
+use trackride::random_response::RandomOptions;
 use trackride::ride::limit::{DEFAULT_LIMIT_W, LimitWindow, PowerLimit, RideLimit, RoughnessPoint, ride_limit_curve};
 use trackride::ride::monte_carlo::{MonteCarlo, MonteCarloOptions, TimeDomainPower, time_domain_power_monitored};
 use trackride::ride::quality::{RideQuality, ride_quality};
-use trackride::study::OverrideError;
 use trackride::study::sweep::{Design, Metric, Sweep, Variation};
 use trackride::terrain::spectrum::TerrainSpectrum;
 use trackride::terrain::synthesis::{SynthesisOptions, synthesize};
+use trackride::vehicle::OverrideError;
 
 use super::ride::{LinearizationChoice, terrain};
 
@@ -117,14 +117,14 @@ pub struct SweepArgs {
 fn fingerprint(
     command: &str,
     sweep: &Sweep,
-    overrides: &[trackride::study::Override],
+    overrides: &[trackride::vehicle::Override],
     reading: LinkageReading,
 ) -> Result<String, CliError> {
     use std::fmt::Write;
     let vehicle = toml::to_string(&sweep.vehicle)
         .map_err(|e| CliError::Failure(format!("cannot describe the vehicle for the sweep's fingerprint: {e}")))?;
     let mut spec = format!("trackride {} {command}\n[vehicle]\n{vehicle}\n[sweep]\n", crate::run_info::VERSION);
-    let list = |o: &[trackride::study::Override]| o.iter().map(|o| o.to_string()).collect::<Vec<_>>();
+    let list = |o: &[trackride::vehicle::Override]| o.iter().map(|o| o.to_string()).collect::<Vec<_>>();
     let _ = writeln!(spec, "overrides {:?}", list(overrides));
     let _ = writeln!(spec, "model {} linkage {reading}", sweep.model);
     for c in &sweep.configurations {
@@ -320,7 +320,7 @@ fn validate(sweep: &Sweep) -> CliResult {
             // A range of one value: an impossible value fails every case.
             let constant = v.from == v.to || (sweep.design == Design::Grid && v.count == 1);
             for x in [v.from, v.to] {
-                let o = trackride::study::Override::number(&v.field, x).map_err(|e| bad(e.to_string()))?;
+                let o = trackride::vehicle::Override::number(&v.field, x).map_err(|e| bad(e.to_string()))?;
                 match vehicle.with_overrides(std::slice::from_ref(&o)) {
                     Ok(_) => {}
                     Err(e @ OverrideError::Invalid { .. }) if constant => {
@@ -422,11 +422,11 @@ fn check_fields_read(sweep: &Sweep) -> CliResult {
     let varied = sweep
         .variations
         .iter()
-        .map(|v| trackride::study::Override::number(&v.field, v.from))
+        .map(|v| trackride::vehicle::Override::number(&v.field, v.from))
         .collect::<Result<Vec<_>, _>>()
         .map_err(|e| bad(e.to_string()))?;
     let set = sweep.configurations.iter().flat_map(|c| c.overrides.iter().cloned());
-    let all: Vec<trackride::study::Override> = varied.into_iter().chain(set).collect();
+    let all: Vec<trackride::vehicle::Override> = varied.into_iter().chain(set).collect();
     let time_domain_only = sweep.metrics.iter().all(|m| matches!(m, Metric::PeakDriverAcc | Metric::DriverVdv));
     for o in all.iter().filter(|o| o.keys().last() == Some(&"vp2_m_per_s")) {
         if !time_domain_only {
@@ -436,7 +436,7 @@ fn check_fields_read(sweep: &Sweep) -> CliResult {
             );
         }
     }
-    trackride::study::overrides::check_read_by(
+    trackride::model::read_fields::check_read_by(
         &all,
         &sweep.vehicle,
         sweep.model,

@@ -11,11 +11,11 @@ use trackride::model::RideModel;
 use trackride::model::forces::Contact;
 use trackride::ride::record::{AxisEvaluation, SeatEvaluation, evaluate_seat};
 use trackride::terrain::{Profile, Terrain};
+use trackride::transient::crossing::{LEAD_IN_M, crossing_duration};
 use trackride::transient::excitation::Excitation;
 use trackride::transient::integrate::Limits;
 use trackride::transient::integrate::Method;
 use trackride::transient::stiffness::{count, short};
-use trackride::transient::study::{LEAD_IN_M, crossing_duration};
 use trackride::transient::{MAX_SAMPLES, TransientOptions, TransientResult, channel_names, simulate_monitored};
 
 /// `--obstacle`.

@@ -3,9 +3,9 @@
 
 pub mod linearize;
 
-pub use crate::linalg::C64;
-use crate::linalg::{self, CMatrix, Matrix};
 use crate::model::LinearModel;
+pub use crate::numeric::linalg::C64;
+use crate::numeric::linalg::{self, CMatrix, Matrix};
 
 /// Dynamic stiffness K − ω²M + jωC at `frequency_hz`.
 pub fn dynamic_stiffness(model: &LinearModel, frequency_hz: f64) -> CMatrix {

@@ -9,7 +9,7 @@
 
 use super::RideModel;
 use super::element::ElementKind;
-use crate::linalg;
+use crate::numeric::linalg;
 use crate::vehicle::ShockAbsorber;
 use serde::{Deserialize, Serialize};
 
@@ -161,9 +161,9 @@ pub fn bump_stop_force(clearance: f64, rate: f64, deflection: f64) -> f64 {
     if deflection.abs() > clearance { rate * (deflection - clearance * deflection.signum()) } else { 0.0 }
 }
 
-/// Largest number of coordinates (2 + stations) the time-domain model handles; the vehicle
-/// validation limits stations to `MAX_DOF − 2`.
-pub const MAX_DOF: usize = 64;
+/// Largest number of coordinates (hull bounce and pitch + one per station) the time-domain
+/// model handles: 2 + [`crate::vehicle::MAX_STATIONS`].
+pub const MAX_DOF: usize = 2 + crate::vehicle::MAX_STATIONS;
 
 /// One element compiled for fast evaluation: sparse row and its law.
 #[derive(Debug, Clone)]

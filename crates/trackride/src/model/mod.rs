@@ -25,13 +25,14 @@ pub mod element;
 pub mod forces;
 mod kinematics;
 pub mod outputs;
+pub mod read_fields;
 mod statics;
 
 pub use kinematics::{LinkageReading, Suspension};
 pub use outputs::{OutputKind, OutputMap};
 pub use statics::StaticEquilibrium;
 
-use crate::linalg::Matrix;
+use crate::numeric::linalg::Matrix;
 use crate::vehicle::Vehicle;
 use element::{Element, ElementKind};
 use serde::{Deserialize, Serialize};

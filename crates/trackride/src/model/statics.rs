@@ -13,7 +13,7 @@
 
 use super::element::ElementKind;
 use super::{ModelError, RideModel};
-use crate::linalg;
+use crate::numeric::linalg;
 use serde::Serialize;
 
 /// The static state of a model (all forces and deflections whole-vehicle unless noted).

@@ -48,9 +48,9 @@
 //! within 0.03 % below 5 Hz (measured in the tests). The deviation is the warping of the frequency axis:
 //! δK/K ≈ (d ln K/d ln f)·(π²/3)(f² − f_p²)/f_s².
 
-use super::filter::{self, AnalogFilter, DigitalFilter, Prewarp};
+use super::filter::{AnalogFilter, DigitalFilter, Prewarp};
 use super::{RideError, UniformPsd};
-use crate::linalg::C64;
+use crate::numeric::linalg::C64;
 use std::f64::consts::TAU;
 
 /// Direction of seat vibration.
@@ -124,7 +124,7 @@ impl BodyModel {
     pub fn apparent_mass(&self, frequency_hz: f64) -> C64 {
         let w = TAU * frequency_hz;
         let x = w * w;
-        let p = filter::polynomial_value;
+        let p = crate::numeric::roots::polynomial_value;
         let num = C64::new(p(self.f1, x), w * p(self.f2, x));
         let den = C64::new(p(self.f3, x), w * p(self.f4, x));
         num / den * self.static_mass()
@@ -135,7 +135,7 @@ impl BodyModel {
     pub fn coefficient(&self, frequency_hz: f64) -> f64 {
         let w = TAU * frequency_hz;
         let x = w * w;
-        let p = filter::polynomial_value;
+        let p = crate::numeric::roots::polynomial_value;
         let (f1, f2, f3, f4) = (p(self.f1, x), p(self.f2, x), p(self.f3, x), p(self.f4, x));
         self.static_mass() * (f1 * f4 - f2 * f3) / (f3 * f3 + x * f4 * f4)
     }
@@ -173,8 +173,10 @@ impl BodyModel {
         for (k, a) in f4s.iter().enumerate() {
             den[k + 1] += a;
         }
-        let poles: Vec<C64> =
-            filter::polynomial_roots(&den).into_iter().map(|p| if p.re > 0.0 { -p.conj() } else { p }).collect();
+        let poles: Vec<C64> = crate::numeric::roots::polynomial_roots(&den)
+            .into_iter()
+            .map(|p| if p.re > 0.0 { -p.conj() } else { p })
+            .collect();
         // Zeros: roots of the numerator in x = ω², mapped to s = −√(−x) (left half plane).
         // Its constant term F₁(0)F₄(0) − F₂(0)F₃(0) cancels (K(0) = 0); clear rounding residue.
         let mut num = self.numerator_polynomial();
@@ -182,7 +184,7 @@ impl BodyModel {
         if num[0].abs() <= 1e-12 * cancelling {
             num[0] = 0.0;
         }
-        let zeros: Vec<C64> = filter::polynomial_roots(&num)
+        let zeros: Vec<C64> = crate::numeric::roots::polynomial_roots(&num)
             .into_iter()
             .flat_map(|x| {
                 if x.norm() == 0.0 {

@@ -34,7 +34,7 @@
 use super::absorbed_power::mean_after;
 use super::filter::{AnalogFilter, AnalogSection, DigitalFilter, Prewarp};
 use super::{RideError, UniformPsd};
-use crate::linalg::C64;
+use crate::numeric::linalg::C64;
 use std::f64::consts::{SQRT_2, TAU};
 
 /// The ISO 2631-1 principal weightings implemented here.

@@ -6,7 +6,7 @@
 use super::quality::{QualityError, ride_quality};
 use crate::model::RideModel;
 use crate::numbers::compact;
-use crate::random::{RandomError, RandomOptions};
+use crate::random_response::{RandomError, RandomOptions};
 use crate::terrain::spectrum::TerrainSpectrum;
 use serde::Serialize;
 

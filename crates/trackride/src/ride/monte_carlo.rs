@@ -17,7 +17,7 @@ use crate::frequency::linearize::LinearizationOptions;
 use crate::model::RideModel;
 use crate::model::element::ElementKind;
 use crate::model::forces::{Contact, DamperLaw, ForceLaws, FrictionLaw};
-use crate::random::RandomOptions;
+use crate::random_response::RandomOptions;
 use crate::signal::welch_psd;
 use crate::terrain::Terrain;
 use crate::terrain::spectrum::TerrainSpectrum;

@@ -5,7 +5,7 @@ use super::absorbed_power::{Axis, average_power};
 use super::iso2631::{Weighting, weighted_rms_from_psd};
 use super::{RideError, UniformPsd};
 use crate::model::{OutputKind, RideModel};
-use crate::random::{RandomError, RandomOptions, RandomResponse, random_response};
+use crate::random_response::{RandomError, RandomOptions, RandomResponse, random_response};
 use crate::terrain::spectrum::TerrainSpectrum;
 use serde::Serialize;
 

@@ -21,10 +21,10 @@
 //! set = ["shock_absorbers[1].stations=[1,3,5]"]
 //! ```
 
-use super::overrides::Override;
 use super::sweep::{Configuration, Design, Metric, Sweep, Variation};
 use crate::model::{LinearDamping, ModelKind};
-use crate::random::{RandomLinearization, RandomOptions};
+use crate::random_response::{RandomLinearization, RandomOptions};
+use crate::vehicle::Override;
 use crate::vehicle::Vehicle;
 use serde::Deserialize;
 
@@ -160,7 +160,7 @@ impl StudyFile {
             .collect::<Result<Vec<_>, String>>()?;
         let linearization = match self.linearization.as_str() {
             "thesis" => RandomLinearization::Thesis,
-            "harmonic" => RandomLinearization::Harmonic { amplitude_m: crate::random::HARMONIC_AMPLITUDE_M },
+            "harmonic" => RandomLinearization::Harmonic { amplitude_m: crate::random_response::HARMONIC_AMPLITUDE_M },
             "statistical" => RandomLinearization::Statistical,
             "linear" => RandomLinearization::Linear(LinearDamping::Nominal),
             other => return Err(format!("linearization `{other}`: use statistical, harmonic, thesis or linear")),

@@ -1,7 +1,4 @@
-//! Studies: parameter overrides for sensitivity work, sweeps and design studies.
+//! Studies: sweeps over parameters and speeds, and design-study files.
 
 pub mod definition;
-pub mod overrides;
 pub mod sweep;
-
-pub use overrides::{Override, OverrideError};

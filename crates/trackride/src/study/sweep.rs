@@ -8,18 +8,18 @@
 //! A case that fails (invalid parameters, a diverging run) records its error and the sweep
 //! goes on.
 
-use super::overrides::Override;
 use crate::modal::{self, ModeLabel};
 use crate::model::forces::ForceLaws;
 use crate::model::{LinearDamping, ModelKind, RideModel};
-use crate::random::RandomOptions;
+use crate::numeric::rng::SplitMix64;
+use crate::random_response::RandomOptions;
 use crate::ride::iso2631::{Weighting, WeightingFilter, vibration_dose_value};
 use crate::ride::quality::ride_quality;
 use crate::terrain::Terrain;
 use crate::terrain::spectrum::TerrainSpectrum;
-use crate::terrain::synthesis::SplitMix64;
 use crate::transient::TransientOptions;
-use crate::transient::study::cross_obstacle;
+use crate::transient::crossing::cross_obstacle;
+use crate::vehicle::Override;
 use crate::vehicle::Vehicle;
 use rayon::prelude::*;
 use serde::Serialize;
@@ -483,7 +483,7 @@ impl Sweep {
     }
 
     fn evaluate(&self, case: &Case) -> Result<Vec<Option<f64>>, String> {
-        crate::random::check_speed_kmh(case.speed_kmh).map_err(|r| format!("speed: {r}"))?;
+        crate::random_response::check_speed_kmh(case.speed_kmh).map_err(|r| format!("speed: {r}"))?;
         let fixed: Vec<Override> = self
             .configurations
             .iter()

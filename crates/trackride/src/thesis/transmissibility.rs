@@ -8,7 +8,7 @@ use super::{Comparison, LINKAGE_READINGS, Statistics, TableComparison, judge, st
 use crate::frequency::linearize::{LinearizationOptions, Linearizer};
 use crate::frequency::{self, InputPattern};
 use crate::model::{LinearDamping, LinkageReading, ModelKind, OutputKind, RideModel};
-use crate::study::Override;
+use crate::vehicle::Override;
 use crate::vehicle::Vehicle;
 use rayon::prelude::*;
 use std::collections::HashMap;

@@ -12,9 +12,9 @@ use super::excitation::Excitation;
 use super::integrate::{self, Halt, Limits, Method};
 use super::{Motion, TransientError, diagnose, halt_error, rk4_stable_step};
 use crate::frequency;
-use crate::linalg;
 use crate::model::forces::{ForceLaws, NonlinearModel};
 use crate::model::{LinearDamping, RideModel};
+use crate::numeric::linalg;
 use rayon::prelude::*;
 use serde::Serialize;
 

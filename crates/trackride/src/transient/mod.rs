@@ -6,16 +6,16 @@
 //! nose-up); terrain heights positive up; element forces per side (one wheel unit), compression
 //! positive, including the static preload where there is one.
 
+pub mod crossing;
 pub mod excitation;
 pub mod harmonic;
 pub mod integrate;
 pub mod stiffness;
-pub mod study;
 
-use crate::linalg;
 use crate::model::RideModel;
 use crate::model::element::ElementKind;
 use crate::model::forces::{ElementForces, ForceLaws, NonlinearModel};
+use crate::numeric::linalg;
 use excitation::Excitation;
 use integrate::{Halt, Limits, Method, Monitor, OdeSystem, Progress, Schedule, Stats};
 use serde::Serialize;

@@ -13,10 +13,10 @@
 //! modes); [`super::rk4_stable_step`] gives the exact stability limit of the stiffest linear
 //! state.
 
-use crate::linalg;
 use crate::model::RideModel;
 use crate::model::element::ElementKind;
 use crate::model::forces::{DamperLaw, ForceLaws, FrictionLaw};
+use crate::numeric::linalg;
 use serde::Serialize;
 use std::fmt;
 

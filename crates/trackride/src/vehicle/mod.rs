@@ -25,15 +25,21 @@
 
 pub(crate) mod error;
 pub mod geometry;
+pub mod overrides;
 mod presets;
 mod source_map;
 mod validate;
 
 pub use error::VehicleError;
+pub use overrides::{Override, OverrideError};
 pub use presets::{PRESETS, Preset, preset, preset_names};
 
 use serde::{Deserialize, Serialize};
 use std::path::Path;
+
+/// Largest number of road-wheel stations a vehicle may have (the models' state buffers hold
+/// 2 + this many coordinates).
+pub const MAX_STATIONS: usize = 62;
 
 /// A complete in-plane vehicle description (the root of a vehicle TOML file).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

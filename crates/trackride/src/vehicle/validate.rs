@@ -89,7 +89,7 @@ pub(crate) fn validate(v: &Vehicle) -> Check {
             format!("a vehicle needs at least 2 road-wheel stations, got {}", v.stations.len()),
         ));
     }
-    let most = crate::model::forces::MAX_DOF - 2;
+    let most = super::MAX_STATIONS;
     if v.stations.len() > most {
         return Err(Issue::new(
             vec![Key("stations")],

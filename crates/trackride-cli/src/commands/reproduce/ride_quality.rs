@@ -18,7 +18,7 @@ use crate::reference::{KNOWN_DEVIATIONS_ABSORBED_POWER, TABLES_5_2_TO_5_5};
 use rayon::prelude::*;
 use std::collections::HashMap;
 use trackride::model::{LinearDamping, ModelKind};
-use trackride::random::{RandomLinearization, RandomOptions};
+use trackride::random_response::{RandomLinearization, RandomOptions};
 use trackride::ride::limit::{DEFAULT_LIMIT_W, PowerLimit, RoughnessPoint, ride_limit_curve};
 use trackride::ride::quality::{BandPower, RideQuality, ride_quality};
 use trackride::terrain::spectrum::TerrainSpectrum;

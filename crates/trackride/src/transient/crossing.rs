@@ -1,4 +1,4 @@
-//! Obstacle studies: the thesis's transient cases (§4.5.3–4.5.4) run with an automatic
+//! Obstacle crossings: the thesis's transient cases (§4.5.3–4.5.4) run with an automatic
 //! duration, reduced to peak and rms accelerations at the hull c.g. and the driver's seat.
 
 use super::excitation::Excitation;

@@ -1,0 +1,8 @@
+//! The numerical kernels the physics modules share: the linear-algebra wrapper (the one place
+//! that touches nalgebra), the seeded random generator, polynomial roots and the Anderson
+//! acceleration of fixed-point iterations.
+
+pub(crate) mod anderson;
+pub mod linalg;
+pub mod rng;
+pub mod roots;
