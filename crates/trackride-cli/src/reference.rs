@@ -16,7 +16,7 @@ macro_rules! table {
     ($file:literal) => {
         ReferenceTable {
             file: $file,
-            text: include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/../../tests/data/", $file)),
+            text: include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/../trackride/tests/data/", $file)),
         }
     };
 }

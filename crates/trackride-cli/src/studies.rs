@@ -3,7 +3,7 @@
 
 macro_rules! study {
     ($file:literal) => {
-        ($file, include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/../../studies/", $file)))
+        ($file, include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/../trackride/studies/", $file)))
     };
 }
 

@@ -1064,7 +1064,7 @@ fn unit_mistakes_are_warned_about() {
     assert!(stderr(&out).contains("stations[1].trailing_arm.a_t_m = 1577 m"), "{}", stderr(&out));
 
     // The user spectrum of tests/data in cm³ (×1e6).
-    let data = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../tests/data/terrain_user_spectrum.csv");
+    let data = Path::new(env!("CARGO_MANIFEST_DIR")).join("../trackride/tests/data/terrain_user_spectrum.csv");
     let scaled: String = std::fs::read_to_string(data)
         .unwrap()
         .lines()

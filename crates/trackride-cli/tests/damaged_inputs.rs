@@ -18,7 +18,7 @@ const LIMIT: Duration = Duration::from_secs(20);
 
 /// The corpus directory `kind` (`profiles`, `spectra`).
 fn corpus(kind: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../tests/data/damaged").join(kind)
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../trackride/tests/data/damaged").join(kind)
 }
 
 /// What a run must give.

@@ -77,8 +77,11 @@ fn terrain_synth_over_its_spectrum_is_refused() {
     let dir = scratch("input_as_output_synth");
     // terrain synth over its spectrum file.
     let spectrum = dir.join("spectrum.csv");
-    std::fs::copy(Path::new(env!("CARGO_MANIFEST_DIR")).join("../../tests/data/terrain_user_spectrum.csv"), &spectrum)
-        .unwrap();
+    std::fs::copy(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../trackride/tests/data/terrain_user_spectrum.csv"),
+        &spectrum,
+    )
+    .unwrap();
     let before = std::fs::read(&spectrum).unwrap();
     let e = refused(&["terrain", "synth", s(&spectrum), "--length", "60", "--out", s(&spectrum)]);
     assert!(e.contains("spectrum.csv"), "{e}");

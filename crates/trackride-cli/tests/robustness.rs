@@ -496,11 +496,13 @@ fn mutated_profiles() {
 /// Mutated roughness spectra (the pasture table written as a file) through `ride` and `psd`.
 #[test]
 fn mutated_spectra() {
-    let clean =
-        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../tests/data/damaged/spectra/bom.csv"))
-            .unwrap()
-            .trim_start_matches('\u{feff}')
-            .to_string();
+    let clean = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../trackride/tests/data/damaged/spectra/bom.csv"
+    ))
+    .unwrap()
+    .trim_start_matches('\u{feff}')
+    .to_string();
     let strategy = (prop::collection::vec(edit(), 1..=3), 0usize..4, any::<bool>());
     runner(3)
         .run(&strategy, |(edits, model, psd)| {

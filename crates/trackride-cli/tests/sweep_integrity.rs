@@ -391,7 +391,7 @@ fn specifications_whose_cases_would_all_fail_are_refused_before_running() {
         a.extend(more.iter().map(|x| x.to_string()));
         a
     };
-    let spectrum = concat!(env!("CARGO_MANIFEST_DIR"), "/../../tests/data/terrain_user_spectrum.csv");
+    let spectrum = concat!(env!("CARGO_MANIFEST_DIR"), "/../trackride/tests/data/terrain_user_spectrum.csv");
     let mut cases: Vec<(Vec<String>, &str)> = vec![
         (sweep("c=1:2:3", &[]), "varied field c = 1 does not apply to the base vehicle"),
         (sweep("shock_absorbers[7].c1_ns_per_m=1:2:2", &[]), "shock_absorbers[7].c1_ns_per_m"),

@@ -10,7 +10,7 @@ use trackride::model::{LinearDamping, ModelKind, RideModel};
 use trackride::vehicle::{PRESETS, Vehicle, VehicleError, preset, preset_names};
 
 fn bad_dir() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../tests/data/bad_vehicles")
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data/bad_vehicles")
 }
 
 /// 1-based number of the `nth` (1-based) line of `text` containing `needle` (comment lines

@@ -14,10 +14,7 @@ pub struct ReferenceTable {
 
 macro_rules! table {
     ($file:literal) => {
-        ReferenceTable {
-            file: $file,
-            text: include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/../../tests/data/", $file)),
-        }
+        ReferenceTable { file: $file, text: include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/", $file)) }
     };
 }
 

@@ -16,17 +16,17 @@ pub const PRESETS: [Preset; 3] = [
     Preset {
         name: "m113a1",
         file: "vehicles/m113a1.toml",
-        toml: include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/../../vehicles/m113a1.toml")),
+        toml: include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/vehicles/m113a1.toml")),
     },
     Preset {
         name: "m113a2",
         file: "vehicles/m113a2.toml",
-        toml: include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/../../vehicles/m113a2.toml")),
+        toml: include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/vehicles/m113a2.toml")),
     },
     Preset {
         name: "m113a1half",
         file: "vehicles/m113a1half.toml",
-        toml: include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/../../vehicles/m113a1half.toml")),
+        toml: include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/vehicles/m113a1half.toml")),
     },
 ];
 

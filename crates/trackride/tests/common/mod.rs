@@ -7,7 +7,7 @@ use std::path::PathBuf;
 
 /// Path of a file in the workspace's `tests/data/`.
 pub fn data_path(name: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../tests/data").join(name)
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data").join(name)
 }
 
 /// Rows of a CSV table with `#` comment lines, as header → value maps.
