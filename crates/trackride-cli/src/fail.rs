@@ -101,3 +101,47 @@ impl From<ModalError> for CliError {
 
 /// Result of a command.
 pub type CliResult = Result<(), CliError>;
+
+impl From<trackride::ParseError> for CliError {
+    /// An unknown name or malformed value: bad input, exit 2.
+    fn from(e: trackride::ParseError) -> Self {
+        CliError::BadInput(e.to_string())
+    }
+}
+
+impl From<trackride::model::OutputError> for CliError {
+    /// An output the model does not have: bad input, exit 2.
+    fn from(e: trackride::model::OutputError) -> Self {
+        CliError::BadInput(e.to_string())
+    }
+}
+
+impl From<trackride::study::StudyError> for CliError {
+    /// An impossible study is bad input (exit 2); a case whose metric came out non-finite or
+    /// whose run lacks a record, a failure (exit 1).
+    fn from(e: trackride::study::StudyError) -> Self {
+        use trackride::study::StudyError as S;
+        match e {
+            S::NotFinite { .. } | S::MissingRecord { .. } => CliError::Failure(e.to_string()),
+            _ => CliError::BadInput(e.to_string()),
+        }
+    }
+}
+
+impl From<trackride::Error> for CliError {
+    /// Each module's error keeps its own mapping to an exit code; descriptions, names, files,
+    /// terrains and options a user gave are bad input (exit 2).
+    fn from(e: trackride::Error) -> Self {
+        use trackride::Error as E;
+        match e {
+            E::Model(e) => e.into(),
+            E::Modal(e) => e.into(),
+            E::Solve(e) => e.into(),
+            E::Transient(e) => e.into(),
+            E::Random(e) => e.into(),
+            E::Quality(e) => e.into(),
+            E::Study(e) => e.into(),
+            other => CliError::BadInput(other.to_string()),
+        }
+    }
+}

@@ -17,6 +17,7 @@
 //! assert!((modes[0].undamped_hz - 1.1216).abs() < 0.002); // thesis Table 4.5a
 //! ```
 
+mod error;
 pub mod frequency;
 pub mod io;
 pub mod modal;
@@ -32,3 +33,5 @@ pub mod terrain;
 pub mod thesis;
 pub mod transient;
 pub mod vehicle;
+
+pub use error::{Error, ParseError, Result};

@@ -230,9 +230,10 @@ fn a_sweep_case_whose_solve_fails_carries_the_error() {
     let ok = outcome(1e15, 15.0).unwrap();
     assert!(ok[0].is_some_and(|w| w > 100.0 && w.is_finite()), "{ok:?}");
     let failed = outcome(1e20, 15.0).unwrap_err();
-    assert!(failed.contains("cannot be solved at 0.1 Hz"), "{failed}");
+    assert!(failed.to_string().contains("cannot be solved at 0.1 Hz"), "{failed}");
     let fast = outcome(1e15, 2000.0).unwrap_err();
-    assert!(fast.contains("at most 1000 km/h"), "{fast}");
+    assert!(matches!(fast, trackride::Error::Study(trackride::study::StudyError::Speed { .. })), "{fast}");
+    assert!(fast.to_string().contains("at most 1000 km/h"), "{fast}");
 }
 
 /// Numbers in messages have at most 6 significant digits.

@@ -216,7 +216,8 @@ fn a_sweep_records_the_stalled_obstacle_case_and_goes_on() {
     let results = sweep.run(0, 1, &|| {});
     assert!(started.elapsed() < PROMPT, "took {:?}", started.elapsed());
     assert!(results[0].outcome.is_ok(), "{:?}", results[0].outcome);
-    let error = results[1].outcome.as_ref().unwrap_err();
+    let error = results[1].outcome.as_ref().unwrap_err().to_string();
+    assert!(matches!(results[1].outcome, Err(trackride::Error::Transient(_))), "{error}");
     assert!(
         error.contains("stalled") && error.contains("(shock_absorbers[1], fitted at stations 1, 5; c = C1 = 1e12"),
         "{error}"

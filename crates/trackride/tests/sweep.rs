@@ -104,6 +104,8 @@ fn a_failing_case_is_recorded_not_fatal() {
     assert_eq!(results.len(), 2);
     assert!(results[0].outcome.is_ok());
     let err = results[1].outcome.as_ref().unwrap_err();
+    assert!(matches!(err, trackride::Error::Override(_)), "{err:?}");
+    let err = err.to_string();
     assert!(err.contains("hull.mass_kg") && err.contains("positive"), "{err}");
 }
 

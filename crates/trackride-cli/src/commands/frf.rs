@@ -189,9 +189,9 @@ impl FrequencyArgs {
         self.target.warn_frequency_domain(self.linearize);
         let model = self.target.build(&vehicle)?;
         let outputs: Vec<OutputKind> =
-            self.outputs.iter().map(|s| s.parse()).collect::<Result<_, _>>().map_err(CliError::BadInput)?;
+            self.outputs.iter().map(|s| s.parse()).collect::<Result<_, _>>().map_err(CliError::from)?;
         let rows: Vec<Vec<f64>> =
-            outputs.iter().map(|k| model.output_row(*k)).collect::<Result<_, _>>().map_err(CliError::BadInput)?;
+            outputs.iter().map(|k| model.output_row(*k)).collect::<Result<_, _>>().map_err(CliError::from)?;
         let grid = self.grid()?;
         // Measured with --linearize (2 outputs): 64 µs of computing and 0.75 kB per frequency.
         check_grid_size(grid.len(), GRID_POINTS_WITHOUT_FORCE, self.force, 6.4e-5, 750.0)?;
@@ -376,7 +376,7 @@ pub fn run_validate(args: &FrequencyArgs) -> CliResult {
     let (model, c) = lin_args.curves()?;
     let options = lin_args.linearization()?;
     let rows: Vec<Vec<f64>> =
-        c.outputs.iter().map(|k| model.output_row(*k)).collect::<Result<_, _>>().map_err(CliError::BadInput)?;
+        c.outputs.iter().map(|k| model.output_row(*k)).collect::<Result<_, _>>().map_err(CliError::from)?;
     let laws = ForceLaws {
         dampers: DamperLaw::Piecewise,
         friction: if options.damper_friction {

@@ -57,12 +57,12 @@ pub fn run(args: &Args) -> CliResult {
     let vehicle = args.target.load_vehicle()?;
     let model = args.target.build(&vehicle)?;
     let kinds: Vec<OutputKind> =
-        args.outputs.iter().map(|s| s.parse::<OutputKind>()).collect::<Result<_, _>>().map_err(CliError::BadInput)?;
+        args.outputs.iter().map(|s| s.parse::<OutputKind>()).collect::<Result<_, _>>().map_err(CliError::from)?;
     let mut rows: Vec<Vec<f64>> =
-        kinds.iter().map(|k| model.output_row(*k)).collect::<Result<_, _>>().map_err(CliError::BadInput)?;
+        kinds.iter().map(|k| model.output_row(*k)).collect::<Result<_, _>>().map_err(CliError::from)?;
     if args.comfort {
         // The driver's vertical displacement, integrated alongside (last row).
-        rows.push(model.output_row(OutputKind::DriverVertical).map_err(CliError::BadInput)?);
+        rows.push(model.output_row(OutputKind::DriverVertical)?);
     }
     let laws = args.laws.laws(Contact::Bilateral).map_err(CliError::BadInput)?;
     if let Some(path) = &args.plot {

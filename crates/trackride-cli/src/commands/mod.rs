@@ -347,7 +347,7 @@ pub struct ModelArgs {
 
 /// Parses `--linkage-reading`.
 pub fn parse_linkage_reading(s: &str) -> Result<LinkageReading, String> {
-    s.parse()
+    s.parse().map_err(|e: trackride::ParseError| e.to_string())
 }
 
 impl ModelArgs {

@@ -326,7 +326,7 @@ fn transmissibility_figures() -> Result<Vec<Placed>, CliError> {
             [OutputKind::HullBounce, OutputKind::PitchAtFirstStation]
                 .iter()
                 .map(|k| {
-                    let row = m.output_row(*k).map_err(CliError::Failure)?;
+                    let row = m.output_row(*k).map_err(|e| CliError::Failure(e.to_string()))?;
                     Ok(grid.iter().zip(&responses).map(|(f, q)| (*f, frequency::output(&row, q).norm())).collect())
                 })
                 .collect::<Result<Vec<Vec<(f64, f64)>>, CliError>>()
@@ -841,8 +841,11 @@ fn linearization_validation() -> Result<(Section, Figure), CliError> {
             OutputKind::WheelBounce(1),
             OutputKind::ArmRotation(1),
         ];
-        let rows: Vec<Vec<f64>> =
-            kinds.iter().map(|k| m.output_row(*k)).collect::<Result<_, _>>().map_err(CliError::Failure)?;
+        let rows: Vec<Vec<f64>> = kinds
+            .iter()
+            .map(|k| m.output_row(*k))
+            .collect::<Result<_, _>>()
+            .map_err(|e| CliError::Failure(e.to_string()))?;
         let laws = ForceLaws {
             dampers: DamperLaw::Piecewise,
             friction: FrictionLaw::Regularized { band_m_per_s: options.friction_band_m_per_s },
@@ -928,7 +931,7 @@ fn linearization_validation() -> Result<(Section, Figure), CliError> {
 /// One of the thesis's sensitivity studies (`studies/*.toml`) run as a sweep.
 fn study_section(file: &str, text: &str) -> Result<Section, CliError> {
     use trackride::study::definition::StudyFile;
-    let study = StudyFile::from_toml_str(text, file).map_err(CliError::Failure)?;
+    let study = StudyFile::from_toml_str(text, file).map_err(|e| CliError::Failure(e.to_string()))?;
     let sweep = study.sweep().map_err(|e| CliError::Failure(format!("{file}: {e}")))?;
     let mut header = vec!["configuration".to_string()];
     header.extend(sweep.variations.iter().map(|v| v.field.clone()));

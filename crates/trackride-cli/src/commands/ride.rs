@@ -377,7 +377,7 @@ pub fn run_psd(args: &RandomArgs) -> CliResult {
         .iter()
         .map(|k| model.output_row(*k).map(|row| response.acceleration_psd(&row)))
         .collect::<Result<_, _>>()
-        .map_err(CliError::Failure)?;
+        .map_err(|e| CliError::Failure(e.to_string()))?;
     // A spectrum that overflowed is a failed solve, never printed as a number.
     for (k, column) in outputs.iter().zip(&columns) {
         if let Some(i) = column.iter().position(|v| !v.is_finite()) {

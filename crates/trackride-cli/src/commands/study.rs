@@ -418,7 +418,7 @@ fn case_count(sweep: &Sweep) -> Result<usize, CliError> {
 /// Refuses a sweep that varies or sets a field its model never reads (every case would give
 /// the same result).
 fn check_fields_read(sweep: &Sweep) -> CliResult {
-    sweep.check_design().map_err(bad)?;
+    sweep.check_design()?;
     let varied = sweep
         .variations
         .iter()
@@ -510,7 +510,7 @@ fn run_and_write(
             }
             Err(e) => {
                 cells.extend(sweep.metrics.iter().map(|_| Cell::Empty));
-                cells.push(Cell::Text(e.clone()));
+                cells.push(Cell::Text(e.to_string()));
             }
         }
         Row { at, cells }
@@ -591,8 +591,7 @@ pub fn run_study(args: &StudyArgs) -> CliResult {
         .map_err(|e| bad(format!("cannot read study file {file}: {e}")))?;
     crate::inputs::register(&args.study);
     // A relative vehicle path is relative to the study file, not to the working directory.
-    let study = trackride::study::definition::StudyFile::from_toml_str(&text, &file)
-        .map_err(bad)?
+    let study = trackride::study::definition::StudyFile::from_toml_str(&text, &file)?
         .relative_to(args.study.parent().unwrap_or(std::path::Path::new("")));
     for name in std::iter::once(&study.vehicle).chain(&study.terrains) {
         crate::inputs::register_name(name);

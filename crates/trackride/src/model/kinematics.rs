@@ -42,13 +42,17 @@ impl std::fmt::Display for LinkageReading {
 }
 
 impl std::str::FromStr for LinkageReading {
-    type Err = String;
+    type Err = crate::error::ParseError;
     /// `physical` or `thesis`.
     fn from_str(s: &str) -> Result<Self, Self::Err> {
         match s {
             "physical" => Ok(LinkageReading::Physical),
             "thesis" => Ok(LinkageReading::Thesis),
-            _ => Err(format!("unknown linkage reading `{s}`: use `physical` (the default) or `thesis`")),
+            _ => Err(crate::error::ParseError::new(
+                "linkage reading",
+                s,
+                format!("unknown linkage reading `{s}`: use `physical` (the default) or `thesis`"),
+            )),
         }
     }
 }

@@ -29,7 +29,7 @@ pub mod read_fields;
 mod statics;
 
 pub use kinematics::{LinkageReading, Suspension};
-pub use outputs::{OutputKind, OutputMap};
+pub use outputs::{OutputError, OutputKind, OutputMap};
 pub use statics::StaticEquilibrium;
 
 use crate::numeric::linalg::Matrix;

@@ -2,9 +2,11 @@
 //! (eqs 2.19–2.21, 4.9–4.10, 4.33–4.34, 4.49, 4.52, 4.54).
 
 use super::RideModel;
+use crate::error::ParseError;
 use serde::{Deserialize, Serialize};
 use std::fmt;
 use std::str::FromStr;
+use thiserror::Error;
 
 /// A response quantity. Stations are 1-based, as in the thesis.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -69,7 +71,7 @@ impl fmt::Display for OutputKind {
 type StationOutput = fn(usize) -> OutputKind;
 
 impl FromStr for OutputKind {
-    type Err = String;
+    type Err = ParseError;
     /// Parses the names printed by `Display`, e.g. `hull-bounce`, `damper-1`, `arm-rotation-3`.
     fn from_str(s: &str) -> Result<Self, Self::Err> {
         let fixed = [
@@ -98,8 +100,12 @@ impl FromStr for OutputKind {
                 return Ok(make(k));
             }
         }
-        Err(format!(
-            "unknown output `{s}`: use hull-bounce, hull-pitch, pitch-at-first-station, driver-vertical, driver-longitudinal, hull-floor-fore-aft, or wheel-K, suspension-K, damper-K, arm-rotation-K, arm-twist-K, wheel-fore-aft-K (K = station 1..n)"
+        Err(ParseError::new(
+            "output",
+            s,
+            format!(
+                "unknown output `{s}`: use hull-bounce, hull-pitch, pitch-at-first-station, driver-vertical, driver-longitudinal, hull-floor-fore-aft, or wheel-K, suspension-K, damper-K, arm-rotation-K, arm-twist-K, wheel-fore-aft-K (K = station 1..n)"
+            ),
         ))
     }
 }
@@ -113,23 +119,60 @@ pub struct OutputMap {
     pub row: Vec<f64>,
 }
 
+/// Why a model has no such output.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Error)]
+#[non_exhaustive]
+pub enum OutputError {
+    /// The output names a station the vehicle does not have.
+    #[error("output `{output}`: station {station} does not exist (1..{count})")]
+    NoSuchStation {
+        /// The output.
+        output: OutputKind,
+        /// The station asked for (1-based).
+        station: usize,
+        /// The vehicle's number of stations.
+        count: usize,
+    },
+    /// A damper stroke at a station without a shock absorber.
+    #[error("output `{output}`: station {station} has no shock absorber")]
+    NoShockAbsorber {
+        /// The output.
+        output: OutputKind,
+        /// The station (1-based).
+        station: usize,
+    },
+    /// A damper stroke without a damper geometry.
+    #[error("output `{output}`: no damper geometry")]
+    NoDamperGeometry {
+        /// The output.
+        output: OutputKind,
+    },
+    /// An output of the trailing arm asked of an idealized model (I or II).
+    #[error("output `{output}` exists only for the trailing-arm Models III and IV")]
+    LinkageOnly {
+        /// The output.
+        output: OutputKind,
+    },
+}
+
 impl RideModel {
     /// The row of `kind`, or an error saying why this model has no such output.
-    pub fn output_row(&self, kind: OutputKind) -> Result<Vec<f64>, String> {
+    pub fn output_row(&self, kind: OutputKind) -> Result<Vec<f64>, OutputError> {
         let n = self.dof();
         let unit = |j: usize| {
             let mut r = vec![0.0; n];
             r[j] = 1.0;
             r
         };
-        let station = |k: usize| -> Result<usize, String> {
-            if (1..=self.station_count()).contains(&k) {
+        let count = self.station_count();
+        let station = |k: usize| -> Result<usize, OutputError> {
+            if (1..=count).contains(&k) {
                 Ok(k - 1)
             } else {
-                Err(format!("output `{kind}`: station {k} does not exist (1..{})", self.station_count()))
+                Err(OutputError::NoSuchStation { output: kind, station: k, count })
             }
         };
-        let linkage_only = || format!("output `{kind}` exists only for the trailing-arm Models III and IV");
+        let linkage_only = || OutputError::LinkageOnly { output: kind };
         let driver = &self.vehicle.driver;
         Ok(match kind {
             OutputKind::HullBounce => unit(0),
@@ -157,12 +200,9 @@ impl RideModel {
             OutputKind::DamperStroke(k) => {
                 let i = station(k)?;
                 if self.stations[i].shock_absorber.is_none() {
-                    return Err(format!("output `{kind}`: station {k} has no shock absorber"));
+                    return Err(OutputError::NoShockAbsorber { output: kind, station: k });
                 }
-                self.stations[i]
-                    .suspension
-                    .damper_row(n, i)
-                    .ok_or_else(|| format!("output `{kind}`: no damper geometry"))?
+                self.stations[i].suspension.damper_row(n, i).ok_or(OutputError::NoDamperGeometry { output: kind })?
             }
             OutputKind::ArmRotation(k) => {
                 let i = station(k)?;

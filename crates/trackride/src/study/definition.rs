@@ -21,6 +21,7 @@
 //! set = ["shock_absorbers[1].stations=[1,3,5]"]
 //! ```
 
+use super::StudyError;
 use super::sweep::{Configuration, Design, Metric, Sweep, Variation};
 use crate::model::{LinearDamping, ModelKind};
 use crate::random_response::{RandomLinearization, RandomOptions};
@@ -116,8 +117,9 @@ pub struct ConfigurationEntry {
 
 impl StudyFile {
     /// Parses a study file; `file` names it in errors.
-    pub fn from_toml_str(text: &str, file: &str) -> Result<Self, String> {
-        toml::from_str(text).map_err(|e| format!("{file}: {}", e.message().trim()))
+    pub fn from_toml_str(text: &str, file: &str) -> Result<Self, StudyError> {
+        toml::from_str(text)
+            .map_err(|e| StudyError::File { file: file.to_string(), message: e.message().trim().to_string() })
     }
 
     /// The study with its `vehicle` path (a relative path, not a preset name) taken relative to
@@ -133,9 +135,9 @@ impl StudyFile {
     }
 
     /// The sweep the file defines.
-    pub fn sweep(&self) -> Result<Sweep, String> {
-        let vehicle = Vehicle::load(&self.vehicle).map_err(|e| e.to_string())?;
-        let model: ModelKind = self.model.parse().map_err(|e: crate::model::ModelError| e.to_string())?;
+    pub fn sweep(&self) -> crate::Result<Sweep> {
+        let vehicle = Vehicle::load(&self.vehicle)?;
+        let model: ModelKind = self.model.parse()?;
         let metrics = self.metrics.iter().map(|m| m.parse::<Metric>()).collect::<Result<Vec<_>, _>>()?;
         let variations = self
             .vary
@@ -150,23 +152,19 @@ impl StudyFile {
             .configurations
             .iter()
             .map(|c| {
-                let overrides = c
-                    .set
-                    .iter()
-                    .map(|s| s.parse::<Override>().map_err(|e| e.to_string()))
-                    .collect::<Result<Vec<_>, _>>()?;
+                let overrides = c.set.iter().map(|s| s.parse::<Override>()).collect::<Result<Vec<_>, _>>()?;
                 Ok(Configuration { name: c.name.clone(), overrides })
             })
-            .collect::<Result<Vec<_>, String>>()?;
+            .collect::<crate::Result<Vec<_>>>()?;
         let linearization = match self.linearization.as_str() {
             "thesis" => RandomLinearization::Thesis,
             "harmonic" => RandomLinearization::Harmonic { amplitude_m: crate::random_response::HARMONIC_AMPLITUDE_M },
             "statistical" => RandomLinearization::Statistical,
             "linear" => RandomLinearization::Linear(LinearDamping::Nominal),
-            other => return Err(format!("linearization `{other}`: use statistical, harmonic, thesis or linear")),
+            other => return Err(StudyError::Linearization { name: other.to_string() }.into()),
         };
         if !(self.max_hz.is_finite() && (1.0..=1000.0).contains(&self.max_hz)) {
-            return Err(format!("max_hz must lie in 1..1000 Hz, got {}", crate::numbers::compact(self.max_hz)));
+            return Err(StudyError::MaxFrequency { max_hz: self.max_hz }.into());
         }
         let design = match self.lhs {
             Some(samples) => Design::LatinHypercube { samples, seed: self.seed },

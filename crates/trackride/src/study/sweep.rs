@@ -8,6 +8,8 @@
 //! A case that fails (invalid parameters, a diverging run) records its error and the sweep
 //! goes on.
 
+use super::StudyError;
+use crate::error::ParseError;
 use crate::modal::{self, ModeLabel};
 use crate::model::forces::ForceLaws;
 use crate::model::{LinearDamping, ModelKind, RideModel};
@@ -47,20 +49,22 @@ pub struct Variation {
 pub const VARIATION_COUNT_MAX: usize = 1_000;
 
 impl FromStr for Variation {
-    type Err = String;
+    type Err = crate::Error;
     /// Parses `FIELD=FROM:TO:COUNT` (COUNT evenly spaced values, both ends included; a count,
     /// not a step, unlike the START:STOP:STEP of `--speeds` and `--grid`) or `FIELD=FROM:TO`
     /// (a range for a Latin hypercube, whose sample count is the design's).
     fn from_str(s: &str) -> Result<Self, Self::Err> {
-        let (field, range) = s.split_once('=').ok_or_else(|| format!("`{s}`: expected FIELD=FROM:TO:COUNT"))?;
+        let malformed = |message: String| ParseError::new("variation", s, message);
+        let (field, range) =
+            s.split_once('=').ok_or_else(|| malformed(format!("`{s}`: expected FIELD=FROM:TO:COUNT")))?;
         let parts: Vec<&str> = range.split(':').map(str::trim).collect();
         let bad = |why: &str| {
-            format!(
+            malformed(format!(
                 "`{s}`: {why}; expected FIELD=FROM:TO:COUNT (COUNT values from FROM to TO, e.g. 20000:60000:5 for 20, 30, 40, 50, 60 kN s/m) or FIELD=FROM:TO with --lhs"
-            )
+            ))
         };
         if !(2..=3).contains(&parts.len()) {
-            return Err(bad("not two or three numbers separated by `:`"));
+            return Err(bad("not two or three numbers separated by `:`").into());
         }
         let number = |t: &str, what: &str| match t.parse::<f64>() {
             Ok(x) if x.is_finite() => Ok(x),
@@ -70,19 +74,22 @@ impl FromStr for Variation {
         let count = match parts.get(2) {
             None => 0,
             Some(t) => match t.parse::<usize>() {
-                Ok(0) => return Err(bad("COUNT must be at least 1")),
+                Ok(0) => return Err(bad("COUNT must be at least 1").into()),
                 Ok(n) if n > VARIATION_COUNT_MAX => {
                     return Err(bad(&format!(
                         "COUNT {n} is more than {VARIATION_COUNT_MAX} values: was a step meant? (--vary takes a count, --speeds and --grid a step)"
-                    )));
+                    ))
+                    .into());
                 }
                 Ok(n) => n,
                 Err(_) => {
-                    return Err(bad(&format!("COUNT `{t}` is not a whole number of values (a count, not a step)")));
+                    return Err(
+                        bad(&format!("COUNT `{t}` is not a whole number of values (a count, not a step)")).into()
+                    );
                 }
             },
         };
-        Override::number(field.trim(), from).map_err(|e| e.to_string())?;
+        Override::number(field.trim(), from)?;
         Ok(Variation { field: field.trim().to_string(), from, to, count })
     }
 }
@@ -90,20 +97,13 @@ impl FromStr for Variation {
 impl Sweep {
     /// Checks that the variations' counts fit the design: every variation of a grid has a
     /// count; a Latin hypercube takes its ranges only (a count there would be ignored).
-    pub fn check_design(&self) -> Result<(), String> {
+    pub fn check_design(&self) -> Result<(), StudyError> {
         for v in &self.variations {
+            let (field, from, to) = (v.field.clone(), v.from, v.to);
             match (self.design, v.count) {
-                (Design::Grid, 0) => {
-                    return Err(format!(
-                        "--vary {}={}:{}: a grid needs FROM:TO:COUNT (or give --lhs N)",
-                        v.field, v.from, v.to
-                    ));
-                }
-                (Design::LatinHypercube { samples, .. }, n) if n > 0 => {
-                    return Err(format!(
-                        "--vary {}={}:{}:{n}: with a Latin hypercube ({samples} samples) give the range only, FROM:TO; a count would be ignored",
-                        v.field, v.from, v.to
-                    ));
+                (Design::Grid, 0) => return Err(StudyError::GridNeedsCount { field, from, to }),
+                (Design::LatinHypercube { samples, .. }, count) if count > 0 => {
+                    return Err(StudyError::HypercubeTakesRange { field, from, to, count, samples });
                 }
                 _ => {}
             }
@@ -252,21 +252,23 @@ fn parse_band_metric(s: &str) -> Option<Metric> {
 /// The thesis's transient over the 20.32 cm semicircle at `speed_kmh`: the driver's peak
 /// vertical acceleration (m/s²) and, if `with_vdv`, the VDV of its W_k-weighted history
 /// (m/s^1.75; NaN otherwise).
-fn semicircle_crossing(model: &RideModel, speed_kmh: f64, with_vdv: bool) -> Result<(f64, f64), String> {
+fn semicircle_crossing(model: &RideModel, speed_kmh: f64, with_vdv: bool) -> crate::Result<(f64, f64)> {
     let options = TransientOptions { laws: ForceLaws::thesis(), ..TransientOptions::default() };
     let terrain = Terrain::Semicircle { height_m: 0.2032 };
-    let (run, r) = cross_obstacle(model, &terrain, speed_kmh / 3.6, &options).map_err(|e| e.to_string())?;
+    let (run, r) = cross_obstacle(model, &terrain, speed_kmh / 3.6, &options)?;
     if !with_vdv {
         return Ok((r.driver_vertical.peak, f64::NAN));
     }
-    let vertical = run.channel("driver_vertical_acc_m_s2").ok_or("no driver vertical acceleration recorded")?;
+    let vertical = run
+        .channel("driver_vertical_acc_m_s2")
+        .ok_or(StudyError::MissingRecord { channel: "driver vertical acceleration" })?;
     let fs = 1.0 / options.output_interval_s;
-    let weighted = WeightingFilter::new(Weighting::Wk, fs).map_err(|e| e.to_string())?.apply(&vertical.values);
-    Ok((r.driver_vertical.peak, vibration_dose_value(&weighted, fs).map_err(|e| e.to_string())?))
+    let weighted = WeightingFilter::new(Weighting::Wk, fs)?.apply(&vertical.values);
+    Ok((r.driver_vertical.peak, vibration_dose_value(&weighted, fs)?))
 }
 
 impl FromStr for Metric {
-    type Err = String;
+    type Err = ParseError;
     fn from_str(s: &str) -> Result<Self, Self::Err> {
         let all = [
             Metric::TotalW,
@@ -289,10 +291,10 @@ impl FromStr for Metric {
             other => other,
         };
         all.into_iter().find(|m| m.name() == alias).or_else(|| parse_band_metric(alias)).ok_or_else(|| {
-            format!(
+            ParseError::new("metric", s, format!(
                 "unknown metric `{s}`: use {}, or a band's {{vertical,horizontal,total}}_LO_HIhz_w (e.g. total_4_8hz_w)",
                 all.iter().map(|m| m.name()).collect::<Vec<_>>().join(", ")
-            )
+            ))
         })
     }
 }
@@ -353,7 +355,8 @@ pub struct CaseResult {
     /// Metric values, in the order of `Sweep::metrics`, or the error that stopped the case.
     /// A value is `None` where the metric does not exist for the case (a transmissibility
     /// window without a local maximum: no peak); every `Some` value is finite.
-    pub outcome: Result<Vec<Option<f64>>, String>,
+    #[serde(serialize_with = "error_message")]
+    pub outcome: Result<Vec<Option<f64>>, crate::Error>,
 }
 
 impl Sweep {
@@ -482,8 +485,8 @@ impl Sweep {
         });
     }
 
-    fn evaluate(&self, case: &Case) -> Result<Vec<Option<f64>>, String> {
-        crate::random_response::check_speed_kmh(case.speed_kmh).map_err(|r| format!("speed: {r}"))?;
+    fn evaluate(&self, case: &Case) -> crate::Result<Vec<Option<f64>>> {
+        crate::random_response::check_speed_kmh(case.speed_kmh).map_err(|reason| StudyError::Speed { reason })?;
         let fixed: Vec<Override> = self
             .configurations
             .iter()
@@ -495,11 +498,10 @@ impl Sweep {
             .iter()
             .zip(&case.values)
             .map(|(v, x)| Override::number(&v.field, *x))
-            .collect::<Result<_, _>>()
-            .map_err(|e| e.to_string())?;
+            .collect::<Result<_, _>>()?;
         let overrides: Vec<Override> = fixed.into_iter().chain(varied).collect();
-        let vehicle = self.vehicle.with_overrides(&overrides).map_err(|e| e.to_string())?;
-        let model = RideModel::new(&vehicle, self.model).map_err(|e| e.to_string())?;
+        let vehicle = self.vehicle.with_overrides(&overrides)?;
+        let model = RideModel::new(&vehicle, self.model)?;
         let max_hz = self.random.max_hz;
         let needs_ride = self.metrics.iter().any(|m| m.band_hz(max_hz).is_some() || *m == Metric::IsoVertical);
         // Bands: [0] 0.1 Hz to max_hz (the widest), then each ride metric's own, checked
@@ -508,18 +510,21 @@ impl Sweep {
         for m in &self.metrics {
             if let Some((lo, hi)) = m.band_hz(max_hz) {
                 if lo < self.random.step_hz - 1e-9 || hi > max_hz + 1e-9 {
-                    return Err(format!(
-                        "metric {} needs the band {lo}..{hi} Hz within the bins {}..{max_hz} Hz",
-                        m.name(),
-                        self.random.step_hz
-                    ));
+                    return Err(StudyError::MetricBand {
+                        metric: m.name(),
+                        low_hz: lo,
+                        high_hz: hi,
+                        step_hz: self.random.step_hz,
+                        max_hz,
+                    }
+                    .into());
                 }
                 bands.push((lo, hi));
             }
         }
         let quality = if needs_ride {
-            let spectrum = TerrainSpectrum::named(&case.terrain).map_err(|e| e.to_string())?;
-            Some(ride_quality(&model, &spectrum, case.speed_kmh, &self.random, &bands).map_err(|e| e.to_string())?)
+            let spectrum = TerrainSpectrum::named(&case.terrain)?;
+            Some(ride_quality(&model, &spectrum, case.speed_kmh, &self.random, &bands)?)
         } else {
             None
         };
@@ -528,11 +533,8 @@ impl Sweep {
             quality.as_ref()?.bands.iter().find(|b| b.low_hz == lo && b.high_hz == hi)
         };
         let needs_modes = self.metrics.iter().any(|m| matches!(m, Metric::PitchHz | Metric::BounceHz));
-        let modes = if needs_modes {
-            Some(modal::undamped_modes(&model.linear(LinearDamping::Undamped)).map_err(|e| e.to_string())?)
-        } else {
-            None
-        };
+        let modes =
+            if needs_modes { Some(modal::undamped_modes(&model.linear(LinearDamping::Undamped))?) } else { None };
         let needs_peaks =
             self.metrics.iter().any(|m| matches!(m, Metric::BouncePeak | Metric::PitchPeak | Metric::BouncePeakHigh));
         let peaks = if needs_peaks { Some(transmissibility_peaks(&model)?) } else { None };
@@ -569,7 +571,7 @@ impl Sweep {
         // A value that is not finite is a failed computation, never a result.
         for (m, v) in self.metrics.iter().zip(&values) {
             if let Some(x) = v.filter(|x| !x.is_finite()) {
-                return Err(format!("metric {} is not finite ({x})", m.name()));
+                return Err(StudyError::NotFinite { metric: m.name(), value: x }.into());
             }
         }
         Ok(values)
@@ -579,16 +581,15 @@ impl Sweep {
 /// [low bounce, low pitch, high bounce] peaks of the locally linearized in-phase
 /// transmissibility (default linearization options) on the thesis's grid; `None` where the
 /// window holds no local maximum.
-fn transmissibility_peaks(model: &RideModel) -> Result<[Option<f64>; 3], String> {
+fn transmissibility_peaks(model: &RideModel) -> crate::Result<[Option<f64>; 3]> {
     use crate::frequency::linearize::{LinearizationOptions, Linearizer};
     use crate::frequency::{self, InputPattern};
     use crate::model::OutputKind;
     let grid = frequency::thesis_grid();
     let n = model.station_count();
     let points = Linearizer::new(model, LinearizationOptions::default())
-        .over(&grid, &|f| frequency::input_vector(InputPattern::InPhase, &vec![0.0; n], f))
-        .map_err(|e| e.to_string())?;
-    let curve = |kind: OutputKind| -> Result<Vec<f64>, String> {
+        .over(&grid, &|f| frequency::input_vector(InputPattern::InPhase, &vec![0.0; n], f))?;
+    let curve = |kind: OutputKind| -> crate::Result<Vec<f64>> {
         let row = model.output_row(kind)?;
         Ok(points.iter().map(|p| frequency::output(&row, &p.response).norm()).collect())
     };
@@ -597,4 +598,15 @@ fn transmissibility_peaks(model: &RideModel) -> Result<[Option<f64>; 3], String>
     let (pl, _) = frequency::low_high_peaks(&grid, &pitch);
     let value = |p: Option<frequency::Peak>| p.map(|p| p.value);
     Ok([value(bl), value(pl), value(bh)])
+}
+
+/// Serializes a case's outcome: its values, or its error's message.
+fn error_message<S: serde::Serializer>(
+    outcome: &Result<Vec<Option<f64>>, crate::Error>,
+    serializer: S,
+) -> Result<S::Ok, S::Error> {
+    match outcome {
+        Ok(values) => serializer.serialize_newtype_variant("outcome", 0, "Ok", values),
+        Err(e) => serializer.serialize_newtype_variant("outcome", 1, "Err", &e.to_string()),
+    }
 }

@@ -157,7 +157,7 @@ fn configuration_peaks(c: &Configuration, linearized: bool, reading: LinkageRead
     };
     let mut out = HashMap::new();
     for (name, kind) in [("hull_bounce", OutputKind::HullBounce), ("hull_pitch", OutputKind::PitchAtFirstStation)] {
-        let row = m.output_row(kind)?;
+        let row = m.output_row(kind).map_err(|e| e.to_string())?;
         let values: Vec<f64> = responses.iter().map(|q| frequency::output(&row, q).norm()).collect();
         let (low, high) = frequency::low_high_peaks(&grid, &values);
         for (label, p) in [("low", low), ("high", high)] {

@@ -1,0 +1,88 @@
+//! The crate's one error type, [`Error`](enum@Error), and the error of textual values, [`ParseError`].
+//!
+//! Every module has its own typed error with the data of what went wrong (field, value,
+//! reason); [`Error`] holds any of them, so a program that calls several analyses can use one
+//! `Result<_, trackride::Error>` and `?`. Its messages are the module errors' own.
+
+use thiserror::Error;
+
+/// A name or a textual value that could not be read: an unknown output, metric or linkage
+/// reading, a malformed variation `FIELD=FROM:TO:COUNT`.
+#[derive(Debug, Clone, PartialEq, Eq, Error)]
+#[error("{message}")]
+pub struct ParseError {
+    /// What was being read, e.g. `output`, `metric`, `variation`.
+    pub what: &'static str,
+    /// The text as given.
+    pub input: String,
+    /// The message: what is wrong and what is accepted.
+    message: String,
+}
+
+impl ParseError {
+    /// A parse error of `input` read as `what`, with its full message.
+    pub fn new(what: &'static str, input: &str, message: impl Into<String>) -> Self {
+        ParseError { what, input: input.to_string(), message: message.into() }
+    }
+}
+
+/// Any error of trackride. Each variant wraps the error of one module, whose message it shows
+/// unchanged; match on the variant (and then on the module error's own variants) for its data.
+#[derive(Debug, Clone, PartialEq, Error)]
+#[non_exhaustive]
+pub enum Error {
+    /// A textual value could not be read.
+    #[error(transparent)]
+    Parse(#[from] ParseError),
+    /// A vehicle description is unreadable or impossible.
+    #[error(transparent)]
+    Vehicle(#[from] crate::vehicle::VehicleError),
+    /// An override could not be applied.
+    #[error(transparent)]
+    Override(#[from] crate::vehicle::OverrideError),
+    /// The model could not be built (static equilibrium, unknown model).
+    #[error(transparent)]
+    Model(#[from] crate::model::ModelError),
+    /// The model has no such output.
+    #[error(transparent)]
+    Output(#[from] crate::model::OutputError),
+    /// The eigen-analysis failed.
+    #[error(transparent)]
+    Modal(#[from] crate::modal::ModalError),
+    /// A frequency-domain solve failed.
+    #[error(transparent)]
+    Solve(#[from] crate::frequency::SolveError),
+    /// A time-domain simulation could not run or finish.
+    #[error(transparent)]
+    Transient(#[from] crate::transient::TransientError),
+    /// A random-terrain response could not be computed.
+    #[error(transparent)]
+    Random(#[from] crate::random_response::RandomError),
+    /// A ride-quality evaluation failed.
+    #[error(transparent)]
+    Quality(#[from] crate::ride::quality::QualityError),
+    /// A ride-quality quantity (spectrum, band, filter) is invalid.
+    #[error(transparent)]
+    Ride(#[from] crate::ride::RideError),
+    /// A signal (time history) is invalid.
+    #[error(transparent)]
+    Signal(#[from] crate::signal::SignalError),
+    /// A terrain profile is invalid.
+    #[error(transparent)]
+    Profile(#[from] crate::terrain::ProfileError),
+    /// A terrain spectrum is unknown or invalid.
+    #[error(transparent)]
+    Spectrum(#[from] crate::terrain::spectrum::SpectrumError),
+    /// A terrain profile could not be synthesized.
+    #[error(transparent)]
+    Synthesis(#[from] crate::terrain::synthesis::SynthesisError),
+    /// A file could not be read.
+    #[error(transparent)]
+    Read(#[from] crate::io::ReadError),
+    /// A sweep or study is impossible, or one of its cases failed for a reason of its own.
+    #[error(transparent)]
+    Study(#[from] crate::study::StudyError),
+}
+
+/// `Result` with the crate's [`Error`](enum@Error).
+pub type Result<T, E = Error> = std::result::Result<T, E>;
