@@ -122,7 +122,7 @@ impl From<trackride::study::StudyError> for CliError {
     fn from(e: trackride::study::StudyError) -> Self {
         use trackride::study::StudyError as S;
         match e {
-            S::NotFinite { .. } | S::MissingRecord { .. } => CliError::Failure(e.to_string()),
+            S::NotFinite { .. } | S::MissingRecord { .. } | S::Describe { .. } => CliError::Failure(e.to_string()),
             _ => CliError::BadInput(e.to_string()),
         }
     }
@@ -141,6 +141,7 @@ impl From<trackride::Error> for CliError {
             E::Random(e) => e.into(),
             E::Quality(e) => e.into(),
             E::Study(e) => e.into(),
+            E::Results(e) => e.into(),
             other => CliError::BadInput(other.to_string()),
         }
     }

@@ -79,6 +79,9 @@ pub enum Error {
     /// A file could not be read.
     #[error(transparent)]
     Read(#[from] crate::io::ReadError),
+    /// A sweep result file is unreadable, damaged or was changed after trackride wrote it.
+    #[error(transparent)]
+    Results(#[from] crate::study::results::ResultsError),
     /// A sweep or study is impossible, or one of its cases failed for a reason of its own.
     #[error(transparent)]
     Study(#[from] crate::study::StudyError),

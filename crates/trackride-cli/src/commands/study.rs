@@ -17,9 +17,7 @@ use trackride::ride::limit::{DEFAULT_LIMIT_W, LimitWindow, PowerLimit, RideLimit
 use trackride::ride::monte_carlo::{MonteCarlo, MonteCarloOptions, TimeDomainPower, time_domain_power_monitored};
 use trackride::ride::quality::{RideQuality, ride_quality};
 use trackride::study::sweep::{Design, Metric, Sweep, Variation};
-use trackride::terrain::spectrum::TerrainSpectrum;
 use trackride::terrain::synthesis::{SynthesisOptions, synthesize};
-use trackride::vehicle::OverrideError;
 
 use super::ride::{LinearizationChoice, terrain};
 
@@ -107,35 +105,6 @@ pub struct SweepArgs {
     pub shard: Option<String>,
     #[command(flatten)]
     pub output: SweepOutputArgs,
-}
-
-/// The fingerprint of a sweep, so that shards of different sweeps are not merged: the SHA-256
-/// (hex) of everything its results depend on, written out in full: the command, the trackride
-/// version, the vehicle after the `--set` overrides (its whole description, not its name), the
-/// overrides, the model and linkage reading, the configurations, variations and design, the
-/// terrains with their spectra's definitions, the speeds, the metrics and the random options.
-fn fingerprint(
-    command: &str,
-    sweep: &Sweep,
-    overrides: &[trackride::vehicle::Override],
-    reading: LinkageReading,
-) -> Result<String, CliError> {
-    use std::fmt::Write;
-    let vehicle = toml::to_string(&sweep.vehicle)
-        .map_err(|e| CliError::Failure(format!("cannot describe the vehicle for the sweep's fingerprint: {e}")))?;
-    let mut spec = format!("trackride {} {command}\n[vehicle]\n{vehicle}\n[sweep]\n", crate::run_info::VERSION);
-    let list = |o: &[trackride::vehicle::Override]| o.iter().map(|o| o.to_string()).collect::<Vec<_>>();
-    let _ = writeln!(spec, "overrides {:?}", list(overrides));
-    let _ = writeln!(spec, "model {} linkage {reading}", sweep.model);
-    for c in &sweep.configurations {
-        let _ = writeln!(spec, "configuration {:?} {:?}", c.name, list(&c.overrides));
-    }
-    let _ = writeln!(spec, "variations {:?}\ndesign {:?}", sweep.variations, sweep.design);
-    for t in &sweep.terrains {
-        let _ = writeln!(spec, "terrain {t:?} {:?}", TerrainSpectrum::named(t).ok());
-    }
-    let _ = writeln!(spec, "speeds {:?}\nmetrics {:?}\nrandom {:?}", sweep.speeds, sweep.metrics, sweep.random);
-    Ok(crate::sweep_file::sha256_hex(spec.as_bytes()))
 }
 
 /// The settings of a sweep's run line: varied fields and design, configurations, terrains,
@@ -253,12 +222,19 @@ pub fn run_sweep(args: &SweepArgs) -> CliResult {
         metrics,
         random: RandomOptions { max_hz: args.max_hz, ..random_options(args.linearization, args.amplitude_m)? },
     };
-    check_sweep_size(&sweep, shards, args.output.force)?;
-    validate(&sweep)?;
-    let spec = fingerprint("sweep", &sweep, &args.target.sets, LinkageReading::Physical)?;
+    sweep.check_size(shards, rayon::current_num_threads(), args.output.force)?;
+    warn_all(sweep.validate()?);
+    let spec = sweep.fingerprint("sweep", crate::run_info::VERSION, &args.target.sets, LinkageReading::Physical)?;
     let run = sweep_run(RunInfo::for_model("sweep", &args.target, &vehicle.name), &sweep);
     let out = Output { path: &args.output.out, resume: args.output.resume.as_deref(), plain: args.output.plain_csv };
     run_and_write(&sweep, &spec, &run, (shard, shards), out)
+}
+
+/// Prints each of a sweep's warnings on stderr.
+fn warn_all(warnings: Vec<String>) {
+    for w in warnings {
+        eprintln!("warning: {w}");
+    }
 }
 
 /// Where a sweep writes: `--out`, `--resume`, `--plain-csv`.
@@ -266,183 +242,6 @@ struct Output<'a> {
     path: &'a std::path::Path,
     resume: Option<&'a std::path::Path>,
     plain: bool,
-}
-
-/// Refuses (exit 2), before any case runs, a sweep whose every case, or every case of one of
-/// its configurations, would fail for a reason the varied values do not change: no speeds or a
-/// speed that is not positive, no metrics, an unknown terrain or none for the ride metrics, a
-/// ride metric's band beyond the bins, a configuration's override that does not apply to the
-/// base vehicle, a varied field that does not exist or takes no number (tried at both ends of
-/// its range on the vehicle of each configuration), or whose only value the vehicle's
-/// validation rejects. A value at an end of a wider range the validation rejects only warns:
-/// its cases record the error and the sweep goes on.
-fn validate(sweep: &Sweep) -> CliResult {
-    if sweep.speeds.is_empty() {
-        return Err(bad("the sweep has no speeds: give at least one"));
-    }
-    if let Some(v) = sweep.speeds.iter().find(|v| !(v.is_finite() && **v > 0.0)) {
-        return Err(bad(format!("speed {v} km/h: speeds must be positive")));
-    }
-    if sweep.metrics.is_empty() {
-        return Err(bad("the sweep has no metrics: give at least one"));
-    }
-    for t in &sweep.terrains {
-        TerrainSpectrum::named(t).map_err(|e| {
-            bad(format!("terrain `{t}`: {e} (a sweep takes the built-in terrain names of `trackride terrain list`)"))
-        })?;
-    }
-    let (step, max_hz) = (sweep.random.step_hz, sweep.random.max_hz);
-    for m in &sweep.metrics {
-        let ride = m.band_hz(max_hz).is_some() || *m == Metric::IsoVertical;
-        if ride && sweep.terrains.is_empty() {
-            return Err(bad(format!("metric {} needs a terrain: give the terrains to drive over", m.name())));
-        }
-        if let Some((lo, hi)) = m.band_hz(max_hz).filter(|(lo, hi)| *lo < step - 1e-9 || *hi > max_hz + 1e-9) {
-            return Err(bad(format!(
-                "metric {} needs the band {lo}..{hi} Hz within the bins {step}..{max_hz} Hz: raise max_hz or drop it",
-                m.name()
-            )));
-        }
-    }
-    let mut vehicles = vec![("the base vehicle".to_string(), sweep.vehicle.clone())];
-    if !sweep.configurations.is_empty() {
-        vehicles.clear();
-        for c in &sweep.configurations {
-            let vehicle = sweep
-                .vehicle
-                .with_overrides(&c.overrides)
-                .map_err(|e| bad(format!("configuration `{}`: {e}: every case of it would fail", c.name)))?;
-            vehicles.push((format!("configuration `{}`", c.name), vehicle));
-        }
-    }
-    for (name, vehicle) in &vehicles {
-        for v in &sweep.variations {
-            // A range of one value: an impossible value fails every case.
-            let constant = v.from == v.to || (sweep.design == Design::Grid && v.count == 1);
-            for x in [v.from, v.to] {
-                let o = trackride::vehicle::Override::number(&v.field, x).map_err(|e| bad(e.to_string()))?;
-                match vehicle.with_overrides(std::slice::from_ref(&o)) {
-                    Ok(_) => {}
-                    Err(e @ OverrideError::Invalid { .. }) if constant => {
-                        return Err(bad(format!(
-                            "varied field {} = {x} on {name}: {e}: every case would fail",
-                            v.field
-                        )));
-                    }
-                    Err(e @ OverrideError::Invalid { .. }) => {
-                        eprintln!(
-                            "warning: varied field {} = {x} on {name}: {e}: those cases will fail (recorded in the error column)",
-                            v.field
-                        );
-                    }
-                    Err(e) => {
-                        return Err(bad(format!(
-                            "varied field {} = {x} does not apply to {name}: {e}: every case would fail",
-                            v.field
-                        )));
-                    }
-                }
-            }
-        }
-    }
-    Ok(())
-}
-
-/// Most cases a sweep runs without `--force`.
-pub const SWEEP_CASES_WITHOUT_FORCE: usize = 1_000_000;
-
-/// Most cases a sweep may have (its case list is held in memory, about 200 bytes a case).
-pub const SWEEP_CASES_MAX: usize = 10_000_000;
-
-/// Longest estimated computing time of a shard without `--force`, hours.
-pub const SWEEP_HOURS_WITHOUT_FORCE: f64 = 24.0;
-
-/// Estimated computing time of one case, s (one thread; measured on the development machine
-/// for the A2, Model IV): the obstacle crossing of `peak_driver_acc`/`driver_vdv` 0.2 s, the
-/// linearized transmissibility peaks 25 ms, the ride metrics 6 ms, the modes 0.2 ms.
-fn seconds_per_case(metrics: &[Metric]) -> f64 {
-    let any = |f: fn(&Metric) -> bool| metrics.iter().any(f);
-    let mut s = 0.0;
-    if any(|m| matches!(m, Metric::PeakDriverAcc | Metric::DriverVdv)) {
-        s += 0.2;
-    }
-    if any(|m| matches!(m, Metric::BouncePeak | Metric::PitchPeak | Metric::BouncePeakHigh)) {
-        s += 0.025;
-    }
-    if any(|m| matches!(m, Metric::PitchHz | Metric::BounceHz)) {
-        s += 2e-4;
-    }
-    if any(|m| m.band_hz(f64::INFINITY).is_some() || *m == Metric::IsoVertical) {
-        s += 6e-3;
-    }
-    s
-}
-
-/// Refuses, before any work, a sweep of more than [`SWEEP_CASES_WITHOUT_FORCE`] cases or of
-/// more than [`SWEEP_HOURS_WITHOUT_FORCE`] estimated hours for this shard, unless `force`.
-fn check_sweep_size(sweep: &Sweep, shards: usize, force: bool) -> CliResult {
-    let total = case_count(sweep)?;
-    let threads = rayon::current_num_threads().max(1) as f64;
-    let hours = (total as f64 / shards.max(1) as f64) * seconds_per_case(&sweep.metrics) / threads / 3600.0;
-    if force || (total <= SWEEP_CASES_WITHOUT_FORCE && hours <= SWEEP_HOURS_WITHOUT_FORCE) {
-        return Ok(());
-    }
-    use trackride::transient::stiffness::{count, short};
-    let over = if total > SWEEP_CASES_WITHOUT_FORCE {
-        format!("more than the {} cases run without --force", count(SWEEP_CASES_WITHOUT_FORCE))
-    } else {
-        format!("more than the {SWEEP_HOURS_WITHOUT_FORCE} hours run without --force")
-    };
-    Err(bad(format!(
-        "the sweep has {} cases, estimated at {} hours of computing for this shard on {threads} threads ({} s a case): {over}; reduce it, split it with --shard i/N, or give --force",
-        count(total),
-        short(hours),
-        short(seconds_per_case(&sweep.metrics)),
-    )))
-}
-
-/// Counts the cases without building them; refuses more than [`SWEEP_CASES_MAX`].
-fn case_count(sweep: &Sweep) -> Result<usize, CliError> {
-    let points = match sweep.design {
-        Design::Grid => sweep.variations.iter().try_fold(1usize, |n, v| n.checked_mul(v.count)),
-        Design::LatinHypercube { samples, .. } => Some(samples),
-    };
-    points
-        .and_then(|p| p.checked_mul(sweep.configurations.len().max(1)))
-        .and_then(|p| p.checked_mul(sweep.terrains.len().max(1)))
-        .and_then(|p| p.checked_mul(sweep.speeds.len()))
-        .filter(|n| *n <= SWEEP_CASES_MAX)
-        .ok_or_else(|| bad("the sweep has more than 10,000,000 cases, more than its case list may hold in memory even with --force; reduce it or run it as several sweeps"))
-}
-
-/// Refuses a sweep that varies or sets a field its model never reads (every case would give
-/// the same result).
-fn check_fields_read(sweep: &Sweep) -> CliResult {
-    sweep.check_design()?;
-    let varied = sweep
-        .variations
-        .iter()
-        .map(|v| trackride::vehicle::Override::number(&v.field, v.from))
-        .collect::<Result<Vec<_>, _>>()
-        .map_err(|e| bad(e.to_string()))?;
-    let set = sweep.configurations.iter().flat_map(|c| c.overrides.iter().cloned());
-    let all: Vec<trackride::vehicle::Override> = varied.into_iter().chain(set).collect();
-    let time_domain_only = sweep.metrics.iter().all(|m| matches!(m, Metric::PeakDriverAcc | Metric::DriverVdv));
-    for o in all.iter().filter(|o| o.keys().last() == Some(&"vp2_m_per_s")) {
-        if !time_domain_only {
-            eprintln!(
-                "warning: {}: the frequency-domain metrics do not use vp2 (the symmetric averages of eq 4.37 with vp1); only peak_driver_acc and driver_vdv read it",
-                o.path
-            );
-        }
-    }
-    trackride::model::read_fields::check_read_by(
-        &all,
-        &sweep.vehicle,
-        sweep.model,
-        trackride::model::LinkageReading::Physical,
-    )
-    .map_err(|e| bad(e.to_string()))
 }
 
 /// Runs shard `(i, n)` of `sweep` (fingerprint `spec`, what was run `run`) and writes its
@@ -469,8 +268,8 @@ fn run_and_write(
         return Err(bad(format!("--plain-csv needs a CSV output, not {}", out.display())));
     }
     let format = FileFormat::for_output(out)?;
-    let total = case_count(sweep)?;
-    check_fields_read(sweep)?;
+    let total = sweep.case_count()?;
+    warn_all(sweep.check_fields_read()?);
     crate::warn::model_if_built(&sweep.vehicle, sweep.model);
     let mut names = vec!["case".to_string(), "configuration".to_string()];
     names.extend(sweep.variations.iter().map(|v| v.field.clone()));
@@ -599,11 +398,11 @@ pub fn run_study(args: &StudyArgs) -> CliResult {
     let sweep = study.sweep().map_err(|e| bad(format!("{file}: {e}")))?;
     crate::warn::vehicle(&sweep.vehicle);
     let (shard, shards) = parse_shard(args.shard.as_deref())?;
-    check_sweep_size(&sweep, shards, args.output.force)?;
-    validate(&sweep).map_err(|e| bad(format!("{file}: {e}")))?;
+    sweep.check_size(shards, rayon::current_num_threads(), args.output.force)?;
+    warn_all(sweep.validate().map_err(|e| bad(format!("{file}: {e}")))?);
     // The fingerprint covers what the study file and the files it names say, not their text:
     // the vehicle's description, the terrains' spectra, every option.
-    let spec = fingerprint("sweep-study", &sweep, &[], LinkageReading::Physical)?;
+    let spec = sweep.fingerprint("sweep-study", crate::run_info::VERSION, &[], LinkageReading::Physical)?;
     let run = RunInfo {
         trackride: crate::run_info::VERSION,
         command: "sweep-study".into(),

@@ -1,9 +1,15 @@
 //! Studies: sweeps over parameters and speeds, and design-study files.
 
+mod checks;
 pub mod definition;
+pub mod results;
 pub mod sweep;
 
+pub use checks::{SWEEP_CASES_MAX, SWEEP_CASES_WITHOUT_FORCE, SWEEP_HOURS_WITHOUT_FORCE};
+
 use crate::numbers::compact;
+use crate::transient::stiffness::{count, short};
+use crate::vehicle::OverrideError;
 use thiserror::Error;
 
 /// Why a sweep or study is impossible, or why one of its cases failed for a reason of the
@@ -91,4 +97,126 @@ pub enum StudyError {
         /// What is missing.
         channel: &'static str,
     },
+    /// The sweep has no speeds.
+    #[error("the sweep has no speeds: give at least one")]
+    NoSpeeds,
+    /// A speed is zero, negative or not finite.
+    #[error("speed {speed_kmh} km/h: speeds must be positive")]
+    SpeedNotPositive {
+        /// The speed, km/h.
+        speed_kmh: f64,
+    },
+    /// The sweep has no metrics.
+    #[error("the sweep has no metrics: give at least one")]
+    NoMetrics,
+    /// A terrain that is not a built-in name.
+    #[error("terrain `{terrain}`: {source} (a sweep takes the built-in terrain names of `trackride terrain list`)")]
+    UnknownTerrain {
+        /// The name given.
+        terrain: String,
+        /// Why it is not a terrain.
+        source: Box<crate::terrain::spectrum::SpectrumError>,
+    },
+    /// A ride metric without a terrain to drive over.
+    #[error("metric {metric} needs a terrain: give the terrains to drive over")]
+    MetricNeedsTerrain {
+        /// The metric's name.
+        metric: String,
+    },
+    /// A ride metric's band beyond the sweep's frequency bins.
+    #[error(
+        "metric {metric} needs the band {low_hz}..{high_hz} Hz within the bins {step_hz}..{max_hz} Hz: raise max_hz or drop it"
+    )]
+    BandBeyondBins {
+        /// The metric's name.
+        metric: String,
+        /// The band's lower edge, Hz.
+        low_hz: f64,
+        /// The band's upper edge, Hz.
+        high_hz: f64,
+        /// The bins' step (and first bin), Hz.
+        step_hz: f64,
+        /// The highest bin, Hz.
+        max_hz: f64,
+    },
+    /// A configuration's overrides do not apply to the base vehicle.
+    #[error("configuration `{name}`: {source}: every case of it would fail")]
+    ConfigurationInvalid {
+        /// The configuration.
+        name: String,
+        /// Why.
+        source: Box<OverrideError>,
+    },
+    /// The only value of a varied field is rejected by the vehicle's validation.
+    #[error("varied field {field} = {value} on {vehicle}: {source}: every case would fail")]
+    VariedValueInvalid {
+        /// The override path.
+        field: String,
+        /// The value.
+        value: f64,
+        /// The base vehicle or a configuration, in words.
+        vehicle: String,
+        /// Why.
+        source: Box<OverrideError>,
+    },
+    /// A varied field does not exist or takes no number.
+    #[error("varied field {field} = {value} does not apply to {vehicle}: {source}: every case would fail")]
+    VariedFieldNotApplicable {
+        /// The override path.
+        field: String,
+        /// The value.
+        value: f64,
+        /// The base vehicle or a configuration, in words.
+        vehicle: String,
+        /// Why.
+        source: Box<OverrideError>,
+    },
+    /// An override of the sweep is unreadable or does not apply.
+    #[error(transparent)]
+    Override(Box<OverrideError>),
+    /// More cases than a case list may hold.
+    #[error(
+        "the sweep has more than {} cases, more than its case list may hold in memory even with --force; reduce it or run it as several sweeps",
+        count(*max)
+    )]
+    TooManyCases {
+        /// The most cases.
+        max: usize,
+    },
+    /// A sweep larger or longer than runs without `force`.
+    #[error(
+        "the sweep has {} cases, estimated at {} hours of computing for this shard on {threads} threads ({} s a case): {}; reduce it, split it with --shard i/N, or give --force",
+        count(*cases), short(*hours), short(*seconds_per_case), too_long_reason(*cases)
+    )]
+    TooLong {
+        /// Cases of the whole sweep.
+        cases: usize,
+        /// Estimated hours of this shard.
+        hours: f64,
+        /// Threads counted on.
+        threads: usize,
+        /// Estimated seconds per case on one thread.
+        seconds_per_case: f64,
+    },
+    /// The sweep's vehicle could not be written out for its fingerprint.
+    #[error("cannot describe the vehicle for the sweep's fingerprint: {reason}")]
+    Describe {
+        /// Why.
+        reason: String,
+    },
+}
+
+/// Which limit a too long sweep is beyond.
+fn too_long_reason(cases: usize) -> String {
+    if cases > SWEEP_CASES_WITHOUT_FORCE {
+        format!("more than the {} cases run without --force", count(SWEEP_CASES_WITHOUT_FORCE))
+    } else {
+        format!("more than the {SWEEP_HOURS_WITHOUT_FORCE} hours run without --force")
+    }
+}
+
+impl From<OverrideError> for StudyError {
+    fn from(e: OverrideError) -> Self {
+        StudyError::Override(Box::new(e))
+    }
 }

@@ -7,8 +7,7 @@
 //! stored exactly. The identity, the run line, the row count and the SHA-256 of the content
 //! ([`SweepTable::digest`]) are in the key-value metadata; reading checks the last two.
 
-use super::{Cell, FileFormat, Identity, Kind, Row, SweepTable, checked_spec, column_kinds};
-use crate::fail::CliError;
+use super::{Cell, FileFormat, Identity, Kind, ResultsError, Row, SweepTable, checked_spec, column_kinds};
 use parquet::basic::{LogicalType, Repetition, Type as PhysicalType};
 use parquet::data_type::{ByteArray, ByteArrayType, DoubleType, Int64Type};
 use parquet::errors::ParquetError;
@@ -34,12 +33,12 @@ const RUN: &str = "trackride.sweep.run";
 const ROWS: &str = "trackride.sweep.rows";
 const SHA256: &str = "trackride.sweep.sha256";
 
-fn failure(e: ParquetError) -> CliError {
-    CliError::Failure(format!("cannot encode Parquet: {e}"))
+fn failure(e: ParquetError) -> ResultsError {
+    ResultsError::Encode { message: format!("cannot encode Parquet: {e}") }
 }
 
-fn internal(column: &str) -> CliError {
-    CliError::Failure(format!("internal error: column {column} holds a value of the wrong kind"))
+fn internal(column: &str) -> ResultsError {
+    ResultsError::Encode { message: format!("internal error: column {column} holds a value of the wrong kind") }
 }
 
 /// Physical type, logical type and repetition of a column of `kind`.
@@ -76,18 +75,18 @@ fn identity_metadata(table: &SweepTable) -> Vec<KeyValue> {
 }
 
 /// Encodes `table` as a Parquet file.
-pub(super) fn to_parquet(table: &SweepTable) -> Result<Vec<u8>, CliError> {
+pub(super) fn to_parquet(table: &SweepTable) -> Result<Vec<u8>, ResultsError> {
     encode(table, Some(identity_metadata(table)))
 }
 
 /// `table` encoded with the metadata of `other`: a file whose content was changed after it was
 /// written, for tests.
 #[cfg(test)]
-pub(super) fn encode_with_metadata_of(table: &SweepTable, other: &SweepTable) -> Result<Vec<u8>, CliError> {
+pub(super) fn encode_with_metadata_of(table: &SweepTable, other: &SweepTable) -> Result<Vec<u8>, ResultsError> {
     encode(table, Some(identity_metadata(other)))
 }
 
-fn encode(table: &SweepTable, metadata: Option<Vec<KeyValue>>) -> Result<Vec<u8>, CliError> {
+fn encode(table: &SweepTable, metadata: Option<Vec<KeyValue>>) -> Result<Vec<u8>, ResultsError> {
     let fields = table
         .columns
         .iter()
@@ -153,8 +152,8 @@ fn encode(table: &SweepTable, metadata: Option<Vec<KeyValue>>) -> Result<Vec<u8>
 }
 
 /// Decodes a Parquet result file; `file` names it in messages.
-pub(super) fn from_parquet(data: Vec<u8>, file: &Path) -> Result<SweepTable, CliError> {
-    let bad = |m: String| CliError::BadInput(format!("{}: {m}", file.display()));
+pub(super) fn from_parquet(data: Vec<u8>, file: &Path) -> Result<SweepTable, ResultsError> {
+    let bad = |m: String| ResultsError::Invalid { message: format!("{}: {m}", file.display()) };
     let reader = SerializedFileReader::new(bytes::Bytes::from(data))
         .map_err(|e| bad(format!("not a readable Parquet file: {e}")))?;
     let meta = reader.metadata().file_metadata();
