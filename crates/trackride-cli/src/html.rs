@@ -158,7 +158,6 @@ pub fn document(title: &str, summary: &str, blocks: &[Block]) -> String {
 }
 
 #[cfg(test)]
-#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
 

@@ -276,7 +276,6 @@ impl Drop for OutputDir {
 
 #[cfg(test)]
 mod tests {
-    #![allow(clippy::unwrap_used, clippy::expect_used)]
     use super::*;
 
     fn scratch(name: &str) -> PathBuf {

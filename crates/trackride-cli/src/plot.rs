@@ -579,7 +579,6 @@ fn tick(v: f64, span: f64) -> String {
 }
 
 #[cfg(test)]
-#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
 

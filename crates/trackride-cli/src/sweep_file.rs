@@ -671,7 +671,6 @@ fn csv_records(text: &str, first_line: usize) -> Result<Vec<(usize, Vec<String>)
 
 #[cfg(test)]
 mod tests {
-    #![allow(clippy::unwrap_used, clippy::expect_used)]
     use super::*;
 
     fn table() -> SweepTable {

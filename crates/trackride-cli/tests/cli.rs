@@ -1,6 +1,7 @@
 //! End-to-end tests of the `trackride` executable: every command shown in the README, exit
 //! codes and error messages on bad input.
-#![allow(clippy::unwrap_used, clippy::expect_used, missing_docs)]
+#![cfg(test)]
+#![allow(missing_docs)]
 
 mod common;
 

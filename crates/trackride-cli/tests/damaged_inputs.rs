@@ -4,7 +4,8 @@
 //! unchanged, and either succeeds with finite results or exits 2 with a message naming the file
 //! and the line (or the column) at fault. Then wrong files (a device, a FIFO, files beyond their
 //! size cap) for every input kind.
-#![allow(clippy::unwrap_used, clippy::expect_used, missing_docs)]
+#![cfg(test)]
+#![allow(missing_docs)]
 
 mod common;
 

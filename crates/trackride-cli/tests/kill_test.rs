@@ -11,7 +11,8 @@
 //! Environment: `TRACKRIDE_BIN` (default `target/release/trackride`), `KILL_TRIALS` (per
 //! command, default 50), `KILL_SEED` (default 1), `KILL_COMMANDS` (default
 //! `reproduce,transient,sweep`).
-#![allow(clippy::unwrap_used, clippy::expect_used, missing_docs)]
+#![cfg(test)]
+#![allow(missing_docs)]
 
 mod output_checks;
 

@@ -2,7 +2,8 @@
 //! output directories are replaced whole (with a manifest), files are replaced atomically
 //! keeping their mode (and what is not a regular file is refused), temporaries go on signals
 //! and after kills, and an interrupted sweep is completed with `--resume`.
-#![allow(clippy::unwrap_used, clippy::expect_used, missing_docs)]
+#![cfg(test)]
+#![allow(missing_docs)]
 
 mod common;
 mod output_checks;

@@ -1,7 +1,8 @@
 //! The HTML report of `trackride reproduce` and the `--plot` files: the report parsed (well-formed
 //! enough, complete, self-contained) and rendered in headless Chromium (every table and figure laid
 //! out with a size, no console messages); the plots are real images.
-#![allow(clippy::unwrap_used, clippy::expect_used, missing_docs)]
+#![cfg(test)]
+#![allow(missing_docs)]
 
 mod common;
 

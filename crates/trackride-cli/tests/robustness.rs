@@ -11,7 +11,8 @@
 //! The number of cases per family is `TRACKRIDE_ROBUSTNESS_CASES` (default 100, the seeded
 //! subset CI runs); `TRACKRIDE_ROBUSTNESS_SEED` changes the seed. `scripts/robustness.sh` runs
 //! the full suite (2,500 per family, 10,000 in all).
-#![allow(clippy::unwrap_used, clippy::expect_used, missing_docs)]
+#![cfg(test)]
+#![allow(missing_docs)]
 
 mod common;
 

@@ -1,7 +1,8 @@
 //! The declared minimum Rust version is true: no package of the resolved dependency graph
 //! (`cargo metadata`, every optional feature's included) declares a `rust-version` above the
 //! workspace's. (It said 1.85 while nalgebra 0.35 needs 1.89.)
-#![allow(clippy::unwrap_used, clippy::expect_used, missing_docs)]
+#![cfg(test)]
+#![allow(missing_docs)]
 
 use std::process::Command;
 

@@ -1,7 +1,8 @@
 //! Result-file formats of `sweep` and `sweep-merge`: Parquet shards merged to Parquet or CSV
 //! give the CSV sweep's values (feature `parquet`); without the feature, a `.parquet` output
 //! is refused with a message saying how to build it, and nothing is written.
-#![allow(clippy::unwrap_used, clippy::expect_used, missing_docs)]
+#![cfg(test)]
+#![allow(missing_docs)]
 
 mod common;
 

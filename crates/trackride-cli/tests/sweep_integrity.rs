@@ -3,7 +3,8 @@
 //! refused naming the file and the line, every file says what was run, the plain-CSV form
 //! reads with any CSV reader and merges, and a specification whose cases would all fail is
 //! refused before any case runs.
-#![allow(clippy::unwrap_used, clippy::expect_used, missing_docs)]
+#![cfg(test)]
+#![allow(missing_docs)]
 
 mod common;
 

@@ -1,5 +1,5 @@
 //! Tables 5.4/5.5 (Models III/IV) under both linkage readings, harmonic reading at 1 inch.
-#![allow(clippy::unwrap_used, missing_docs)]
+#![allow(missing_docs)]
 use trackride::model::{LinkageReading, ModelKind, RideModel};
 use trackride::random_response::{RandomLinearization, RandomOptions};
 use trackride::ride::quality::ride_quality;
@@ -7,7 +7,7 @@ use trackride::terrain::spectrum::TerrainSpectrum;
 use trackride::thesis::tables::TABLES_5_2_TO_5_5;
 use trackride::vehicle::Vehicle;
 
-fn main() {
+fn main() -> Result<(), Box<dyn std::error::Error>> {
     let o = RandomOptions {
         linearization: RandomLinearization::Harmonic { amplitude_m: trackride::random_response::HARMONIC_AMPLITUDE_M },
         ..RandomOptions::default()
@@ -17,16 +17,15 @@ fn main() {
             let mut errs = Vec::new();
             for r in TABLES_5_2_TO_5_5.rows().iter().filter(|r| r["table"] == table) {
                 let m = RideModel::with_linkage_reading(
-                    &Vehicle::load(&r["vehicle"]).unwrap(),
-                    r["model"].parse::<ModelKind>().unwrap(),
+                    &Vehicle::load(&r["vehicle"])?,
+                    r["model"].parse::<ModelKind>()?,
                     reading,
-                )
-                .unwrap();
-                let t = TerrainSpectrum::named(&r["terrain"]).unwrap();
+                )?;
+                let t = TerrainSpectrum::named(&r["terrain"])?;
                 let hi = if r["band_upper_hz"] == "10" { 10.0 } else { 20.0 };
-                let q = ride_quality(&m, &t, 15.0, &o, &[(0.1, hi)]).unwrap();
+                let q = ride_quality(&m, &t, 15.0, &o, &[(0.1, hi)])?;
                 let ours = if r["axis"] == "vertical" { q.bands[0].vertical_w } else { q.bands[0].horizontal_w };
-                let e = ours / TABLES_5_2_TO_5_5.number(r, "absorbed_power_w").unwrap() - 1.0;
+                let e = ours / TABLES_5_2_TO_5_5.number(r, "absorbed_power_w")? - 1.0;
                 if std::env::args().any(|a| a == "-v") {
                     println!(
                         "{reading} {table} {} {} {} {} {}: {:+.1} %",
@@ -50,4 +49,5 @@ fn main() {
             );
         }
     }
+    Ok(())
 }

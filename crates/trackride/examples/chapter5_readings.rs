@@ -11,7 +11,7 @@
 //!
 //! `AMP=fixed AMPK=0.0254 cargo run --release -p trackride --example chapter5_readings` is the
 //! harmonic reading the library offers as `RandomLinearization::Harmonic`.
-#![allow(missing_docs, clippy::unwrap_used, clippy::expect_used)]
+#![allow(missing_docs)]
 use rayon::prelude::*;
 use std::collections::HashMap;
 use trackride::frequency::linearize::{BumpStopTreatment, LinearizationOptions, Linearizer};
@@ -22,6 +22,9 @@ use trackride::ride::absorbed_power::{Axis, average_power};
 use trackride::terrain::spectrum::TerrainSpectrum;
 use trackride::vehicle::Vehicle;
 
+/// Any error of the library (Send + Sync: the cases run on rayon's threads).
+type Result<T> = std::result::Result<T, Box<dyn std::error::Error + Send + Sync>>;
+
 fn env(k: &str, d: &str) -> String {
     std::env::var(k).unwrap_or_else(|_| d.to_string())
 }
@@ -29,7 +32,7 @@ fn envf(k: &str, d: f64) -> f64 {
     std::env::var(k).ok().and_then(|s| s.parse().ok()).unwrap_or(d)
 }
 
-fn powers(model: &RideModel, terrain: &TerrainSpectrum, v: f64) -> [f64; 4] {
+fn powers(model: &RideModel, terrain: &TerrainSpectrum, v: f64) -> Result<[f64; 4]> {
     let step = 0.1;
     let fmax = envf("FMAX", 20.0);
     let freqs = frequency::linear_grid(step, fmax, step);
@@ -64,10 +67,10 @@ fn powers(model: &RideModel, terrain: &TerrainSpectrum, v: f64) -> [f64; 4] {
     let q: Vec<Vec<C64>> = freqs
         .iter()
         .enumerate()
-        .map(|(j, &f)| {
+        .map(|(j, &f)| -> Result<Vec<C64>> {
             let um = frequency::input_vector(InputPattern::Moving { speed_m_per_s: v }, &wheels, f);
             if lin_mode == "linear" {
-                return frequency::coordinate_response(&linear, f, &um).unwrap();
+                return Ok(frequency::coordinate_response(&linear, f, &um)?);
             }
             let ul = if inphase { frequency::input_vector(InputPattern::InPhase, &wheels, f) } else { um.clone() };
             let a = match amp.as_str() {
@@ -80,11 +83,11 @@ fn powers(model: &RideModel, terrain: &TerrainSpectrum, v: f64) -> [f64; 4] {
                 "ptail" => (f.powf(envf("PEXP", 0.0))).min(1e9),
                 _ => panic!("AMP"),
             } * k;
-            lin.at_amplitude_for(f, &ul, &um, a.max(1e-12)).unwrap().response
+            Ok(lin.at_amplitude_for(f, &ul, &um, a.max(1e-12))?.response)
         })
-        .collect();
-    let rv = model.output_row(OutputKind::DriverVertical).unwrap();
-    let rh = model.output_row(OutputKind::DriverLongitudinal).unwrap();
+        .collect::<Result<_>>()?;
+    let rv = model.output_row(OutputKind::DriverVertical)?;
+    let rh = model.output_row(OutputKind::DriverLongitudinal)?;
     let psd = |row: &[f64]| -> Vec<f64> {
         q.iter()
             .zip(&s)
@@ -93,19 +96,19 @@ fn powers(model: &RideModel, terrain: &TerrainSpectrum, v: f64) -> [f64; 4] {
             .collect()
     };
     let (pv, ph) = (psd(&rv), psd(&rh));
-    let (uv, uh) = (UniformPsd::new(0.1, step, &pv).unwrap(), UniformPsd::new(0.1, step, &ph).unwrap());
-    [
-        average_power(Axis::Vertical, &uv, 0.1, 10.0).unwrap().total_w,
-        average_power(Axis::Vertical, &uv, 0.1, fmax).unwrap().total_w,
-        average_power(Axis::Horizontal, &uh, 0.1, 10.0).unwrap().total_w,
-        average_power(Axis::Horizontal, &uh, 0.1, fmax).unwrap().total_w,
-    ]
+    let (uv, uh) = (UniformPsd::new(0.1, step, &pv)?, UniformPsd::new(0.1, step, &ph)?);
+    Ok([
+        average_power(Axis::Vertical, &uv, 0.1, 10.0)?.total_w,
+        average_power(Axis::Vertical, &uv, 0.1, fmax)?.total_w,
+        average_power(Axis::Horizontal, &uh, 0.1, 10.0)?.total_w,
+        average_power(Axis::Horizontal, &uh, 0.1, fmax)?.total_w,
+    ])
 }
 
-fn main() {
-    let text = std::fs::read_to_string("tests/data/tables_5_2_to_5_5_absorbed_power.csv").unwrap();
+fn main() -> Result<()> {
+    let text = std::fs::read_to_string("tests/data/tables_5_2_to_5_5_absorbed_power.csv")?;
     let mut lines = text.lines().filter(|l| !l.starts_with('#') && !l.trim().is_empty());
-    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let header: Vec<&str> = lines.next().ok_or("the table is empty")?.split(',').collect();
     let rows: Vec<HashMap<&str, &str>> = lines.map(|l| header.iter().copied().zip(l.split(',')).collect()).collect();
     let mut keys: Vec<(String, String, String)> =
         rows.iter().map(|r| (r["model"].to_string(), r["vehicle"].to_string(), r["terrain"].to_string())).collect();
@@ -114,14 +117,14 @@ fn main() {
     let speed = envf("KMH", 15.0) / 3.6;
     let results: HashMap<(String, String, String), [f64; 4]> = keys
         .par_iter()
-        .map(|k| {
-            let veh = Vehicle::load(&k.1).unwrap();
-            let m = RideModel::new(&veh, k.0.parse::<ModelKind>().unwrap()).unwrap();
+        .map(|k| -> Result<_> {
+            let veh = Vehicle::load(&k.1)?;
+            let m = RideModel::new(&veh, k.0.parse::<ModelKind>()?)?;
             let name = if k.2 == "belgian-pave" { env("PAVE", "belgian-pave") } else { k.2.clone() };
-            let t = TerrainSpectrum::named(&name).unwrap();
-            (k.clone(), powers(&m, &t, speed))
+            let t = TerrainSpectrum::named(&name)?;
+            Ok((k.clone(), powers(&m, &t, speed)?))
         })
-        .collect();
+        .collect::<Result<_>>()?;
     let mut by: HashMap<String, Vec<f64>> = HashMap::new();
     let verbose = env("V", "0") == "1";
     for r in &rows {
@@ -133,7 +136,7 @@ fn main() {
             (_, "10") => 2,
             _ => 3,
         };
-        let published: f64 = r["absorbed_power_w"].parse().unwrap();
+        let published: f64 = r["absorbed_power_w"].parse()?;
         let e = (p[idx] - published) / published * 100.0;
         if verbose {
             println!(
@@ -142,7 +145,7 @@ fn main() {
             );
         }
         by.entry(format!("T{}", r["table"])).or_default().push(e);
-        by.entry(format!("{}-{}", r["axis"].chars().next().unwrap(), r["band_upper_hz"])).or_default().push(e);
+        by.entry(format!("{}-{}", r["axis"].chars().next().unwrap_or('?'), r["band_upper_hz"])).or_default().push(e);
         by.entry(k.2.clone()).or_default().push(e);
         by.entry("ALL".into()).or_default().push(e);
     }
@@ -162,4 +165,5 @@ fn main() {
             s[s.len() / 2]
         );
     }
+    Ok(())
 }

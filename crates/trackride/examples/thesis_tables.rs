@@ -1,22 +1,21 @@
 //! Prints trackride's comparison with the thesis's frequency and transmissibility tables:
 //! per table the error statistics under each reading of the shock-absorber linkage, and every
 //! entry beyond its tolerance. `cargo run --release -p trackride --example thesis_tables`.
-#![allow(clippy::unwrap_used)]
 
 use trackride::model::LinkageReading;
 use trackride::thesis::{self, Verdict};
 
-fn main() {
+fn main() -> Result<(), Box<dyn std::error::Error>> {
     if std::env::args().any(|a| a == "--thesis-reading") {
         for spec in thesis::PEAK_TABLES.iter().filter(|s| ["4.8", "4.9", "4.11", "4.17"].contains(&s.table)) {
-            for e in thesis::peak_comparisons(spec, LinkageReading::Thesis).unwrap() {
+            for e in thesis::peak_comparisons(spec, LinkageReading::Thesis)? {
                 let err = e.error.map_or("-".into(), |x| format!("{:+.2} %", 100.0 * x));
                 println!("thesis reading {} | {} | {err} | {:?}", spec.table, e.entry, e.verdict);
             }
         }
-        return;
+        return Ok(());
     }
-    for t in thesis::all_tables().unwrap() {
+    for t in thesis::all_tables()? {
         let (within, known, outside) = t.counts();
         println!(
             "Table {} ({} entries): verdicts by the {} reading: {within} within, {known} known, {outside} outside",
@@ -49,4 +48,5 @@ fn main() {
             );
         }
     }
+    Ok(())
 }

@@ -118,7 +118,6 @@ pub fn read_capped_text(path: &Path, cap_bytes: u64, what: &str) -> Result<Strin
 
 #[cfg(test)]
 mod tests {
-    #![allow(clippy::unwrap_used)]
     use super::*;
 
     fn scratch(name: &str) -> std::path::PathBuf {

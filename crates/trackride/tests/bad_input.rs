@@ -1,7 +1,7 @@
 //! Bad vehicle descriptions: every file in `tests/data/bad_vehicles/` is rejected with a
 //! specific error (variant, field path, line, file name, reason), unreadable paths and unknown
 //! presets are reported as such, and random garbage in a real description never panics.
-#![allow(clippy::unwrap_used, clippy::expect_used)]
+#![cfg(test)]
 
 use std::panic::{self, AssertUnwindSafe};
 use std::path::PathBuf;

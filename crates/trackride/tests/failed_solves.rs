@@ -2,7 +2,8 @@
 //! the frequency domain, the modal analysis or the static equilibrium names the frequency and
 //! the cause instead of returning zeros, NaN or a negative damping ratio; impossible speeds are
 //! refused; every number in these messages has at most 6 significant digits.
-#![allow(clippy::unwrap_used, clippy::expect_used, missing_docs)]
+#![cfg(test)]
+#![allow(missing_docs)]
 
 use trackride::frequency::linearize::{LinearizationOptions, Linearizer};
 use trackride::frequency::{self, C64, InputPattern, SolveCause, SolveError};

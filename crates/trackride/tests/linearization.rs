@@ -1,6 +1,7 @@
 //! Physics of the frequency domain: equivalent coefficients, symmetry and reciprocity of H,
 //! and the linearization checked against direct integration of the nonlinear model.
-#![allow(clippy::unwrap_used, clippy::expect_used, missing_docs)]
+#![cfg(test)]
+#![allow(missing_docs)]
 
 use trackride::frequency::linearize::{
     BumpStopTreatment, LinearizationOptions, Linearizer, amplitude, bump_stop_stiffness, damper_coefficient,

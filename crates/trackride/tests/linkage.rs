@@ -1,7 +1,7 @@
 //! The inclined shock absorber's line of action in the trailing-arm models (III, IV): one
 //! moment arm about the torsion bar, so an arm locked to the hull does not stroke the damper;
 //! with a consistent mount geometry it is exactly the thesis's row (eqs 2.24–2.25).
-#![allow(clippy::unwrap_used, clippy::expect_used)]
+#![cfg(test)]
 
 use trackride::model::{LinkageReading, ModelKind, OutputKind, RideModel};
 use trackride::vehicle::{PRESETS, Vehicle};

@@ -1,6 +1,7 @@
 //! Monte Carlo check of the frequency-domain random response against nonlinear direct
 //! integration over a synthesized terrain (Model IV, M113 A1, pasture, 15 km/h).
-#![allow(clippy::unwrap_used, clippy::expect_used, missing_docs)]
+#![cfg(test)]
+#![allow(missing_docs)]
 
 use trackride::model::{ModelKind, RideModel};
 use trackride::random_response::{RandomLinearization, RandomOptions};

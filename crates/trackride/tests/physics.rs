@@ -4,7 +4,7 @@
 //!
 //! Everything that serves as a reference here (matrix assembly, Jacobi eigenvalues) is written
 //! in this file, independently of the library's `linalg`.
-#![allow(clippy::unwrap_used, clippy::expect_used)]
+#![cfg(test)]
 
 use std::f64::consts::TAU;
 

@@ -2,7 +2,7 @@
 //! presets and built-in spectra give none; unit mistakes (tonnes, mm, cm³) and a hull too heavy
 //! for its bump-stop travel are named with their field; a negative or non-finite static state
 //! is refused.
-#![allow(clippy::unwrap_used, clippy::expect_used)]
+#![cfg(test)]
 
 mod common;
 

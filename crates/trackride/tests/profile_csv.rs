@@ -1,7 +1,7 @@
 //! Terrain profiles read from CSV (`distance_m,height_m`): a damaged first row is an error, not
 //! a header; a byte-order mark, CRLF and quoted cells are read; units, other separators and a
 //! profile file larger than its cap are refused with the reason.
-#![allow(clippy::unwrap_used, clippy::expect_used)]
+#![cfg(test)]
 
 use trackride::terrain::{Profile, ProfileError};
 

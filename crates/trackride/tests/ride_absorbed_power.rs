@@ -1,6 +1,6 @@
 //! Absorbed power (thesis §5.2–5.3, eqs 5.6–5.10 with the corrected numerator of eq 5.10):
 //! the coefficient K(f), its spectral factor, the PSD sum and the time-domain filter.
-#![allow(clippy::unwrap_used, clippy::expect_used)]
+#![cfg(test)]
 
 use std::f64::consts::{PI, TAU};
 use trackride::ride::absorbed_power::{

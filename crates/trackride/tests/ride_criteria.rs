@@ -1,6 +1,6 @@
 //! The classical criteria of thesis §5.2: Dieckmann's K (eq 5.1), Janeway's limit (eq 5.2) and
 //! the German k-factor (eqs 5.3–5.5, Table 5.1): their defining properties.
-#![allow(clippy::unwrap_used, clippy::expect_used)]
+#![cfg(test)]
 
 use std::f64::consts::TAU;
 use trackride::ride::criteria::{

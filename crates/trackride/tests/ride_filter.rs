@@ -1,6 +1,6 @@
 //! The filter kit behind the time-domain ride criteria: polynomial roots, zero–pole sections,
 //! the bilinear transform with prewarping.
-#![allow(clippy::unwrap_used, clippy::expect_used)]
+#![cfg(test)]
 
 use trackride::numeric::linalg::C64;
 use trackride::numeric::roots::polynomial_roots;

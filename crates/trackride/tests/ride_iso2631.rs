@@ -1,6 +1,6 @@
 //! ISO 2631-1:1997 frequency weightings W_k and W_d (Annex A) against the standard's Table 3,
 //! the digital weighting filters against |W(f)|, and the evaluation quantities.
-#![allow(clippy::unwrap_used, clippy::expect_used)]
+#![cfg(test)]
 
 mod common;
 

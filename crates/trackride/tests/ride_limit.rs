@@ -1,6 +1,7 @@
 //! Ride-limited speed: the root found between sweep points is where the absorbed power equals
 //! the limit, and a vehicle already over the limit at the lowest speed is limited there.
-#![allow(clippy::unwrap_used, clippy::expect_used, missing_docs)]
+#![cfg(test)]
+#![allow(missing_docs)]
 
 use trackride::model::{LinearDamping, ModelKind, RideModel};
 use trackride::random_response::{RandomLinearization, RandomOptions};

@@ -1,5 +1,6 @@
 //! Thesis Tables 5.2–5.5: average absorbed power at the driver's seat, 15 km/h.
-#![allow(clippy::unwrap_used, clippy::expect_used, missing_docs)]
+#![cfg(test)]
+#![allow(missing_docs)]
 
 mod common;
 

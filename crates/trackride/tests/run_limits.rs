@@ -2,7 +2,8 @@
 //! item 13): a too-stiff damper, near-massless wheels, a vanishing friction band, a wall-clock
 //! limit; in the transient, the harmonic steady state, the Monte Carlo check and the sweep's
 //! obstacle metrics. Normal runs are unchanged by the limits.
-#![allow(clippy::unwrap_used, clippy::expect_used, missing_docs)]
+#![cfg(test)]
+#![allow(missing_docs)]
 
 use std::time::{Duration, Instant};
 use trackride::model::forces::{ForceLaws, FrictionLaw};

@@ -1,6 +1,6 @@
 //! FFT against a direct DFT, and Welch PSD/CSD scaling: Parseval for sines, the level of white
 //! noise of known variance, and the phase of a delayed copy (the form of thesis eq 3.7).
-#![allow(clippy::unwrap_used, clippy::expect_used)]
+#![cfg(test)]
 
 use std::f64::consts::PI;
 use trackride::numeric::linalg::C64;

@@ -1,6 +1,6 @@
 //! Synthesized random profiles: the Welch estimate of the profile's PSD matches the target
 //! spectrum over a band, the rms elevation matches ∫Φ dΩ, results are seeded and deterministic.
-#![allow(clippy::unwrap_used, clippy::expect_used)]
+#![cfg(test)]
 
 use trackride::numeric::rng::SplitMix64;
 use trackride::signal::welch_psd;

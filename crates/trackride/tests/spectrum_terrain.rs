@@ -1,7 +1,7 @@
 //! Terrain spectra: Table 3.2 values, the Belgian pavé readings of eq 3.2 and their
 //! discontinuities, closed-form band variance against numeric quadrature, spatial → temporal
 //! conversion (eqs 3.3–3.5), ISO 8608 classes, scaling, named lookup and CSV spectra.
-#![allow(clippy::unwrap_used, clippy::expect_used)]
+#![cfg(test)]
 
 mod common;
 

@@ -2,7 +2,7 @@
 //! development notes and the converted copy of the thesis kept outside the repository). Cite
 //! `docs/thesis-reading.md` (with a section anchor) or the thesis by section, equation and
 //! table number instead.
-#![allow(clippy::unwrap_used, clippy::expect_used)]
+#![cfg(test)]
 
 use std::path::{Path, PathBuf};
 

@@ -1,5 +1,6 @@
 //! The sweep engine: determinism across thread counts and shards, failures recorded.
-#![allow(clippy::unwrap_used, clippy::expect_used, missing_docs)]
+#![cfg(test)]
+#![allow(missing_docs)]
 
 use trackride::model::{LinearDamping, ModelKind};
 use trackride::random_response::{RandomLinearization, RandomOptions};

@@ -3,7 +3,7 @@
 //! III/IV; the III/IV pitch gap and the Model III A1 bounce typo are listed there).
 //! Measured: Models I/II ≤ 0.02 %, III/IV wheel and bounce ≤ 0.08 %, III/IV pitch −1.56 to
 //! −1.78 % (known deviation, cause not found).
-#![allow(clippy::unwrap_used, clippy::expect_used)]
+#![cfg(test)]
 
 mod common;
 

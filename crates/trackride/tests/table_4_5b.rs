@@ -5,7 +5,7 @@
 //!
 //! Measured (physical linkage reading): 53 of 56 within; Models III/IV pitch −1.5 to −1.8 %
 //! (the Table 4.5a pitch gap) and Model IV heavy pitch +3.65 % are listed deviations.
-#![allow(clippy::unwrap_used, clippy::expect_used)]
+#![cfg(test)]
 
 use trackride::thesis::{self, Verdict};
 

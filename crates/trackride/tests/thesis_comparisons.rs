@@ -1,7 +1,7 @@
 //! The known-deviation list of the frequency and transmissibility tables is checked both
 //! ways: every entry beyond its tolerance falls in a class (none is `Outside`), and every class
 //! holds at least one such entry (so a class cannot outlive the deviation it explains).
-#![allow(clippy::unwrap_used, clippy::expect_used)]
+#![cfg(test)]
 
 use trackride::thesis::{self, Verdict};
 

@@ -1,5 +1,6 @@
 //! Time-domain acceptance tests (issue: nonlinear time-domain simulation).
-#![allow(clippy::unwrap_used, clippy::expect_used, missing_docs)]
+#![cfg(test)]
+#![allow(missing_docs)]
 
 use trackride::frequency;
 use trackride::model::forces::{Contact, DamperLaw, ForceLaws, FrictionLaw, NonlinearModel};

@@ -1,7 +1,8 @@
 //! Thesis Tables 4.6–4.9: transmissibility peaks with constant damping (C1 = C2 = c at the
 //! damped stations), no friction, no bump stops, unit in-phase input, 0.1 Hz grid from 0.1 Hz;
 //! judged by `trackride::thesis::peak_table`.
-#![allow(clippy::unwrap_used, clippy::expect_used, missing_docs)]
+#![cfg(test)]
+#![allow(missing_docs)]
 
 use trackride::thesis::{self, PEAK_TABLES, TableComparison, Verdict};
 

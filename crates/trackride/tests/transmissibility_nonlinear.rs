@@ -1,6 +1,7 @@
 //! Thesis Tables 4.10, 4.11 and 4.17: transmissibility peaks of the locally linearized
 //! nonlinear models (piecewise shock absorbers, Coulomb friction, bump stops per reading).
-#![allow(clippy::unwrap_used, clippy::expect_used, missing_docs)]
+#![cfg(test)]
+#![allow(missing_docs)]
 
 mod common;
 

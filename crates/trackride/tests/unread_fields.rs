@@ -4,7 +4,7 @@
 //! model, and the response (modes, linear and linearized frequency response of every output, a
 //! nonlinear transient over a semicircle and a block) must change exactly when the rules say the
 //! model reads the field.
-#![allow(clippy::unwrap_used, clippy::expect_used)]
+#![cfg(test)]
 
 use trackride::frequency::linearize::{BumpStopTreatment, LinearizationOptions, Linearizer, amplitude};
 use trackride::frequency::{self, InputPattern};

@@ -238,7 +238,6 @@ pub(super) fn from_parquet(data: Vec<u8>, file: &Path) -> Result<SweepTable, Cli
 
 #[cfg(test)]
 mod tests {
-    #![allow(clippy::unwrap_used, clippy::expect_used)]
     use super::*;
 
     #[test]

@@ -1,5 +1,5 @@
 //! Helpers shared by the integration tests of the `trackride` executable.
-#![allow(dead_code, clippy::unwrap_used, clippy::expect_used, missing_docs)]
+#![allow(dead_code, missing_docs)]
 
 use std::path::PathBuf;
 use std::process::{Command, Output};

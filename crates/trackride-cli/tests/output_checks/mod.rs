@@ -1,5 +1,5 @@
 //! Checks of output files shared by `outputs.rs` and `kill_test.rs`.
-#![allow(dead_code, clippy::unwrap_used, clippy::expect_used, missing_docs)]
+#![allow(dead_code, missing_docs)]
 
 use std::path::Path;
 

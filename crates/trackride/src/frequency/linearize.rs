@@ -669,7 +669,6 @@ pub fn amplitude(row: &[f64], point: &LinearizedPoint) -> f64 {
 }
 
 #[cfg(test)]
-#[allow(clippy::expect_used)]
 mod tests {
     use super::*;
 

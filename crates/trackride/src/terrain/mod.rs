@@ -229,7 +229,6 @@ pub(crate) fn two_columns(
 
 #[cfg(test)]
 mod tests {
-    #![allow(clippy::unwrap_used)]
     use super::*;
 
     const COLUMNS: CsvColumns = CsvColumns {

@@ -1,6 +1,5 @@
 //! Helpers shared by the integration tests: reading the thesis tables in `tests/data/`.
 #![allow(dead_code, missing_docs)]
-#![allow(clippy::unwrap_used, clippy::expect_used)]
 
 use std::collections::HashMap;
 use std::path::PathBuf;
