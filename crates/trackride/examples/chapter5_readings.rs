@@ -1,6 +1,6 @@
-//! The exploration of Tables 5.2–5.5 (run from the workspace root): computes the 192 entries for
-//! a reading of the random-input linearization chosen by environment variables and prints the
-//! distribution of errors per table, band, axis and terrain (V=1: every entry).
+//! The exploration of Tables 5.2–5.5: computes the 192 entries for a reading of the random-input
+//! linearization chosen by environment variables and prints the distribution of errors per
+//! table, band, axis and terrain (V=1: every entry).
 //!
 //! `LIN=linear|thesis` (thesis: local coefficients per bin, the default); `AMP=bin` (eq 4.59,
 //! √(SΔf)), `fixed` (a constant), `rms` (the terrain's total rms), `cum`, `tail`, `prop` (a
@@ -106,7 +106,10 @@ fn powers(model: &RideModel, terrain: &TerrainSpectrum, v: f64) -> Result<[f64; 
 }
 
 fn main() -> Result<()> {
-    let text = std::fs::read_to_string("tests/data/tables_5_2_to_5_5_absorbed_power.csv")?;
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/tables_5_2_to_5_5_absorbed_power.csv"
+    ))?;
     let mut lines = text.lines().filter(|l| !l.starts_with('#') && !l.trim().is_empty());
     let header: Vec<&str> = lines.next().ok_or("the table is empty")?.split(',').collect();
     let rows: Vec<HashMap<&str, &str>> = lines.map(|l| header.iter().copied().zip(l.split(',')).collect()).collect();

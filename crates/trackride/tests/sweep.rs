@@ -110,7 +110,7 @@ fn a_failing_case_is_recorded_not_fatal() {
 
 fn study(file: &str) -> Vec<trackride::study::sweep::CaseResult> {
     use trackride::study::definition::StudyFile;
-    let path = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../studies").join(file);
+    let path = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("studies").join(file);
     let text = std::fs::read_to_string(&path).unwrap();
     let mut r = StudyFile::from_toml_str(&text, file).unwrap().sweep().unwrap().run(0, 1, &|| {});
     r.sort_by_key(|c| c.case.index);
