@@ -287,6 +287,19 @@ pub fn undamped_modes(model: &LinearModel) -> Result<Vec<Mode>, ModalError> {
 /// Each damped mode is labelled from its own eigenvector, which need not resemble the
 /// undamped mode it is matched to (by MAC): heavy dampers at some stations change which
 /// wheels move together.
+///
+/// ```
+/// use trackride::model::{LinearDamping, ModelKind, RideModel};
+/// use trackride::{modal, vehicle::Vehicle};
+/// let model = RideModel::new(&Vehicle::load("m113a1")?, ModelKind::I)?;
+/// let modes = modal::modes(&model.linear(LinearDamping::Nominal))?;
+/// assert_eq!(modes[0].label.to_string(), "pitch");
+/// let pitch = modes[0].damped.as_ref().expect("damped behaviour analysed");
+/// // Underdamped: a damping ratio ζ = σ/|λ| between 0 and 1 and a damped frequency, Hz.
+/// assert!(pitch.damping_ratio.is_some_and(|zeta| zeta > 0.0 && zeta < 1.0));
+/// assert!(pitch.damped_hz.is_some_and(|f| (f - 1.13).abs() < 0.01));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn modes(model: &LinearModel) -> Result<Vec<Mode>, ModalError> {
     let mut modes = undamped_modes(model)?;
     let state = state_matrix(model).ok_or(ModalError::MassNotPositiveDefinite)?;

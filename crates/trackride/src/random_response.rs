@@ -257,6 +257,22 @@ pub fn spectrum_coverage(
 /// spectrum that gives no input in any bin at this speed is refused
 /// ([`RandomError::OutsideSpectrum`]); one that covers only some bins is computed as given (zero
 /// outside the table), and [`TerrainSpectrum::coverage_warnings`] says so.
+///
+/// ```
+/// use trackride::model::{LinearDamping, ModelKind, OutputKind, RideModel};
+/// use trackride::random_response::{self, RandomLinearization, RandomOptions};
+/// use trackride::{terrain::spectrum::TerrainSpectrum, vehicle::Vehicle};
+/// let model = RideModel::new(&Vehicle::load("m113a1")?, ModelKind::I)?;
+/// let linear = RandomLinearization::Linear(LinearDamping::Nominal);
+/// let options = RandomOptions { linearization: linear, ..RandomOptions::default() };
+/// let pasture = TerrainSpectrum::named("pasture")?;
+/// let response = random_response::random_response(&model, &pasture, 15.0 / 3.6, &options)?;
+/// assert_eq!(response.frequencies.len(), 200); // 0.1 Hz bins up to 20 Hz
+/// // The driver's vertical acceleration PSD, (m/s²)²/Hz, one value per bin.
+/// let psd = response.acceleration_psd(&model.output_row(OutputKind::DriverVertical)?);
+/// assert!(psd.iter().all(|s| *s >= 0.0) && psd.iter().any(|s| *s > 0.0));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn random_response(
     model: &RideModel,
     spectrum: &TerrainSpectrum,

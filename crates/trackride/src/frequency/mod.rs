@@ -68,6 +68,17 @@ impl SolveCause {
 /// Frequency response matrix H (N × n): coordinates per unit ground input under each wheel.
 /// An error where the dynamic stiffness cannot be solved ([`SolveError`]: an undamped resonance,
 /// an ill-conditioned or a non-finite matrix).
+///
+/// ```
+/// use trackride::frequency;
+/// use trackride::model::{LinearDamping, ModelKind, RideModel};
+/// use trackride::vehicle::Vehicle;
+/// let model = RideModel::new(&Vehicle::load("m113a2")?, ModelKind::I)?;
+/// let h = frequency::response_matrix(&model.linear(LinearDamping::Nominal), 1.2)?;
+/// // One row per coordinate, one column per road wheel.
+/// assert_eq!((h.nrows(), h.ncols()), (model.dof(), model.station_count()));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn response_matrix(model: &LinearModel, frequency_hz: f64) -> Result<CMatrix, SolveError> {
     let kf = CMatrix::from_fn(model.input.nrows(), model.input.ncols(), |i, j| C64::new(model.input[(i, j)], 0.0));
     let a = dynamic_stiffness(model, frequency_hz);
@@ -122,6 +133,20 @@ pub fn input_vector(pattern: InputPattern, wheel_positions: &[f64], frequency_hz
 /// Response of the coordinates to the input pattern `u` at `frequency_hz`: H·u, i.e. the
 /// solution of (K − ω²M + jωC) q = K_f u. An error at an undamped resonance or where the
 /// dynamic stiffness cannot be solved ([`SolveError`]).
+///
+/// ```
+/// use trackride::frequency::{self, InputPattern};
+/// use trackride::model::{LinearDamping, ModelKind, OutputKind, RideModel};
+/// use trackride::vehicle::Vehicle;
+/// let model = RideModel::new(&Vehicle::load("m113a1")?, ModelKind::II)?;
+/// let linear = model.linear(LinearDamping::Nominal);
+/// let bounce = model.output_row(OutputKind::HullBounce)?;
+/// let u = frequency::input_vector(InputPattern::InPhase, &vec![0.0; model.station_count()], 0.01);
+/// let q = frequency::coordinate_response(&linear, 0.01, &u)?;
+/// // Far below the first mode the hull follows the ground: transmissibility 1.
+/// assert!((frequency::output(&bounce, &q).norm() - 1.0).abs() < 1e-3);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn coordinate_response(model: &LinearModel, frequency_hz: f64, u: &[C64]) -> Result<Vec<C64>, SolveError> {
     match model.mass.nrows() {
         0..=8 => coordinate_response_in::<8>(model, frequency_hz, u),

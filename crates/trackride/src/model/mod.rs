@@ -196,6 +196,16 @@ pub struct LinearModel {
 impl RideModel {
     /// Builds `kind` for `vehicle` (physical linkage reading) and solves its static
     /// equilibrium.
+    ///
+    /// ```
+    /// use trackride::model::{ModelKind, RideModel};
+    /// use trackride::vehicle::Vehicle;
+    /// let vehicle = Vehicle::load("m113a1")?;
+    /// let model = RideModel::new(&vehicle, ModelKind::IV)?;
+    /// // Hull bounce and pitch, and one coordinate per road-wheel station.
+    /// assert_eq!((model.station_count(), model.dof()), (5, 7));
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
     pub fn new(vehicle: &Vehicle, kind: ModelKind) -> Result<Self, ModelError> {
         Self::with_linkage_reading(vehicle, kind, LinkageReading::Physical)
     }

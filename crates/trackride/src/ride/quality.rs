@@ -97,6 +97,22 @@ pub fn driver_acceleration_psds(model: &RideModel, response: &RandomResponse) ->
 
 /// Ride quality of `model` over `spectrum` at `speed_kmh`, with absorbed power in each of `bands`
 /// ((low, high) bin centres in Hz; the thesis's are (0.1, 10) and (0.1, 20)).
+///
+/// ```
+/// use trackride::model::{ModelKind, RideModel};
+/// use trackride::random_response::{RandomLinearization, RandomOptions};
+/// use trackride::ride::quality::ride_quality;
+/// use trackride::{terrain::spectrum::TerrainSpectrum, vehicle::Vehicle};
+/// let model = RideModel::new(&Vehicle::load("m113a1")?, ModelKind::IV)?;
+/// let statistical = RandomLinearization::Statistical;
+/// let options = RandomOptions { linearization: statistical, ..RandomOptions::default() };
+/// let pasture = TerrainSpectrum::named("pasture")?;
+/// let q = ride_quality(&model, &pasture, 15.0, &options, &[(0.1, 10.0)])?;
+/// let band = &q.bands[0];
+/// assert!((band.total_w - (band.vertical_w + band.horizontal_w)).abs() < 1e-12); // eq 5.7
+/// assert!((band.total_w - 8.76).abs() < 0.01); // W, at the 6 W criterion's band
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn ride_quality(
     model: &RideModel,
     spectrum: &TerrainSpectrum,

@@ -351,6 +351,23 @@ pub fn rk4_stable_step(model: &NonlinearModel) -> f64 {
 }
 
 /// Simulates `model` under `excitation` from rest in static equilibrium.
+///
+/// ```
+/// use trackride::model::{ModelKind, RideModel};
+/// use trackride::terrain::Terrain;
+/// use trackride::transient::{self, TransientOptions, excitation::Excitation};
+/// use trackride::vehicle::Vehicle;
+/// let model = RideModel::new(&Vehicle::load("m113a1")?, ModelKind::I)?;
+/// // Over a 0.1 m semicircular bump at 10 km/h, the first wheel 1 m before it.
+/// let bump = Terrain::Semicircle { height_m: 0.1 };
+/// let excitation = Excitation::drive(bump, 10.0 / 3.6, &model.contact_points(), 1.0);
+/// let options = TransientOptions { duration_s: 2.0, ..TransientOptions::default() };
+/// let run = transient::simulate(&model, &excitation, &options)?;
+/// let seat = run.channel("driver_vertical_acc_m_s2").expect("recorded");
+/// assert_eq!(seat.values.len(), run.time.len());
+/// assert!(seat.values.iter().any(|a| a.abs() > 0.1)); // m/s²: the bump is felt
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn simulate(
     model: &RideModel,
     excitation: &Excitation,
