@@ -19,7 +19,7 @@ mod ride {
     #[test]
     fn roots_of_known_polynomials() {
         // x(x − 2)(x + 3)(x² + 2x + 5) = x⁵ + 3x⁴ + x³ − 7x² − 30x
-        let roots = polynomial_roots(&[0.0, -30.0, -7.0, 1.0, 3.0, 1.0]);
+        let roots = polynomial_roots(&[0.0, -30.0, -7.0, 1.0, 3.0, 1.0]).unwrap();
         let expected =
             [C64::new(0.0, 0.0), C64::new(2.0, 0.0), C64::new(-3.0, 0.0), C64::new(-1.0, 2.0), C64::new(-1.0, -2.0)];
         assert_eq!(roots.len(), 5);
@@ -29,12 +29,13 @@ mod ride {
         // Same roots scaled by 1000: coefficients c_k / 1000^k span 15 decades.
         let scaled: Vec<f64> =
             [0.0, -30.0, -7.0, 1.0, 3.0, 1.0].iter().enumerate().map(|(k, c)| c / 1e3f64.powi(k as i32)).collect();
-        let roots = polynomial_roots(&scaled);
+        let roots = polynomial_roots(&scaled).unwrap();
         for e in expected {
             assert!(roots.iter().any(|r| close(*r, e * 1e3, 1e-11)), "{} not among {roots:?}", e * 1e3);
         }
-        assert!(polynomial_roots(&[3.0]).is_empty());
-        assert!(polynomial_roots(&[3.0, 0.0, 0.0]).is_empty());
+        assert_eq!(polynomial_roots(&[3.0]), Some(Vec::new()));
+        assert_eq!(polynomial_roots(&[3.0, 0.0, 0.0]), Some(Vec::new()));
+        assert_eq!(polynomial_roots(&[1.0, f64::NAN, 1.0]), None);
     }
 
     #[test]

@@ -173,10 +173,10 @@ impl BodyModel {
         for (k, a) in f4s.iter().enumerate() {
             den[k + 1] += a;
         }
-        let poles: Vec<C64> = crate::numeric::roots::polynomial_roots(&den)
-            .into_iter()
-            .map(|p| if p.re > 0.0 { -p.conj() } else { p })
-            .collect();
+        let roots = |p: &[f64]| {
+            crate::numeric::roots::polynomial_roots(p).ok_or(RideError::Roots { degree: p.len().saturating_sub(1) })
+        };
+        let poles: Vec<C64> = roots(&den)?.into_iter().map(|p| if p.re > 0.0 { -p.conj() } else { p }).collect();
         // Zeros: roots of the numerator in x = ω², mapped to s = −√(−x) (left half plane).
         // Its constant term F₁(0)F₄(0) − F₂(0)F₃(0) cancels (K(0) = 0); clear rounding residue.
         let mut num = self.numerator_polynomial();
@@ -184,7 +184,7 @@ impl BodyModel {
         if num[0].abs() <= 1e-12 * cancelling {
             num[0] = 0.0;
         }
-        let zeros: Vec<C64> = crate::numeric::roots::polynomial_roots(&num)
+        let zeros: Vec<C64> = roots(&num)?
             .into_iter()
             .flat_map(|x| {
                 if x.norm() == 0.0 {

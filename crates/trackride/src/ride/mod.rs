@@ -112,6 +112,13 @@ pub enum RideError {
         /// Number of poles.
         poles: usize,
     },
+    /// The roots of a filter's polynomial could not be computed (a coefficient out of the
+    /// floating-point range, or the eigenvalue iteration of its companion matrix did not converge).
+    #[error("the roots of a filter polynomial of degree {degree} could not be computed")]
+    Roots {
+        /// Degree of the polynomial (trailing zero coefficients included).
+        degree: usize,
+    },
 }
 
 /// A one-sided power spectral density sampled on a uniform frequency grid,
