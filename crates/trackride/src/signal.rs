@@ -1,5 +1,5 @@
-//! Signal processing for spectra estimated from sampled histories (time or distance): a radix-2
-//! FFT and Welch estimates of one-sided auto- and cross-spectral densities.
+//! Signal processing for spectra estimated from sampled histories (time or distance): the FFT
+//! (rustfft's scalar planner) and Welch estimates of one-sided auto- and cross-spectral densities.
 //!
 //! Samples may be taken in time (sample rate in samples/s, frequencies in Hz, PSD in unit²/Hz) or
 //! along a path (samples/m, cycles/m, unit²/(cycle/m)); the formulas are the same.
@@ -16,9 +16,12 @@
 //! of a stationary record (Parseval). The cross-spectral density uses conj(X_k) Y_k in place of
 //! |X_k|²: for y(t) = x(t − τ) it is P_xx(f) e^(−j2πfτ), the form of thesis eq 3.7.
 //!
-//! All results are deterministic (no threads, fixed operation order).
+//! All results are deterministic (no threads, fixed operation order, and rustfft's scalar planner:
+//! no SIMD whose availability would change the rounding from one machine to another).
 
 use crate::numeric::linalg::C64;
+use rustfft::{Fft, FftDirection, FftPlannerScalar};
+use std::sync::Arc;
 use thiserror::Error;
 
 /// Why a transform or spectral estimate could not be computed.
@@ -62,12 +65,13 @@ pub enum SignalError {
 
 /// In-place forward FFT, X_k = Σ_n x_n e^(−j2πkn/N) (unscaled); N must be a power of two.
 pub fn fft(data: &mut [C64]) -> Result<(), SignalError> {
-    transform(data, -1.0)
+    plan(data.len(), FftDirection::Forward)?.process(data);
+    Ok(())
 }
 
 /// In-place inverse FFT, x_n = (1/N) Σ_k X_k e^(+j2πkn/N), so that `ifft(fft(x)) = x`.
 pub fn ifft(data: &mut [C64]) -> Result<(), SignalError> {
-    transform(data, 1.0)?;
+    plan(data.len(), FftDirection::Inverse)?.process(data);
     let scale = 1.0 / data.len() as f64;
     for z in data.iter_mut() {
         *z *= scale;
@@ -84,44 +88,13 @@ pub fn rfft(x: &[f64]) -> Result<Vec<C64>, SignalError> {
     Ok(data)
 }
 
-/// Iterative radix-2 decimation-in-time FFT with kernel e^(sign·j2πkn/N).
-fn transform(data: &mut [C64], sign: f64) -> Result<(), SignalError> {
-    let n = data.len();
+/// The transform of length `n` (a power of two) in `direction`, planned by rustfft's scalar
+/// planner: no SIMD, so the rounding, and the result, are the same on every machine.
+fn plan(n: usize, direction: FftDirection) -> Result<Arc<dyn Fft<f64>>, SignalError> {
     if !n.is_power_of_two() {
         return Err(SignalError::NotPowerOfTwo { len: n });
     }
-    if n == 1 {
-        return Ok(());
-    }
-    let bits = n.trailing_zeros();
-    for i in 0..n {
-        let j = i.reverse_bits() >> (usize::BITS - bits);
-        if j > i {
-            data.swap(i, j);
-        }
-    }
-    // Twiddles e^(sign·j2πk/N), k < N/2, each from its own sin/cos (no accumulated rounding).
-    let twiddles: Vec<C64> = (0..n / 2)
-        .map(|k| {
-            let a = sign * 2.0 * std::f64::consts::PI * k as f64 / n as f64;
-            C64::new(a.cos(), a.sin())
-        })
-        .collect();
-    let mut len = 2;
-    while len <= n {
-        let half = len / 2;
-        let stride = n / len;
-        for start in (0..n).step_by(len) {
-            for k in 0..half {
-                let t = twiddles[k * stride] * data[start + k + half];
-                let u = data[start + k];
-                data[start + k] = u + t;
-                data[start + k + half] = u - t;
-            }
-        }
-        len *= 2;
-    }
-    Ok(())
+    Ok(FftPlannerScalar::new().plan_fft(n, direction))
 }
 
 /// The periodic Hann window of length n: w_k = ½(1 − cos(2πk/n)).
@@ -203,17 +176,19 @@ fn welch(x: &[f64], y: Option<&[f64]>, sample_rate: f64, n: usize) -> Result<Wel
     let segments = (x.len() - n) / step + 1;
     let bins = n / 2 + 1;
     let mut acc = vec![C64::new(0.0, 0.0); bins];
-    let windowed = |rec: &[f64]| -> Result<Vec<C64>, SignalError> {
+    let transform = plan(n, FftDirection::Forward)?;
+    let mut scratch = vec![C64::new(0.0, 0.0); transform.get_inplace_scratch_len()];
+    let mut windowed = |rec: &[f64]| -> Vec<C64> {
         let mean = rec.iter().sum::<f64>() / n as f64;
         let mut data: Vec<C64> = rec.iter().zip(&window).map(|(v, w)| C64::new((v - mean) * w, 0.0)).collect();
-        fft(&mut data)?;
-        Ok(data)
+        transform.process_with_scratch(&mut data, &mut scratch);
+        data
     };
     for s in 0..segments {
         let range = s * step..s * step + n;
-        let xs = windowed(&x[range.clone()])?;
+        let xs = windowed(&x[range.clone()]);
         let ys = match y {
-            Some(y) => windowed(&y[range])?,
+            Some(y) => windowed(&y[range]),
             None => xs.clone(),
         };
         for k in 0..bins {
