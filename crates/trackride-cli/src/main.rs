@@ -10,7 +10,6 @@ mod inputs;
 mod output;
 mod output_dir;
 mod plot;
-mod reference;
 mod run_info;
 mod studies;
 mod sweep_file;

@@ -1,38 +1,17 @@
-//! Thesis Tables 5.2–5.5: average absorbed power at the driver's seat, 15 km/h.
+//! Thesis Tables 5.2–5.5: average absorbed power at the driver's seat, 15 km/h, judged by
+//! `trackride::thesis::tables_5_2_to_5_5` (tolerance and known-deviation classes there).
 #![allow(clippy::unwrap_used, clippy::expect_used, missing_docs)]
 
-mod common;
-
-use common::{absorbed_power_deviation_classes, num, read_table, rel_err};
-use std::collections::HashMap;
 use trackride::model::{LinearDamping, ModelKind, RideModel};
 use trackride::random_response::{RandomLinearization, RandomOptions};
 use trackride::ride::quality::ride_quality;
 use trackride::terrain::spectrum::TerrainSpectrum;
+use trackride::thesis::{self, AbsorbedPowerValues, Verdict};
 use trackride::vehicle::Vehicle;
 
-fn errors(options: &RandomOptions) -> Vec<(String, String, f64)> {
-    let rows = read_table("tables_5_2_to_5_5_absorbed_power.csv");
-    let mut cache: HashMap<String, trackride::ride::quality::RideQuality> = HashMap::new();
-    rows.iter()
-        .map(|r| {
-            let key = format!("{} {} {}", r["model"], r["vehicle"], r["terrain"]);
-            let q = cache.entry(key.clone()).or_insert_with(|| {
-                let m =
-                    RideModel::new(&Vehicle::load(&r["vehicle"]).unwrap(), r["model"].parse::<ModelKind>().unwrap())
-                        .unwrap();
-                let t = TerrainSpectrum::named(&r["terrain"]).unwrap();
-                ride_quality(&m, &t, 15.0, options, &[(0.1, 10.0), (0.1, 20.0)]).unwrap()
-            });
-            let band = if r["band_upper_hz"] == "10" { &q.bands[0] } else { &q.bands[1] };
-            let ours = if r["axis"] == "vertical" { band.vertical_w } else { band.horizontal_w };
-            (
-                r["table"].clone(),
-                format!("{key} {} {}", r["axis"], r["band_upper_hz"]),
-                rel_err(ours, num(r, "absorbed_power_w")),
-            )
-        })
-        .collect()
+/// (table, entry, relative error) of every entry under reading `k` of `values`.
+fn errors(values: &[AbsorbedPowerValues], k: usize) -> Vec<(String, String, f64)> {
+    values.iter().map(|v| (v.table.clone(), v.entry.clone(), v.error(k).unwrap())).collect()
 }
 
 /// Prints the distribution per table; returns the medians of |error| of Tables 5.2–5.5.
@@ -55,58 +34,52 @@ fn summary(label: &str, e: &[(String, String, f64)]) -> Vec<f64> {
     medians
 }
 
-/// The harmonic reading of the random-input linearization (see `RandomLinearization::Harmonic`):
-/// local coefficients per 0.1 Hz bin for the moving vehicle's input at a fixed amplitude of
-/// 1 inch. Not fitted to Chapter 5: 0.0254 m is the thesis-era unit harmonic amplitude, and
-/// Table 4.10's fit (0.0267 m) gives medians 25.7 / 8.0 / 9.1 / 6.3 % instead.
-const HARMONIC: RandomLinearization =
-    RandomLinearization::Harmonic { amplitude_m: trackride::random_response::HARMONIC_AMPLITUDE_M };
-
-/// Tables 5.2–5.5, all 192 entries, with the harmonic reading. Measured: medians 21.9 / 6.0 /
-/// 9.3 / 3.3 % (Tables 5.2 / 5.3 / 5.4 / 5.5), 123 of 192 within 10 %. Held: the medians; every
-/// entry of the tracked models (II, IV) on the three rough terrains below 10 Hz within 10 %
-/// (measured max 9.7 %); and every entry beyond 10 % belongs to a class of
-/// `known_deviations_absorbed_power.csv` (with its reason) and lies in the class's measured band,
-/// each class holding at least one.
+/// Tables 5.2–5.5, all 192 entries, with the harmonic reading of the random-input
+/// linearization (`RandomLinearization::Harmonic`: local coefficients per 0.1 Hz bin for the
+/// moving vehicle's input at a fixed amplitude of 1 inch; not fitted to Chapter 5: 0.0254 m is
+/// the thesis-era unit harmonic amplitude, and Table 4.10's fit, 0.0267 m, gives medians 25.7 /
+/// 8.0 / 9.1 / 6.3 % instead). Measured: medians 21.9 / 6.0 / 9.3 / 3.3 % (Tables 5.2 / 5.3 /
+/// 5.4 / 5.5), 123 of 192 within tolerance. Held: the medians (to a point or two); no entry
+/// outside (every entry beyond the tolerance in a class of `known_deviations_absorbed_power.csv`
+/// and inside its band); every class holding at least one entry; and every entry of the tracked
+/// models (II, IV) on the three rough terrains below 10 Hz within tolerance, but for the A1 in
+/// Model IV (14-16 % high with the physical damper lever: a listed class).
 #[test]
 fn tables_5_2_to_5_5_harmonic_reading() {
-    let e = errors(&RandomOptions { linearization: HARMONIC, ..RandomOptions::default() });
-    summary("harmonic 0.0254 m", &e);
-    for (table, bound) in [("5.2", 0.24), ("5.3", 0.07), ("5.4", 0.11), ("5.5", 0.04)] {
-        let mut a: Vec<f64> = e.iter().filter(|x| x.0 == table).map(|x| x.2.abs()).collect();
-        a.sort_by(f64::total_cmp);
-        assert!(a[a.len() / 2] <= bound, "Table {table}: median {:.1} %", 100.0 * a[a.len() / 2]);
+    let t = thesis::tables_5_2_to_5_5().unwrap();
+    assert_eq!(t.options, thesis::absorbed_power_options());
+    assert_eq!(t.entries.len(), 192);
+    let e: Vec<(String, String, f64)> =
+        t.entries.iter().map(|x| (x.table.clone(), x.comparison.entry.clone(), x.comparison.error.unwrap())).collect();
+    let medians = summary("harmonic 0.0254 m", &e);
+    for (table, median, bound) in
+        [("5.2", medians[0], 0.24), ("5.3", medians[1], 0.07), ("5.4", medians[2], 0.11), ("5.5", medians[3], 0.04)]
+    {
+        assert!(median <= bound, "Table {table}: median {:.1} %", 100.0 * median);
     }
-    let classes = absorbed_power_deviation_classes();
-    let mut used = vec![false; classes.len()];
-    let mut within = 0;
-    for (table, label, err) in &e {
-        let rough = !label.contains("belgian-pave");
-        // The tracked models on the rough terrains below 10 Hz, but for the A1 in Model IV
-        // (14-16 % high with the physical damper lever: a listed class).
-        let a1_iv = label.starts_with("IV m113a1 ");
-        if rough && label.ends_with(" 10") && (label.starts_with("II ") || label.starts_with("IV ")) && !a1_iv {
-            assert!(err.abs() <= 0.10, "Table {table} {label}: {:+.1} %", 100.0 * err);
-        }
-        if err.abs() <= 0.10 {
-            within += 1;
-            continue;
-        }
-        let class = classes.iter().position(|c| c.holds(label));
-        assert!(class.is_some(), "Table {table} {label}: {:+.1} % and in no known-deviation class", 100.0 * err);
-        let k = class.unwrap_or_default();
-        let (lo, hi) = classes[k].range;
+    let outside: Vec<String> = t
+        .entries
+        .iter()
+        .filter(|x| x.comparison.verdict == Verdict::Outside)
+        .map(|x| format!("Table {} {}: {:+.1} %", x.table, x.comparison.entry, 100.0 * x.comparison.error.unwrap()))
+        .collect();
+    assert!(outside.is_empty(), "beyond tolerance and in no known-deviation class: {outside:#?}");
+    for x in t.entries.iter().filter(|x| x.is_tracked_on_rough_terrain()) {
+        let a1_iv = x.comparison.entry.starts_with("IV m113a1 ");
         assert!(
-            (lo..=hi).contains(err),
-            "Table {table} {label}: {:+.1} % outside its class's band {lo}..{hi}",
-            100.0 * err
+            x.comparison.verdict == Verdict::Within || a1_iv,
+            "Table {} {}: {:+.1} %",
+            x.table,
+            x.comparison.entry,
+            100.0 * x.comparison.error.unwrap()
         );
-        used[k] = true;
     }
-    eprintln!("harmonic 0.0254 m: {within} of {} entries within 10 %", e.len());
-    for (class, used) in classes.iter().zip(&used) {
-        assert!(*used, "known-deviation class {:?} ({}) holds no entry beyond 10 %", class.fields, class.reason);
+    for class in &t.classes {
+        let held = t.entries.iter().filter(|x| x.comparison.reason.as_deref() == Some(class.reason.as_str())).count();
+        assert!(held > 0, "known-deviation class `{}` ({}) holds no entry beyond tolerance", class.entry, class.reason);
     }
+    let (within, known, _) = t.counts();
+    eprintln!("harmonic 0.0254 m: {within} within tolerance, {known} known deviations, of {}", t.entries.len());
 }
 
 /// The distribution of errors for the other readings, for the record (printed), and a pin of
@@ -115,11 +88,14 @@ fn tables_5_2_to_5_5_harmonic_reading() {
 /// was +1…+27 % high there).
 #[test]
 fn tables_5_2_to_5_5_other_readings() {
-    let linear = RandomOptions {
-        linearization: RandomLinearization::Linear(LinearDamping::Nominal),
-        ..RandomOptions::default()
-    };
-    let e = errors(&linear);
+    let readings = [
+        RandomLinearization::Linear(LinearDamping::Nominal),
+        RandomLinearization::Thesis,
+        RandomLinearization::Statistical,
+    ];
+    let options = readings.map(|linearization| RandomOptions { linearization, ..RandomOptions::default() });
+    let values = thesis::absorbed_power_values(&options).unwrap();
+    let e = errors(&values, 0);
     summary("linear nominal", &e);
     for (table, label, err) in &e {
         let rough = ["pasture", "plowed-field", "mvee-random"].iter().any(|t| label.contains(t));
@@ -129,12 +105,9 @@ fn tables_5_2_to_5_5_other_readings() {
     }
     // The medians the README and the report quote (measured 30.6 / 26.5 / 64.2 / 58.8 % and
     // 47.3 / 37.2 / 48.2 / 45.1 %, physical damper lever), held to 2 points.
-    for (lin, quoted) in [
-        (RandomLinearization::Thesis, [0.306, 0.265, 0.642, 0.588]),
-        (RandomLinearization::Statistical, [0.473, 0.372, 0.482, 0.451]),
-    ] {
-        let medians =
-            summary(&format!("{lin:?}"), &errors(&RandomOptions { linearization: lin, ..RandomOptions::default() }));
+    for (k, quoted) in [(1, [0.306, 0.265, 0.642, 0.588]), (2, [0.473, 0.372, 0.482, 0.451])] {
+        let lin = readings[k];
+        let medians = summary(&format!("{lin:?}"), &errors(&values, k));
         for (m, q) in medians.iter().zip(quoted) {
             assert!((m - q).abs() < 0.02, "{lin:?}: median {m} against the quoted {q}");
         }

@@ -5,11 +5,9 @@
 //! −1.78 % (known deviation, cause not found).
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
-mod common;
-
-use common::{num, read_table};
 use trackride::modal::{self, ModeLabel};
 use trackride::model::{LinearDamping, ModelKind, RideModel};
+use trackride::thesis::tables::TABLE_4_5A;
 use trackride::thesis::{self, Verdict};
 use trackride::vehicle::Vehicle;
 
@@ -31,27 +29,38 @@ fn all_84_undamped_frequencies() {
     assert!(worst < 2e-4, "Models I/II worst |error| {worst}");
 }
 
-/// The published value of the typo entry is read as the digit swap; the swap matters.
+/// The published value of the typo entry (`thesis::TABLE_4_5A_TYPO`) is read as the digit
+/// swap, and only that entry's; the swap matters.
 #[test]
 fn the_digit_swap_is_read_and_needed() {
+    let (model, vehicle, mode, read) = thesis::TABLE_4_5A_TYPO;
+    let label = format!("{model} {vehicle} mode-{mode} ");
     let table = thesis::table_4_5a().unwrap();
-    let typo = table.entries.iter().find(|e| e.entry == "III m113a1 mode-2 bounce").unwrap();
-    assert_eq!(typo.published, Some(1.7057));
-    assert!(typo.tolerance.contains("printed 1.757"), "{}", typo.tolerance);
+    let typo = table.entries.iter().find(|e| e.entry.starts_with(&label)).unwrap();
+    let row = TABLE_4_5A
+        .rows()
+        .into_iter()
+        .find(|r| r["model"] == model && r["vehicle"] == vehicle && r["mode"] == mode.to_string())
+        .unwrap();
+    let printed = TABLE_4_5A.number(&row, "frequency_hz").unwrap();
+    assert_eq!(typo.published, Some(read));
+    assert!(typo.tolerance.contains(&format!("(printed {printed}, read {read})")), "{}", typo.tolerance);
     assert_eq!(typo.verdict, Verdict::Within);
     let computed = typo.computed.unwrap();
-    assert!(((computed - 1.7570) / 1.7570).abs() > 0.02, "as printed it would be far off");
+    assert!(((computed - printed) / printed).abs() > 0.02, "as printed it would be far off");
+    let read_entries = table.entries.iter().filter(|e| e.tolerance.contains("printed")).count();
+    assert_eq!(read_entries, 1, "the swap is read for one entry only");
 }
 
 /// The mode in each row is the kind the thesis names (pitch, bounce, a wheel mode).
 #[test]
 fn each_row_is_the_mode_the_thesis_names() {
-    for row in read_table("table_4_5a_undamped_frequencies.csv") {
+    for row in TABLE_4_5A.rows() {
         let v = Vehicle::load(&row["vehicle"]).unwrap();
         let kind: ModelKind = row["model"].parse().unwrap();
         let m = RideModel::new(&v, kind).unwrap();
         let modes = modal::undamped_modes(&m.linear(LinearDamping::Undamped)).unwrap();
-        let index = num(&row, "mode") as usize;
+        let index: usize = row["mode"].parse().unwrap();
         let label = &modes[index - 1].label;
         let ok = match row["dominant"].as_str() {
             "pitch" => *label == ModeLabel::Pitch,

@@ -15,16 +15,9 @@ use std::time::Instant;
 use trackride::frequency::linearize::{LinearizationOptions, Linearizer};
 use trackride::frequency::{self, InputPattern};
 use trackride::model::OutputKind;
-use trackride::model::forces::ForceLaws;
-use trackride::model::forces::{Contact, DamperLaw, FrictionLaw};
 use trackride::model::{ModelKind, RideModel};
-use trackride::random_response::{HARMONIC_AMPLITUDE_M, RandomLinearization, RandomOptions};
-use trackride::ride::absorbed_power::Axis as SeatAxis;
-use trackride::ride::iso2631::Weighting;
-use trackride::ride::record::{AxisEvaluation, evaluate_axis};
-use trackride::transient::crossing::{ObstacleResponse, THESIS_BLOCK_LENGTH_M, cross_obstacle, thesis_obstacles};
-use trackride::transient::harmonic::{HarmonicOptions, steady_state};
-use trackride::transient::{TransientOptions, TransientResult};
+use trackride::thesis::{self, Finding, TransientCase, TransientCaseKey, Verdict};
+use trackride::transient::crossing::THESIS_BLOCK_LENGTH_M;
 use trackride::vehicle::Vehicle;
 
 mod ride_quality;
@@ -40,34 +33,14 @@ pub struct Args {
     pub png_figures: bool,
 }
 
-/// Verdict on one published number.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Status {
-    /// Within the tolerance the tests use.
-    Within,
-    /// Outside it, listed as a known deviation with its reason.
-    KnownDeviation,
-    /// Outside it and not explained: a regression.
-    Outside,
-}
-
-impl Status {
-    fn as_str(self) -> &'static str {
-        match self {
-            Status::Within => "within",
-            Status::KnownDeviation => "known deviation",
-            Status::Outside => "OUTSIDE",
-        }
-    }
-}
-
 /// One reproduced table.
 struct Section {
     id: &'static str,
     title: String,
     notes: Vec<String>,
     table: TextTable,
-    statuses: Vec<Status>,
+    /// The verdicts on the published numbers (none for a section without them).
+    statuses: Vec<Verdict>,
 }
 
 /// Runs `reproduce`.
@@ -82,7 +55,7 @@ pub fn run(args: &Args) -> CliResult {
     let (tables, extra) = rayon::join(
         || -> Result<(Vec<Section>, Vec<Placed>), CliError> {
             let mut sections: Vec<Section> =
-                trackride::thesis::all_tables().map_err(CliError::Failure)?.iter().map(comparison_section).collect();
+                thesis::all_tables().map_err(failure)?.iter().map(comparison_section).collect();
             let (check, check_figure) = linearization_validation()?;
             sections.push(check);
             let mut figures = vec![(FIG_4_18_ID, check_figure)];
@@ -130,19 +103,6 @@ pub fn run(args: &Args) -> CliResult {
     ))
 }
 
-/// The random-response options of the report's comparison with the published Tables 5.2–5.5:
-/// the harmonic reading (the one closest to those tables), the frequency bins and the element
-/// options. The results without a published value (absorbed power against speed, the
-/// ride-limited speed) take the same bins and element options with the physical, statistical
-/// reading (`ride_quality::physical_options`, the CLI's default); the studies use their files'
-/// own settings (`linearization`, `max_hz`).
-fn ride_options() -> RandomOptions {
-    RandomOptions {
-        linearization: RandomLinearization::Harmonic { amplitude_m: HARMONIC_AMPLITUDE_M },
-        ..RandomOptions::default()
-    }
-}
-
 /// A figure and the id of the section it belongs to.
 type Placed = (&'static str, Figure);
 
@@ -153,9 +113,9 @@ const TERRAIN_ID: &str = "terrain_spectra";
 const TRANSMISSIBILITY_ID: &str = "table_4_17";
 const ABSORBED_POWER_ID: &str = "tables_5_2_to_5_5";
 
-fn counts(statuses: &[Status]) -> (usize, usize, usize) {
+fn counts(statuses: &[Verdict]) -> (usize, usize, usize) {
     let count = |st| statuses.iter().filter(|x| **x == st).count();
-    (count(Status::Within), count(Status::KnownDeviation), count(Status::Outside))
+    (count(Verdict::Within), count(Verdict::KnownDeviation), count(Verdict::Outside))
 }
 
 fn badges((within, known, outside): (usize, usize, usize)) -> String {
@@ -202,7 +162,7 @@ fn layout<'a>(sections: &'a [Section], figures: &[Placed], terrain_notes: &'a [S
 
 /// `index.html`: summary, then each block with its table and figures.
 fn html_report(sections: &[Section], figures: &[Placed], svgs: &[String], elapsed: f64) -> String {
-    let all: Vec<Status> = sections.iter().flat_map(|s| s.statuses.iter().copied()).collect();
+    let all: Vec<Verdict> = sections.iter().flat_map(|s| s.statuses.iter().copied()).collect();
     let mut summary = format!(
         "<p>{} published numbers of the thesis recomputed: {}</p>\n<p>Computed in {elapsed:.2} s (tables and figures) by trackride {}.</p>\n<ul>\n",
         all.len(),
@@ -371,9 +331,9 @@ fn summary(sections: &[Section], elapsed: f64) -> String {
             "- {}: {} published numbers, {} within tolerance, {} known deviations, {} outside\n",
             s.title,
             s.statuses.len(),
-            count(Status::Within),
-            count(Status::KnownDeviation),
-            count(Status::Outside)
+            count(Verdict::Within),
+            count(Verdict::KnownDeviation),
+            count(Verdict::Outside)
         ));
     }
     out.push_str(&format!("- computed in {elapsed:.3} s\n"));
@@ -385,75 +345,32 @@ fn models_for(vehicle: &str, kind: ModelKind) -> Result<RideModel, CliError> {
     Ok(RideModel::new(&v, kind)?)
 }
 
-fn parse(cell: &str, table: &crate::reference::ReferenceTable) -> Result<f64, CliError> {
-    cell.parse().map_err(|_| CliError::Failure(format!("{}: `{cell}` is not a number", table.file)))
-}
-
 fn pct(err: f64) -> String {
     format!("{:+.3}", 100.0 * err)
 }
 
-/// One obstacle case of the transient study.
-struct Case {
-    vehicle: &'static str,
-    model: ModelKind,
-    obstacle: String,
-    speed_kmh: f64,
-    response: ObstacleResponse,
-    /// ISO 2631-1 evaluation of the driver's vertical acceleration (W_k) over the record.
-    seat: AxisEvaluation,
-    /// The recorded channels, kept only for the case the report plots ([`HISTORY_CASE`]).
-    history: Option<TransientResult>,
-}
-
 /// The transient case whose time history the report shows.
-const HISTORY_CASE: (&str, ModelKind, &str, f64) = ("m113a1", ModelKind::IV, "semicircle 0.2032 m", 15.0);
+const HISTORY_CASE: TransientCaseKey<'static> =
+    TransientCaseKey { vehicle: "m113a1", model: ModelKind::IV, obstacle: "semicircle 0.2032 m", speed_kmh: 15.0 };
 
-const VEHICLES: [&str; 3] = ["m113a1", "m113a2", "m113a1half"];
+/// The thesis's presets, in the order of its tables.
+const VEHICLES: [&str; 3] = thesis::VEHICLES;
 
-/// The thesis's transient cases (§4.5.3–4.5.4): every vehicle and model over the four
-/// obstacles at 15 and 25 km/h, all nonlinearities with the thesis's bilateral contact.
-fn transient_cases() -> Result<Vec<Case>, CliError> {
-    let mut jobs = Vec::new();
-    for vehicle in VEHICLES {
-        for model in ModelKind::ALL {
-            for (name, terrain) in thesis_obstacles() {
-                for speed_kmh in [15.0, 25.0] {
-                    jobs.push((vehicle, model, name.clone(), terrain.clone(), speed_kmh));
-                }
-            }
-        }
-    }
-    let options = TransientOptions { laws: ForceLaws::thesis(), ..TransientOptions::default() };
-    let bar = progress(jobs.len() as u64, "transients");
-    let cases = jobs
-        .into_par_iter()
-        .map(|(vehicle, model, obstacle, terrain, speed_kmh)| {
-            let m = models_for(vehicle, model)?;
-            let (result, response) = cross_obstacle(&m, &terrain, speed_kmh / 3.6, &options)
-                .map_err(|e| CliError::Failure(format!("{vehicle} Model {model} {obstacle}: {e}")))?;
-            bar.inc(1);
-            let failure = |e: String| CliError::Failure(format!("{vehicle} Model {model} {obstacle}: {e}"));
-            let driver =
-                result.channel("driver_vertical_acc_m_s2").ok_or_else(|| failure("no driver channel".into()))?;
-            let seat =
-                evaluate_axis(Weighting::Wk, SeatAxis::Vertical, &driver.values, 1.0 / options.output_interval_s)
-                    .map_err(|e| failure(e.to_string()))?;
-            let keep = (vehicle, model, obstacle.as_str(), speed_kmh) == HISTORY_CASE;
-            Ok(Case { vehicle, model, obstacle, speed_kmh, response, seat, history: keep.then_some(result) })
-        })
-        .collect::<Result<Vec<_>, CliError>>();
-    bar.finish_and_clear();
-    cases
+/// A library comparison that failed, as the CLI reports it.
+fn failure(e: thesis::ThesisError) -> CliError {
+    CliError::Failure(e.to_string())
 }
 
+/// The transients over the thesis's obstacles, the thesis's conclusions on them and the time
+/// history of [`HISTORY_CASE`].
 fn transient_sections() -> Result<(Section, Section, Figure), CliError> {
-    let cases = transient_cases()?;
-    let (v, m, o, s) = HISTORY_CASE;
-    let history = cases
-        .iter()
-        .find_map(|c| c.history.as_ref())
-        .ok_or_else(|| CliError::Failure("the plotted transient case is missing".into()))?;
+    let bar = progress(thesis::transient_case_count() as u64, "transients");
+    let run = thesis::transient_cases(Some(&HISTORY_CASE), &|| bar.inc(1));
+    bar.finish_and_clear();
+    let run = run.map_err(failure)?;
+    let TransientCaseKey { vehicle: v, model: m, obstacle: o, speed_kmh: s } = HISTORY_CASE;
+    let history =
+        run.history.as_ref().ok_or_else(|| CliError::Failure("the plotted transient case is missing".into()))?;
     let figure = Figure {
         id: "transient_semicircle".into(),
         caption: format!(
@@ -461,6 +378,13 @@ fn transient_sections() -> Result<(Section, Section, Figure), CliError> {
         ),
         chart: super::transient::acceleration_chart(&format!("{v} Model {m}: {o} at {s} km/h"), history),
     };
+    let findings = findings_section(&thesis::transient_findings(&run.cases));
+    Ok((transients_section(&run.cases), findings, figure))
+}
+
+/// The table of the transient cases: peak and rms accelerations, the seat's VDV and crest
+/// factor.
+fn transients_section(cases: &[TransientCase]) -> Section {
     let mut table = TextTable::new(&[
         "vehicle",
         "model",
@@ -477,7 +401,7 @@ fn transient_sections() -> Result<(Section, Section, Figure), CliError> {
         "driver_vertical_vdv_m_s1_75",
         "driver_vertical_wk_crest_factor",
     ]);
-    for c in &cases {
+    for c in cases {
         let r = &c.response;
         let mut row = vec![c.vehicle.to_string(), c.model.to_string(), c.obstacle.clone(), c.speed_kmh.to_string()];
         for pr in [r.hull_bounce, r.hull_pitch, r.driver_vertical, r.driver_longitudinal] {
@@ -494,197 +418,31 @@ fn transient_sections() -> Result<(Section, Section, Figure), CliError> {
         "Beyond the thesis: the ISO 2631-1 vibration dose value and crest factor of the driver's W_k-weighted vertical acceleration over the same record (a crest factor above 9 means the standard rates the shock by the VDV, not the rms).".into(),
         format!("The thesis gives the block heights but not their length; {THESIS_BLOCK_LENGTH_M} m is assumed. The thesis shows these cases as figures (4.5-4.14), not tables."),
     ];
-    let transients = Section {
+    Section {
         id: TRANSIENTS_ID,
         title: "Transients over the thesis's obstacles (Figs 4.5-4.14)".into(),
         notes,
         table,
         statuses: Vec::new(),
-    };
-    Ok((transients, findings(&cases), figure))
+    }
 }
 
-/// Checks a claim over many pairs of cases: (holds, total, worst counter-example).
-fn tally(pairs: &[(String, f64, f64)], claim: fn(f64, f64) -> bool) -> (usize, usize, String) {
-    let holds = pairs.iter().filter(|(_, a, b)| claim(*a, *b)).count();
-    let worst = pairs
-        .iter()
-        .filter(|(_, a, b)| !claim(*a, *b))
-        .map(|(l, a, b)| format!("{l}: {} vs {}", sig(*a, 4), sig(*b, 4)))
-        .next()
-        .unwrap_or_default();
-    (holds, pairs.len(), worst)
-}
-
-/// A claim of the thesis: (id, wording, the pairs it speaks of, the test on each pair).
-type Claim = (String, String, Vec<(String, f64, f64)>, fn(f64, f64) -> bool);
-
-/// The thesis's conclusions on transients (§6.2.2 (a)-(f)) checked against the cases.
-fn findings(cases: &[Case]) -> Section {
-    let get = |v: &str, m: ModelKind, o: &str, s: f64| {
-        cases.iter().find(|c| c.vehicle == v && c.model == m && c.obstacle == o && c.speed_kmh == s).map(|c| c.response)
-    };
-    let obstacles: Vec<String> = thesis_obstacles().into_iter().map(|(n, _)| n).collect();
-    let mut rows: Vec<Claim> = Vec::new();
-    for (label, kind) in [("semicircles", "semicircle"), ("blocks", "block")] {
-        let mut pairs = Vec::new();
-        for v in VEHICLES {
-            for m in ModelKind::ALL {
-                for o in obstacles.iter().filter(|o| o.starts_with(kind)) {
-                    if let (Some(a), Some(b)) = (get(v, m, o, 25.0), get(v, m, o, 15.0)) {
-                        pairs.push((format!("{v} {m} {o}"), a.driver_vertical.peak, b.driver_vertical.peak));
-                    }
-                }
-            }
-        }
-        rows.push((
-            format!("(a) {label}"),
-            format!("higher speed (25 vs 15 km/h) gives a larger peak driver vertical acceleration over the {label}"),
-            pairs,
-            |a, b| a > b,
-        ));
-    }
-    let mut pairs = Vec::new();
-    for v in VEHICLES {
-        for m in ModelKind::ALL {
-            for s in [15.0, 25.0] {
-                for (big, small) in [(&obstacles[1], &obstacles[0]), (&obstacles[3], &obstacles[2])] {
-                    if let (Some(a), Some(b)) = (get(v, m, big, s), get(v, m, small, s)) {
-                        pairs.push((
-                            format!("{v} {m} {big} vs {small} at {s}"),
-                            a.driver_vertical.peak,
-                            b.driver_vertical.peak,
-                        ));
-                    }
-                }
-            }
-        }
-    }
-    rows.push((
-        "(b)".into(),
-        "larger obstacles give a larger peak driver vertical acceleration".into(),
-        pairs,
-        |a, b| a > b,
-    ));
-    let mut pairs = Vec::new();
-    for v in VEHICLES {
-        for (tracked, wheeled) in [(ModelKind::II, ModelKind::I), (ModelKind::IV, ModelKind::III)] {
-            for o in &obstacles {
-                for s in [15.0, 25.0] {
-                    if let (Some(a), Some(b)) = (get(v, tracked, o, s), get(v, wheeled, o, s)) {
-                        pairs.push((
-                            format!("{v} {tracked} vs {wheeled} {o} {s}"),
-                            a.hull_bounce.peak,
-                            b.hull_bounce.peak,
-                        ));
-                    }
-                }
-            }
-        }
-    }
-    rows.push((
-        "(c)".into(),
-        "the track lowers the peak hull bounce acceleration (II vs I, IV vs III)".into(),
-        pairs,
-        |a, b| a < b,
-    ));
-    let mut pairs = Vec::new();
-    let mut pitch = Vec::new();
-    for v in VEHICLES {
-        for s in [15.0, 25.0] {
-            let o = &obstacles[1];
-            if let (Some(a), Some(b)) = (get(v, ModelKind::III, o, s), get(v, ModelKind::I, o, s)) {
-                pairs.push((format!("{v} III vs I {o} {s}"), a.hull_bounce.peak, b.hull_bounce.peak));
-            }
-            for o in &obstacles {
-                if let (Some(a), Some(b)) = (get(v, ModelKind::IV, o, s), get(v, ModelKind::II, o, s)) {
-                    pitch.push((format!("{v} IV vs II {o} {s}"), a.hull_pitch.peak, b.hull_pitch.peak));
-                }
-            }
-        }
-    }
-    rows.push((
-        "(d) bounce".into(),
-        "linkage suspension lowers the peak hull bounce over the larger semicircle (III vs I)".into(),
-        pairs,
-        |a, b| a < b,
-    ));
-    rows.push((
-        "(d) pitch".into(),
-        "the tracked linkage model has larger peak pitch than the idealized one (IV vs II)".into(),
-        pitch,
-        |a, b| a > b,
-    ));
-    let mut bounce = Vec::new();
-    let mut pitch = Vec::new();
-    let mut tracked = Vec::new();
-    for o in &obstacles {
-        for s in [15.0, 25.0] {
-            for other in ["m113a2", "m113a1half"] {
-                if let (Some(a), Some(b)) = (get(other, ModelKind::I, o, s), get("m113a1", ModelKind::I, o, s)) {
-                    bounce.push((format!("{other} vs m113a1, I, {o} {s}"), a.hull_bounce.peak, b.hull_bounce.peak));
-                    pitch.push((format!("m113a1 vs {other}, I, {o} {s}"), b.hull_pitch.peak, a.hull_pitch.peak));
-                }
-                if let (Some(a), Some(b)) = (get("m113a1", ModelKind::II, o, s), get(other, ModelKind::II, o, s)) {
-                    tracked.push((
-                        format!("m113a1 vs {other}, II bounce, {o} {s}"),
-                        a.hull_bounce.peak,
-                        b.hull_bounce.peak,
-                    ));
-                    tracked.push((
-                        format!("m113a1 vs {other}, II pitch, {o} {s}"),
-                        a.hull_pitch.peak,
-                        b.hull_pitch.peak,
-                    ));
-                }
-            }
-        }
-    }
-    rows.push((
-        "(e) bounce".into(),
-        "wheeled A2 and A1 1/2 have lower peak hull bounce than the A1 (Model I)".into(),
-        bounce,
-        |a, b| a < b,
-    ));
-    rows.push((
-        "(e) pitch".into(),
-        "the wheeled A1 has lower peak pitch than the A2 and A1 1/2 (Model I)".into(),
-        pitch,
-        |a, b| a < b,
-    ));
-    rows.push((
-        "(e) tracked".into(),
-        "the tracked idealized A1 has lower peak bounce and pitch than the A2 and A1 1/2 (Model II)".into(),
-        tracked,
-        |a, b| a < b,
-    ));
-    let mut same = Vec::new();
-    for m in ModelKind::ALL {
-        for o in &obstacles {
-            for s in [15.0, 25.0] {
-                if let (Some(a), Some(b)) = (get("m113a1half", m, o, s), get("m113a2", m, o, s)) {
-                    same.push((format!("A1 1/2 vs A2, {m} {o} {s}"), a.driver_vertical.peak, b.driver_vertical.peak));
-                }
-            }
-        }
-    }
-    rows.push((
-        "(f)".into(),
-        "the A1 1/2 and A2 respond almost identically (peak driver vertical within 10 %)".into(),
-        same,
-        |a, b| ((a - b) / b).abs() < 0.10,
-    ));
+/// The thesis's conclusions on transients (§6.2.2 (a)-(f)) as the library checked them.
+fn findings_section(findings: &[Finding]) -> Section {
     let mut table = TextTable::new(&["finding", "claim", "holds_in", "of", "verdict", "first_counter_example"]);
-    for (id, claim, pairs, test) in rows {
-        let (holds, total, worst) = tally(&pairs, test);
-        let verdict = if holds == total {
-            "holds"
-        } else if 2 * holds > total {
-            "mostly holds"
-        } else {
-            "does not hold"
-        };
-        table.push(vec![id, claim, holds.to_string(), total.to_string(), verdict.into(), worst]);
+    for f in findings {
+        let counter = f
+            .first_counter_example()
+            .map(|p| format!("{}: {} vs {}", p.label, sig(p.first, 4), sig(p.second, 4)))
+            .unwrap_or_default();
+        table.push(vec![
+            f.id.clone(),
+            f.claim.clone(),
+            f.holds_in.to_string(),
+            f.pairs.len().to_string(),
+            f.verdict.as_str().into(),
+            counter,
+        ]);
     }
     Section {
         id: "transient_findings",
@@ -698,11 +456,10 @@ fn findings(cases: &[Case]) -> Section {
     }
 }
 
-/// How a transmissibility table is computed and judged.
 /// The report section of one of the library's table comparisons: one row per published
 /// entry (its label split into columns), the verdict, the reasons of the known deviations and
 /// the error statistics under every reading computed.
-fn comparison_section(t: &trackride::thesis::TableComparison) -> Section {
+fn comparison_section(t: &thesis::TableComparison) -> Section {
     let header: &[&str] = match t.table {
         "4.5a" => {
             &["model", "vehicle", "mode", "dominant", "thesis_hz", "trackride_hz", "error_pct", "tolerance", "status"]
@@ -781,11 +538,7 @@ fn comparison_section(t: &trackride::thesis::TableComparison) -> Section {
         };
         row.extend([e.tolerance.clone(), e.verdict.as_str().to_string()]);
         table.push(row);
-        statuses.push(match e.verdict {
-            trackride::thesis::Verdict::Within => Status::Within,
-            trackride::thesis::Verdict::KnownDeviation => Status::KnownDeviation,
-            trackride::thesis::Verdict::Outside => Status::Outside,
-        });
+        statuses.push(e.verdict);
         if let Some(r) = &e.reason
             && !reasons.contains(r)
         {
@@ -818,12 +571,12 @@ fn comparison_section(t: &trackride::thesis::TableComparison) -> Section {
     Section { id, title: t.title.clone(), notes, table, statuses }
 }
 
-/// The thesis's Fig 4.18 check for Model IV: linearized transmissibility against the
-/// steady-state amplitude of the nonlinear model under the same harmonic input.
+/// The thesis's Fig 4.18 check for Model IV ([`thesis::linearization_check`]): linearized
+/// transmissibility against the steady-state amplitude of the nonlinear model under the same
+/// harmonic input, with the m113a1's curves of hull bounce, pitch and the first wheel.
 fn linearization_validation() -> Result<(Section, Figure), CliError> {
-    let mut series = Vec::new();
-    let options = LinearizationOptions::default();
-    let grid = frequency::linear_grid(0.5, 20.0, 0.5);
+    let check = thesis::linearization_check().map_err(failure)?;
+    let amplitude_m = check.options.amplitude_m;
     let mut table = TextTable::new(&[
         "vehicle",
         "output",
@@ -833,80 +586,30 @@ fn linearization_validation() -> Result<(Section, Figure), CliError> {
         "points",
         "settled",
     ]);
-    for vehicle in VEHICLES {
-        let m = models_for(vehicle, ModelKind::IV)?;
-        let kinds = [
-            OutputKind::HullBounce,
-            OutputKind::PitchAtFirstStation,
-            OutputKind::WheelBounce(1),
-            OutputKind::ArmRotation(1),
-        ];
-        let rows: Vec<Vec<f64>> =
-            kinds.iter().map(|k| m.output_row(*k)).collect::<Result<_, _>>().map_err(CliError::Failure)?;
-        let laws = ForceLaws {
-            dampers: DamperLaw::Piecewise,
-            friction: FrictionLaw::Regularized { band_m_per_s: options.friction_band_m_per_s },
-            bump_stops: false,
-            contact: Contact::Bilateral,
-            track_segments: false,
-        };
-        let direct = steady_state(
-            &m,
-            &rows,
-            &grid,
-            &HarmonicOptions { amplitude_m: options.amplitude_m, laws, ..HarmonicOptions::default() },
-        )
-        .map_err(|e| CliError::Failure(e.to_string()))?;
-        let lin = Linearizer::new(&m, options);
-        let n = m.station_count();
-        let points: Vec<_> = grid
-            .iter()
-            .map(|&f| lin.at(f, &frequency::input_vector(InputPattern::InPhase, &vec![0.0; n], f)))
-            .collect::<Result<_, _>>()?;
-        if vehicle == "m113a1" {
-            for (j, kind) in kinds.iter().take(3).enumerate() {
-                let lin = grid
-                    .iter()
-                    .zip(&points)
-                    .map(|(f, p)| (*f, frequency::output(&rows[j], &p.response).norm()))
-                    .collect();
-                let steady = direct.iter().map(|d| (d.frequency_hz, d.amplitude[j] / options.amplitude_m)).collect();
-                series.push(Series::line(format!("{kind} linearized"), lin, j));
-                series.push(Series::line(format!("{kind} direct"), steady, j).styled(Style::Markers));
-            }
-        }
-        for (j, kind) in kinds.iter().enumerate() {
-            let mut errors: Vec<(f64, f64)> = direct
-                .iter()
-                .zip(&points)
-                .map(|(d, p)| {
-                    let a = d.amplitude[j] / options.amplitude_m;
-                    ((frequency::output(&rows[j], &p.response).norm() - a).abs() / a, d.frequency_hz)
-                })
-                .collect();
-            errors.sort_by(|a, b| a.0.total_cmp(&b.0));
-            let (max, at) = errors[errors.len() - 1];
-            let settled = direct.iter().filter(|d| d.settled).count();
-            table.push(vec![
-                vehicle.into(),
-                kind.to_string(),
-                format!("{:.2}", 100.0 * errors[errors.len() / 2].0),
-                format!("{:.2}", 100.0 * max),
-                sig(at, 3),
-                grid.len().to_string(),
-                settled.to_string(),
-            ]);
-        }
+    for r in &check.rows {
+        table.push(vec![
+            r.vehicle.clone(),
+            r.output.to_string(),
+            format!("{:.2}", 100.0 * r.median_error),
+            format!("{:.2}", 100.0 * r.max_error),
+            sig(r.frequency_of_max_hz, 3),
+            r.points.to_string(),
+            r.settled.to_string(),
+        ]);
+    }
+    let mut series = Vec::new();
+    for (j, c) in check.curves.iter().filter(|c| c.vehicle == "m113a1").take(3).enumerate() {
+        series.push(Series::line(format!("{} linearized", c.output), c.linearized.clone(), j));
+        series.push(Series::line(format!("{} direct", c.output), c.direct.clone(), j).styled(Style::Markers));
     }
     let notes = vec![
-        format!("Model IV, in-phase harmonic input of {} m at every wheel, 0.5-20 Hz by 0.5 Hz: the locally linearized transmissibility against the steady-state fundamental amplitude of the nonlinear model (piecewise dampers, regularized friction, bilateral contact, bump stops off in both) by direct integration.", options.amplitude_m),
+        format!("Model IV, in-phase harmonic input of {amplitude_m} m at every wheel, 0.5-20 Hz by 0.5 Hz: the locally linearized transmissibility against the steady-state fundamental amplitude of the nonlinear model (piecewise dampers, regularized friction, bilateral contact, bump stops off in both) by direct integration."),
         "The thesis (Fig 4.18) reports small errors near the bounce and pitch resonances; the largest errors here lie between the hull and wheel resonances, where the dampers pass their break velocity for part of each cycle.".into(),
     ];
     let figure = Figure {
         id: "linearization_check_m113a1".into(),
         caption: format!(
-            "Locally linearized transmissibility (lines) against the steady-state amplitude of the nonlinear model by direct integration (markers), m113a1 Model IV, in-phase input of {} m (Fig 4.18).",
-            options.amplitude_m
+            "Locally linearized transmissibility (lines) against the steady-state amplitude of the nonlinear model by direct integration (markers), m113a1 Model IV, in-phase input of {amplitude_m} m (Fig 4.18)."
         ),
         chart: Chart::new(
             "m113a1 Model IV: linearized vs direct integration",

@@ -1,9 +1,13 @@
 //! Tables 4.5a (undamped natural frequencies) and 4.5b (damped natural frequencies of the A2,
 //! a reading of the scrambled table).
 
-use super::tables::{TABLE_4_5A, TABLE_4_5B};
+use super::error::Computing;
+use super::tables::{ReferenceTable, TABLE_4_5A, TABLE_4_5B};
 use super::transmissibility::reading_note;
-use super::{Comparison, LINKAGE_READINGS, Statistics, TableComparison, judge, statistics};
+use super::{
+    Comparison, DeviationClass, LINKAGE_READINGS, Statistics, TableComparison, ThesisError, deviation_classes, judge,
+    statistics,
+};
 use crate::modal;
 use crate::model::{LinearDamping, LinkageReading, ModelKind, RideModel};
 use crate::vehicle::Vehicle;
@@ -13,10 +17,22 @@ use std::collections::HashMap;
 /// (docs/thesis-reading.md#digit-swap).
 pub const TABLE_4_5A_TYPO: (&str, &str, usize, f64) = ("III", "m113a1", 2, 1.7057);
 
-fn model(vehicle: &str, kind: &str, reading: LinkageReading) -> Result<RideModel, String> {
-    let kind: ModelKind = kind.parse().map_err(|e: crate::model::ModelError| e.to_string())?;
-    let v = Vehicle::load(vehicle).map_err(|e| e.to_string())?;
-    RideModel::with_linkage_reading(&v, kind, reading).map_err(|e| e.to_string())
+/// The model `kind` (a cell of `t`) of the preset `vehicle` under `reading`.
+fn model(t: &ReferenceTable, vehicle: &str, kind: &str, reading: LinkageReading) -> Result<RideModel, ThesisError> {
+    let kind: ModelKind =
+        kind.parse().map_err(|_| ThesisError::BadCell { file: t.file, column: "model".into(), value: kind.into() })?;
+    let v = Vehicle::load(vehicle).computing(vehicle)?;
+    RideModel::with_linkage_reading(&v, kind, reading).computing(&format!("{vehicle} Model {kind}"))
+}
+
+/// A cell of `t` that is a 1-based index.
+fn index(t: &ReferenceTable, row: &super::tables::Row, column: &str) -> Result<usize, ThesisError> {
+    let cell = t.cell(row, column)?;
+    cell.parse().ok().filter(|k| *k >= 1).ok_or_else(|| ThesisError::BadCell {
+        file: t.file,
+        column: column.into(),
+        value: cell.into(),
+    })
 }
 
 /// `model dominant` of an entry label (`III m113a1 mode-1 pitch` → `III pitch`).
@@ -28,17 +44,19 @@ fn model_and_dominant(c: &Comparison) -> String {
 /// Table 4.5a: 84 undamped frequencies, Models I–IV, three vehicles. Tolerances 0.1 %
 /// (Models I/II) and 0.5 % (III/IV). Undamped modes do not depend on the damper's linkage
 /// reading.
-pub fn table_4_5a() -> Result<TableComparison, String> {
+pub fn table_4_5a() -> Result<TableComparison, ThesisError> {
     let t = TABLE_4_5A;
+    let classes = deviation_classes()?;
     let mut cache: HashMap<(String, String), Vec<modal::Mode>> = HashMap::new();
     let mut entries = Vec::new();
     for row in t.rows() {
-        let (kind, vehicle, dominant) = (row["model"].as_str(), row["vehicle"].as_str(), row["dominant"].as_str());
-        let index: usize = row["mode"].parse().map_err(|_| format!("{}: bad mode `{}`", t.file, row["mode"]))?;
+        let (kind, vehicle, dominant) = (t.cell(&row, "model")?, t.cell(&row, "vehicle")?, t.cell(&row, "dominant")?);
+        let index = index(&t, &row, "mode")?;
         let key = (kind.to_string(), vehicle.to_string());
         if !cache.contains_key(&key) {
-            let m = model(vehicle, kind, LinkageReading::Physical)?;
-            let modes = modal::undamped_modes(&m.linear(LinearDamping::Undamped)).map_err(|e| e.to_string())?;
+            let m = model(&t, vehicle, kind, LinkageReading::Physical)?;
+            let modes = modal::undamped_modes(&m.linear(LinearDamping::Undamped))
+                .computing(&format!("{vehicle} Model {kind} undamped modes"))?;
             cache.insert(key.clone(), modes);
         }
         let computed = cache[&key].get(index - 1).map(|m| m.undamped_hz);
@@ -51,7 +69,7 @@ pub fn table_4_5a() -> Result<TableComparison, String> {
         let tolerance = if matches!(kind, "III" | "IV") { 5e-3 } else { 1e-3 };
         let error = computed.map(|c| (c - published) / published);
         let entry = format!("{kind} {vehicle} mode-{index} {dominant}");
-        let (verdict, reason) = judge("4.5a", &entry, error, error.is_some_and(|e| e.abs() <= tolerance));
+        let (verdict, reason) = judge(&classes, "4.5a", &entry, error, error.is_some_and(|e| e.abs() <= tolerance));
         let typo = if published != printed { format!(" (printed {printed}, read {published})") } else { String::new() };
         entries.push(Comparison {
             entry,
@@ -87,23 +105,24 @@ fn tolerance_4_5b(model: &str, heavy: bool) -> f64 {
     }
 }
 
-fn comparisons_4_5b(reading: LinkageReading) -> Result<Vec<Comparison>, String> {
+fn comparisons_4_5b(classes: &[DeviationClass], reading: LinkageReading) -> Result<Vec<Comparison>, ThesisError> {
     let t = TABLE_4_5B;
     let mut cache: HashMap<(String, String), Vec<Option<f64>>> = HashMap::new();
     let mut entries = Vec::new();
     for row in t.rows() {
         let (kind, damping, vehicle) =
-            (row["model"].as_str(), row["damping_ns_per_m"].as_str(), row["vehicle"].as_str());
+            (t.cell(&row, "model")?, t.cell(&row, "damping_ns_per_m")?, t.cell(&row, "vehicle")?);
         let c = t.number(&row, "damping_ns_per_m")?;
         let key = (kind.to_string(), damping.to_string());
         if !cache.contains_key(&key) {
-            let m = model(vehicle, kind, reading)?;
-            let modes = modal::modes(&m.linear(LinearDamping::Constant(c))).map_err(|e| e.to_string())?;
+            let m = model(&t, vehicle, kind, reading)?;
+            let modes = modal::modes(&m.linear(LinearDamping::Constant(c)))
+                .computing(&format!("{vehicle} Model {kind} c={damping} damped modes"))?;
             cache.insert(key.clone(), modal::damped_frequencies_in_table_order(&modes));
         }
-        let index: usize = row["row"].parse().map_err(|_| format!("{}: bad row `{}`", t.file, row["row"]))?;
+        let index = index(&t, &row, "row")?;
         let computed = cache[&key].get(index - 1).copied().flatten();
-        let published = match row["frequency_hz"].as_str() {
+        let published = match t.cell(&row, "frequency_hz")? {
             "overdamped" => None,
             _ => Some(t.number(&row, "frequency_hz")?),
         };
@@ -113,8 +132,8 @@ fn comparisons_4_5b(reading: LinkageReading) -> Result<Vec<Comparison>, String> 
             (None, None) => true,
             _ => error.is_some_and(|e| e.abs() <= tolerance),
         };
-        let entry = format!("{kind} {vehicle} c={damping} row-{index} {}", row["dominant"]);
-        let (verdict, reason) = judge("4.5b", &entry, error, within);
+        let entry = format!("{kind} {vehicle} c={damping} row-{index} {}", t.cell(&row, "dominant")?);
+        let (verdict, reason) = judge(classes, "4.5b", &entry, error, within);
         entries.push(Comparison {
             entry,
             published,
@@ -133,15 +152,16 @@ fn comparisons_4_5b(reading: LinkageReading) -> Result<Vec<Comparison>, String> 
 /// Table 4.5b (the A2's damped frequencies, heavy C = 47387.5 and light C = 5835.5 N·s/m per
 /// model), under both linkage readings; verdicts by the one with the lower median |error|.
 /// Wheel rows are compared as a set sorted by descending frequency; "overdamped" must match.
-pub fn table_4_5b() -> Result<TableComparison, String> {
+pub fn table_4_5b() -> Result<TableComparison, ThesisError> {
+    let classes = deviation_classes()?;
     let mut results: Vec<(LinkageReading, Vec<Comparison>, Statistics)> = LINKAGE_READINGS
         .iter()
         .map(|&r| {
-            let c = comparisons_4_5b(r)?;
+            let c = comparisons_4_5b(&classes, r)?;
             let s = statistics(r.as_str(), &c, &model_and_dominant);
             Ok((r, c, s))
         })
-        .collect::<Result<_, String>>()?;
+        .collect::<Result<_, ThesisError>>()?;
     results.sort_by(|a, b| a.2.median_abs_error.total_cmp(&b.2.median_abs_error));
     let reading = results[0].0;
     let statistics = results.iter().map(|r| r.2.clone()).collect();

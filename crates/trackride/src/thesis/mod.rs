@@ -1,26 +1,56 @@
 //! The thesis's published results next to trackride's, as data: the reference tables
 //! (embedded), the tolerances, the known deviations with their reasons, and one comparison
-//! function per table. The tests assert these comparisons and `trackride reproduce` renders
-//! them, so both judge by the same rules.
+//! function per table or figure. The tests assert these comparisons and `trackride reproduce`
+//! renders them, so both judge by the same rules, written once here.
 //!
 //! A comparison's [`Verdict`] is `Within` its tolerance, a `KnownDeviation` (beyond it, but
-//! in a listed class of `tests/data/known_deviations_transmissibility.csv` whose reason and
-//! error band it fits), or `Outside` (beyond it for no known reason).
+//! in a listed class of `tests/data/known_deviations_transmissibility.csv` or
+//! `tests/data/known_deviations_absorbed_power.csv` whose reason and error band it fits), or
+//! `Outside` (beyond it for no known reason).
 //!
 //! Where two readings of the thesis are possible (the shock-absorber linkage of Models
 //! III/IV, [`LinkageReading`]), every table is computed under both, and the verdicts use the
 //! reading that reproduces that table best (the lower median |error|); the statistics of the
 //! other are kept beside them. A reading chosen this way describes the published numbers, not
 //! the physics.
+//!
+//! - Tables 4.5a, 4.5b: [`table_4_5a`], [`table_4_5b`] (natural frequencies).
+//! - Tables 4.6–4.11, 4.17: [`peak_tables`] (transmissibility peaks).
+//! - Fig 4.18: [`linearization_check`] (local equivalent linearization against direct
+//!   integration of the nonlinear model).
+//! - Figs 4.5–4.14 and the conclusions of §6.2.2: [`transient_cases`], [`transient_findings`].
+//! - Tables 5.2–5.5: [`tables_5_2_to_5_5`] (absorbed power at the driver's seat).
 
+mod absorbed_power;
 mod deviations;
+mod error;
 mod frequencies;
+mod linearization_check;
 pub mod tables;
+mod transients;
 mod transmissibility;
 
-pub use deviations::{DeviationClass, deviation_classes};
-pub use frequencies::{table_4_5a, table_4_5b};
+pub use absorbed_power::{
+    ABSORBED_POWER_BANDS_HZ, ABSORBED_POWER_SPEED_KMH, ABSORBED_POWER_TOLERANCE, AbsorbedPowerComparison,
+    AbsorbedPowerEntry, AbsorbedPowerValues, absorbed_power_options, absorbed_power_values, tables_5_2_to_5_5,
+};
+pub use deviations::{
+    ABSORBED_POWER_TABLES, DeviationClass, absorbed_power_deviation_classes, deviation_classes, known_deviation,
+};
+pub use error::ThesisError;
+pub use frequencies::{TABLE_4_5A_TYPO, table_4_5a, table_4_5b};
+pub use linearization_check::{
+    FIG_4_18_BOUNDS, FIG_4_18_OUTPUTS, LinearizationCheck, LinearizationCheckCurve, LinearizationCheckRow,
+    linearization_check,
+};
+pub use transients::{
+    Expectation, Finding, FindingPair, FindingVerdict, SAME_RESPONSE_TOLERANCE, TRANSIENT_SPEEDS_KMH, TransientCase,
+    TransientCaseKey, TransientCases, transient_case_count, transient_cases, transient_findings,
+};
 pub use transmissibility::{PEAK_TABLES, PeakTable, peak_comparisons, peak_table, peak_tables};
+
+/// The thesis's three M113 presets, in the order of its tables.
+pub const VEHICLES: [&str; 3] = ["m113a1", "m113a2", "m113a1half"];
 
 use crate::model::LinkageReading;
 use serde::Serialize;
@@ -143,20 +173,27 @@ pub fn statistics(reading: &str, entries: &[Comparison], group: &dyn Fn(&Compari
     Statistics { reading: reading.to_string(), count, within, median_abs_error, max_abs_error, groups }
 }
 
-/// The verdict of an entry beyond or within tolerance: within, or a known deviation if a
-/// class of `table` matches the entry and holds its error, else outside.
-pub(crate) fn judge(table: &str, entry: &str, error: Option<f64>, within: bool) -> (Verdict, Option<String>) {
+/// The verdict of an entry beyond or within tolerance: within, or a known deviation if one
+/// of `classes` matches the entry of `table` and holds its error, else outside.
+pub(crate) fn judge(
+    classes: &[DeviationClass],
+    table: &str,
+    entry: &str,
+    error: Option<f64>,
+    within: bool,
+) -> (Verdict, Option<String>) {
     if within {
         return (Verdict::Within, None);
     }
-    match deviation_classes().into_iter().find(|c| c.matches(table, entry) && c.holds(error)) {
-        Some(c) => (Verdict::KnownDeviation, Some(c.reason)),
+    match known_deviation(classes, table, entry, error) {
+        Some(c) => (Verdict::KnownDeviation, Some(c.reason.clone())),
         None => (Verdict::Outside, None),
     }
 }
 
-/// Every published table trackride compares, in thesis order: 4.5a, 4.5b, 4.6–4.11, 4.17.
-pub fn all_tables() -> Result<Vec<TableComparison>, String> {
+/// Every published table of frequencies and transmissibility peaks trackride compares, in
+/// thesis order: 4.5a, 4.5b, 4.6–4.11, 4.17.
+pub fn all_tables() -> Result<Vec<TableComparison>, ThesisError> {
     let mut out = vec![table_4_5a()?, table_4_5b()?];
     out.extend(peak_tables()?);
     Ok(out)

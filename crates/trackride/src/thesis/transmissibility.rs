@@ -1,10 +1,13 @@
 //! Tables 4.6–4.11 and 4.17: the low and high transmissibility peaks of hull bounce and pitch
 //! under the in-phase input at all wheels, on the thesis's 0.1 Hz grid (§4.6).
 
+use super::error::Computing;
 use super::tables::{
     ReferenceTable, Row, TABLE_4_6, TABLE_4_7, TABLE_4_8, TABLE_4_9, TABLE_4_10, TABLE_4_11, TABLE_4_17,
 };
-use super::{Comparison, LINKAGE_READINGS, Statistics, TableComparison, judge, statistics};
+use super::{
+    Comparison, LINKAGE_READINGS, Statistics, TableComparison, ThesisError, deviation_classes, judge, statistics,
+};
 use crate::frequency::linearize::{LinearizationOptions, Linearizer};
 use crate::frequency::{self, InputPattern};
 use crate::model::{LinearDamping, LinkageReading, ModelKind, OutputKind, RideModel};
@@ -105,9 +108,10 @@ enum RowDamping {
 
 impl RowDamping {
     fn of(row: &Row) -> (RowDamping, String) {
-        let num = |k: &str| row.get(k).and_then(|v| v.parse::<f64>().ok());
+        let cell = |k: &str| row.get(k).map(String::as_str);
+        let num = |k: &str| cell(k).and_then(|v| v.parse::<f64>().ok());
         match (num("damping_ns_per_m"), num("c1_ns_per_m"), num("c2_ns_per_m")) {
-            (Some(c), _, _) => (RowDamping::Constant(c), format!("c={}", row["damping_ns_per_m"])),
+            (Some(c), _, _) => (RowDamping::Constant(c), format!("c={}", cell("damping_ns_per_m").unwrap_or_default())),
             (None, Some(a), Some(b)) => (RowDamping::Pair(a, b), format!("c1={a} c2={b}")),
             _ => (RowDamping::Nominal, "nominal".into()),
         }
@@ -124,24 +128,24 @@ struct Configuration {
 }
 
 /// Low/high peaks of hull bounce and pitch (a_1 φ_h) for one configuration and reading.
-fn configuration_peaks(c: &Configuration, linearized: bool, reading: LinkageReading) -> Result<Peaks, String> {
-    let mut v = Vehicle::load(&c.vehicle).map_err(|e| e.to_string())?;
+fn configuration_peaks(c: &Configuration, linearized: bool, reading: LinkageReading) -> Result<Peaks, ThesisError> {
+    let mut v = Vehicle::load(&c.vehicle).computing(&c.key)?;
     if let RowDamping::Pair(c1, c2) = c.damping {
         let sets = [("c1_ns_per_m", c1), ("c3_ns_per_m", c1), ("c2_ns_per_m", c2), ("c4_ns_per_m", c2)]
             .iter()
             .map(|(k, x)| Override::number(&format!("shock_absorbers[*].{k}"), *x))
             .collect::<Result<Vec<_>, _>>()
-            .map_err(|e| e.to_string())?;
-        v = v.with_overrides(&sets).map_err(|e| e.to_string())?;
+            .computing(&c.key)?;
+        v = v.with_overrides(&sets).computing(&c.key)?;
     }
-    let m = RideModel::with_linkage_reading(&v, c.model, reading).map_err(|e| e.to_string())?;
+    let m = RideModel::with_linkage_reading(&v, c.model, reading).computing(&c.key)?;
     let grid = frequency::thesis_grid();
     let n = m.station_count();
     let u = |f: f64| frequency::input_vector(InputPattern::InPhase, &vec![0.0; n], f);
     let responses: Vec<Vec<frequency::C64>> = if linearized {
         Linearizer::new(&m, LinearizationOptions::default())
             .over(&grid, &u)
-            .map_err(|e| format!("{}: {e}", c.key))?
+            .computing(&c.key)?
             .into_iter()
             .map(|p| p.response)
             .collect()
@@ -152,12 +156,12 @@ fn configuration_peaks(c: &Configuration, linearized: bool, reading: LinkageRead
         };
         let lin = m.linear(damping);
         grid.iter()
-            .map(|&f| frequency::coordinate_response(&lin, f, &u(f)).map_err(|e| format!("{}: {e}", c.key)))
+            .map(|&f| frequency::coordinate_response(&lin, f, &u(f)).computing(&c.key))
             .collect::<Result<_, _>>()?
     };
     let mut out = HashMap::new();
     for (name, kind) in [("hull_bounce", OutputKind::HullBounce), ("hull_pitch", OutputKind::PitchAtFirstStation)] {
-        let row = m.output_row(kind)?;
+        let row = m.output_row(kind).computing(&c.key)?;
         let values: Vec<f64> = responses.iter().map(|q| frequency::output(&row, q).norm()).collect();
         let (low, high) = frequency::low_high_peaks(&grid, &values);
         for (label, p) in [("low", low), ("high", high)] {
@@ -170,15 +174,25 @@ fn configuration_peaks(c: &Configuration, linearized: bool, reading: LinkageRead
 }
 
 /// The comparisons of `spec` under one linkage reading (verdicts by that reading).
-pub fn peak_comparisons(spec: &PeakTable, reading: LinkageReading) -> Result<Vec<Comparison>, String> {
-    let rows = spec.reference.rows();
+pub fn peak_comparisons(spec: &PeakTable, reading: LinkageReading) -> Result<Vec<Comparison>, ThesisError> {
+    let t = spec.reference;
+    let classes = deviation_classes()?;
+    let rows = t.rows();
+    let key_of = |row: &Row| -> Result<String, ThesisError> {
+        Ok(format!("{} {} {}", t.cell(row, "model")?, t.cell(row, "vehicle")?, RowDamping::of(row).1))
+    };
     let mut configurations: Vec<Configuration> = Vec::new();
     for row in &rows {
-        let (damping, label) = RowDamping::of(row);
-        let key = format!("{} {} {label}", row["model"], row["vehicle"]);
+        let key = key_of(row)?;
         if !configurations.iter().any(|c| c.key == key) {
-            let model: ModelKind = row["model"].parse().map_err(|e: crate::model::ModelError| e.to_string())?;
-            configurations.push(Configuration { key, model, vehicle: row["vehicle"].clone(), damping });
+            let name = t.cell(row, "model")?;
+            let model: ModelKind = name.parse().map_err(|_| ThesisError::BadCell {
+                file: t.file,
+                column: "model".into(),
+                value: name.into(),
+            })?;
+            let vehicle = t.cell(row, "vehicle")?.to_string();
+            configurations.push(Configuration { key, model, vehicle, damping: RowDamping::of(row).0 });
         }
     }
     let peaks: Vec<Peaks> = configurations
@@ -187,19 +201,19 @@ pub fn peak_comparisons(spec: &PeakTable, reading: LinkageReading) -> Result<Vec
         .collect::<Result<_, _>>()?;
     rows.iter()
         .map(|row| {
-            let (_, label) = RowDamping::of(row);
-            let key = format!("{} {} {label}", row["model"], row["vehicle"]);
+            let key = key_of(row)?;
             let index = configurations.iter().position(|c| c.key == key).unwrap_or_default();
             let peak = row.get("peak").cloned().unwrap_or_else(|| "low".into());
-            let found = peaks[index].get(&(row["response"].clone(), peak.clone())).copied();
-            let published = spec.reference.number(row, "transmissibility")?;
-            let published_hz = spec.reference.number(row, "frequency_hz")?;
+            let response = t.cell(row, "response")?;
+            let found = peaks[index].get(&(response.to_string(), peak.clone())).copied();
+            let published = t.number(row, "transmissibility")?;
+            let published_hz = t.number(row, "frequency_hz")?;
             let error = found.map(|(v, _)| (v - published) / published);
             let frequency_ok =
                 found.is_some_and(|(_, f)| (f - published_hz).abs() <= spec.frequency_tolerance_hz + 1e-6);
             let within = error.is_some_and(|e| e.abs() <= spec.tolerance) && frequency_ok;
-            let entry = format!("{key} {} {peak}", row["response"]);
-            let (verdict, reason) = judge(spec.table, &entry, error, within);
+            let entry = format!("{key} {response} {peak}");
+            let (verdict, reason) = judge(&classes, spec.table, &entry, error, within);
             Ok(Comparison {
                 entry,
                 published: Some(published),
@@ -223,8 +237,9 @@ fn response_and_peak(c: &Comparison) -> String {
 
 /// Table `spec` against trackride: computed under both linkage readings where the models are
 /// linkage models (III, IV), the verdicts by the reading with the lower median |error|.
-pub fn peak_table(spec: &PeakTable) -> Result<TableComparison, String> {
-    let linkage = spec.reference.rows().iter().any(|r| matches!(r["model"].as_str(), "III" | "IV"));
+pub fn peak_table(spec: &PeakTable) -> Result<TableComparison, ThesisError> {
+    let linkage =
+        spec.reference.rows().iter().any(|r| matches!(r.get("model").map(String::as_str), Some("III" | "IV")));
     let readings: &[LinkageReading] = if linkage { &LINKAGE_READINGS } else { &LINKAGE_READINGS[..1] };
     let mut results: Vec<(LinkageReading, Vec<Comparison>, Statistics)> = readings
         .iter()
@@ -233,7 +248,7 @@ pub fn peak_table(spec: &PeakTable) -> Result<TableComparison, String> {
             let s = statistics(r.as_str(), &c, &response_and_peak);
             Ok((r, c, s))
         })
-        .collect::<Result<_, String>>()?;
+        .collect::<Result<_, ThesisError>>()?;
     results.sort_by(|a, b| a.2.median_abs_error.total_cmp(&b.2.median_abs_error));
     let reading = results[0].0;
     let statistics = results.iter().map(|r| r.2.clone()).collect();
@@ -268,6 +283,6 @@ pub(crate) fn reading_note(reading: LinkageReading) -> String {
 }
 
 /// Tables 4.6–4.11 and 4.17.
-pub fn peak_tables() -> Result<Vec<TableComparison>, String> {
+pub fn peak_tables() -> Result<Vec<TableComparison>, ThesisError> {
     PEAK_TABLES.iter().map(peak_table).collect()
 }

@@ -3,25 +3,26 @@
 //! thesis against trackride), absorbed power against speed (the quantities of Tables 5.6–5.13
 //! and Figs 5.5–5.13, for all four models) and the ride-limited speed (6 W), also against the
 //! terrain's roughness. The two readings of the random response are kept apart and every
-//! section names its own: Tables 5.2–5.5, compared with the published values, use the harmonic
-//! reading of [`super::ride_options`] (the one closest to those tables); the results without a
+//! section names its own: Tables 5.2–5.5, compared with the published values by
+//! [`thesis::tables_5_2_to_5_5`], use the harmonic reading of
+//! [`thesis::absorbed_power_options`] (the one closest to those tables); the results without a
 //! published value (absorbed power against speed, the ride-limited speed) use the physical,
 //! statistical reading of [`physical_options`], the default of `trackride ride` and
 //! `trackride ride-limit`, so that they are what those commands print.
 
-use super::{ABSORBED_POWER_ID, Placed, Section, Status, VEHICLES, models_for, parse, pct, ride_options};
+use super::{ABSORBED_POWER_ID, Placed, Section, VEHICLES, failure, models_for, pct};
 use crate::fail::CliError;
 use crate::html::Figure;
 use crate::output::{TextTable, sig};
 use crate::plot::{Axis, BarSeries, Chart, Series, Style};
-use crate::reference::{KNOWN_DEVIATIONS_ABSORBED_POWER, TABLES_5_2_TO_5_5};
 use rayon::prelude::*;
 use std::collections::HashMap;
-use trackride::model::{LinearDamping, ModelKind};
+use trackride::model::ModelKind;
 use trackride::random_response::{RandomLinearization, RandomOptions};
 use trackride::ride::limit::{DEFAULT_LIMIT_W, PowerLimit, RoughnessPoint, ride_limit_curve};
-use trackride::ride::quality::{BandPower, RideQuality, ride_quality};
+use trackride::ride::quality::{BandPower, ride_quality};
 use trackride::terrain::spectrum::TerrainSpectrum;
+use trackride::thesis::{self, ABSORBED_POWER_TOLERANCE, AbsorbedPowerComparison, Verdict};
 
 /// Section id of absorbed power against speed.
 pub(super) const VS_SPEED_ID: &str = "absorbed_power_vs_speed";
@@ -45,10 +46,10 @@ const ROUGHNESS_TERRAIN: &str = "pasture";
 
 /// The options of the results without a published thesis value: the physical reading (the
 /// statistical linearization, which agrees with direct integration of the nonlinear model to
-/// 2 %), with the bins and element options of [`ride_options`]: the options of `trackride ride`
-/// and `trackride ride-limit` by default.
+/// 2 %), with the bins and element options of [`thesis::absorbed_power_options`]: the options
+/// of `trackride ride` and `trackride ride-limit` by default.
 fn physical_options() -> RandomOptions {
-    RandomOptions { linearization: RandomLinearization::Statistical, ..ride_options() }
+    RandomOptions { linearization: RandomLinearization::Statistical, ..thesis::absorbed_power_options() }
 }
 
 /// The label of a section's reading, for titles and first notes.
@@ -126,62 +127,14 @@ fn thesis_reference(model: ModelKind) -> &'static str {
     }
 }
 
-/// Tolerance of Tables 5.2–5.5 (the tests' `tables_5_2_to_5_5_harmonic_reading`).
-const TOLERANCE: f64 = 0.10;
+/// (table, model, vehicle, terrain) → (thesis, trackride) vertical absorbed power 0.1–10 Hz, W.
+type VerticalValues<'a> = HashMap<(&'a str, &'a str, &'a str, &'a str), (f64, f64)>;
 
-/// A known-deviation class of Tables 5.2–5.5: the allowed models, vehicles, terrains, axes and
-/// bands (`*` = any) and the band of its errors (fractions).
-type DeviationClass = ([Vec<&'static str>; 5], (f64, f64));
-
-/// The known-deviation classes of Tables 5.2–5.5 (`known_deviations_absorbed_power.csv`).
-fn deviation_classes() -> Result<Vec<DeviationClass>, CliError> {
-    KNOWN_DEVIATIONS_ABSORBED_POWER
-        .rows()
-        .iter()
-        .map(|r| {
-            let fields = ["models", "vehicles", "terrains", "axes", "bands"].map(|k| r[k].split('|').collect());
-            let pct = |k: &str| parse(r[k], &KNOWN_DEVIATIONS_ABSORBED_POWER).map(|v| v / 100.0);
-            Ok((fields, (pct("min_pct")?, pct("max_pct")?)))
-        })
-        .collect()
-}
-
-/// Whether the entry (model, vehicle, terrain, axis, band) with relative error `err` is a known
-/// deviation: in a class and inside the class's band.
-fn known_deviation(classes: &[DeviationClass], entry: [&str; 5], err: f64) -> bool {
-    classes.iter().any(|(fields, (lo, hi))| {
-        fields.iter().zip(entry).all(|(allowed, e)| allowed.iter().any(|a| *a == "*" || *a == e))
-            && (*lo..=*hi).contains(&err)
-    })
-}
-
-/// A case of Tables 5.2–5.5: (model, vehicle, terrain).
-type TableCase = (&'static str, &'static str, &'static str);
-
-/// Ride quality at 15 km/h of every case of Tables 5.2–5.5 in both bands: with [`ride_options`],
-/// with the linear model and with the statistical linearization.
-fn table_cases(rows: &[HashMap<&'static str, &'static str>]) -> Result<HashMap<TableCase, [RideQuality; 3]>, CliError> {
-    let options = ride_options();
-    let linear = RandomOptions { linearization: RandomLinearization::Linear(LinearDamping::Nominal), ..options };
-    let statistical = RandomOptions { linearization: RandomLinearization::Statistical, ..options };
-    let mut keys: Vec<TableCase> = rows.iter().map(|r| (r["model"], r["vehicle"], r["terrain"])).collect();
-    keys.sort_unstable();
-    keys.dedup();
-    keys.par_iter()
-        .map(|&(model, vehicle, terrain_name)| {
-            let m = models_for(vehicle, model.parse()?)?;
-            let t = terrain(terrain_name)?;
-            let run = |o: &RandomOptions| {
-                ride_quality(&m, &t, 15.0, o, &[(0.1, 10.0), (0.1, 20.0)]).map_err(|e| CliError::Failure(e.to_string()))
-            };
-            Ok(((model, vehicle, terrain_name), [run(&options)?, run(&linear)?, run(&statistical)?]))
-        })
-        .collect()
-}
-
-/// Tables 5.2–5.5: absorbed power at the driver's seat at 15 km/h with [`ride_options`], and one
-/// bar chart per model of the vertical 0.1–10 Hz values, thesis against trackride.
+/// Tables 5.2–5.5 as the library judged them ([`thesis::tables_5_2_to_5_5`]): absorbed power at
+/// the driver's seat at 15 km/h, and one bar chart per model of the vertical 0.1–10 Hz values,
+/// thesis against trackride.
 pub(super) fn absorbed_power_tables() -> Result<(Section, Vec<Placed>), CliError> {
+    let t = thesis::tables_5_2_to_5_5().map_err(failure)?;
     let mut table = TextTable::new(&[
         "table",
         "model",
@@ -198,102 +151,96 @@ pub(super) fn absorbed_power_tables() -> Result<(Section, Vec<Placed>), CliError
         "statistical_error_pct",
         "status",
     ]);
-    let classes = deviation_classes()?;
-    let rows = TABLES_5_2_TO_5_5.rows();
-    let computed = table_cases(&rows)?;
-    let mut statuses = Vec::new();
-    // (table, model, vehicle, terrain) → (thesis, trackride), vertical 0.1–10 Hz, for the bars.
-    let mut vertical: HashMap<(&str, &str, &str, &str), (f64, f64)> = HashMap::new();
-    for row in &rows {
-        let [q, l, st] = computed
-            .get(&(row["model"], row["vehicle"], row["terrain"]))
-            .ok_or_else(|| CliError::Failure("an absorbed-power case is missing".into()))?;
-        let band = usize::from(row["band_upper_hz"] != "10");
-        let pick = |r: &RideQuality| {
-            if row["axis"] == "vertical" { r.bands[band].vertical_w } else { r.bands[band].horizontal_w }
+    let mut vertical: VerticalValues = HashMap::new();
+    for e in &t.entries {
+        let c = &e.comparison;
+        // `IV m113a2 pasture vertical 10`
+        let [model, vehicle, terrain, axis, band] = c.entry.split_whitespace().collect::<Vec<_>>()[..] else {
+            return Err(CliError::Failure(format!("Tables 5.2-5.5: unexpected entry `{}`", c.entry)));
         };
-        let published = parse(row["absorbed_power_w"], &TABLES_5_2_TO_5_5)?;
-        let (ours, lin, stat) = (pick(q), pick(l), pick(st));
-        if row["axis"] == "vertical" && band == 0 {
-            vertical.insert((row["table"], row["model"], row["vehicle"], row["terrain"]), (published, ours));
+        let (Some(published), Some(ours)) = (c.published, c.computed) else {
+            return Err(CliError::Failure(format!("Tables 5.2-5.5: `{}` has no value", c.entry)));
+        };
+        if axis == "vertical" && band == "10" {
+            vertical.insert((e.table.as_str(), model, vehicle, terrain), (published, ours));
         }
-        let err = (ours - published) / published;
-        let entry = [row["model"], row["vehicle"], row["terrain"], row["axis"], row["band_upper_hz"]];
-        let status = if err.abs() <= TOLERANCE {
-            Status::Within
-        } else if known_deviation(&classes, entry, err) {
-            Status::KnownDeviation
-        } else {
-            Status::Outside
-        };
-        statuses.push(status);
+        let relative = |w: f64| pct((w - published) / published);
         table.push(vec![
-            row["table"].into(),
-            row["model"].into(),
-            row["vehicle"].into(),
-            row["terrain"].into(),
-            row["axis"].into(),
-            format!("0.1-{}", row["band_upper_hz"]),
+            e.table.clone(),
+            model.into(),
+            vehicle.into(),
+            terrain.into(),
+            axis.into(),
+            format!("0.1-{band}"),
             published.to_string(),
             sig(ours, 4),
-            pct(err),
-            sig(lin, 4),
-            pct((lin - published) / published),
-            sig(stat, 4),
-            pct((stat - published) / published),
-            status.as_str().into(),
+            relative(ours),
+            sig(e.linear_w, 4),
+            relative(e.linear_w),
+            sig(e.statistical_w, 4),
+            relative(e.statistical_w),
+            c.verdict.as_str().into(),
         ]);
     }
-    let mut notes = vec![format!(
-        "Reading: the {} (trackride_w), chosen because it reproduces these published tables best; the statistical_w column is the physical, statistical reading (the default of trackride ride, used by the sections without published values below) and linear_w the linear model.",
-        reading_label(&ride_options())
-    )];
-    notes.extend(TABLES_5_2_TO_5_5.notes().iter().map(|s| s.to_string()));
-    notes.push(format!(
-        "trackride: {}; 'linear' is the linear model with nominal damping; 'statistical' the Gaussian equivalent linearization from the total rms response (the reading that agrees with direct integration over a synthesized terrain, 2 % for the A1 Model IV on pasture, where the thesis's own value is 30 % higher). Tolerance {:.0} %, as in the tests; known deviations are the classes of tests/data/known_deviations_absorbed_power.csv:",
-        reading(&ride_options()),
-        100.0 * TOLERANCE
-    ));
-    notes.extend(KNOWN_DEVIATIONS_ABSORBED_POWER.rows().iter().map(|r| {
-        format!(
-            "Known deviation (models {}, vehicles {}, terrains {}, {} axis, band to {} Hz; errors {} to {} %): {}",
-            r["models"], r["vehicles"], r["terrains"], r["axes"], r["bands"], r["min_pct"], r["max_pct"], r["reason"]
-        )
-    }));
-    let within = statuses.iter().filter(|st| **st == Status::Within).count();
-    // The tracked models (II, IV) on the rough terrains below 10 Hz.
-    let tracked: Vec<bool> = rows
-        .iter()
-        .zip(&statuses)
-        .filter(|(r, _)| {
-            ["II", "IV"].contains(&r["model"]) && r["terrain"] != "belgian-pave" && r["band_upper_hz"] == "10"
-        })
-        .map(|(_, st)| *st == Status::Within)
-        .collect();
-    notes.push(format!(
-        "Within {:.0} %: {within} of {} entries; those of the tracked models (II, IV) on the rough terrains (pasture, plowed field, MVEE) below 10 Hz: {} of {}.",
-        100.0 * TOLERANCE,
-        statuses.len(),
-        tracked.iter().filter(|w| **w).count(),
-        tracked.len()
-    ));
-    notes.push("Eq 4.59 as printed (per-bin rms amplitudes, sub-millimetre) gives medians of 31 / 27 / 59 / 54 %: friction's equivalent damping then dominates. The harmonic reading's fixed amplitude is a finding about the published numbers (see the count of the tracked models above), not a derivation of eq 4.59.".into());
     let section = Section {
         id: ABSORBED_POWER_ID,
-        title: format!(
-            "Tables 5.2-5.5: absorbed power at the driver's seat, 15 km/h ({})",
-            reading_label(&ride_options())
-        ),
-        notes,
+        title: format!("Tables 5.2-5.5: absorbed power at the driver's seat, 15 km/h ({})", reading_label(&t.options)),
+        notes: absorbed_power_notes(&t),
         table,
-        statuses,
+        statuses: t.entries.iter().map(|e| e.comparison.verdict).collect(),
     };
     Ok((section, vertical_bars(&vertical)))
 }
 
+/// The notes of Tables 5.2–5.5: the readings, the data file's notes, the tolerance and the
+/// known-deviation classes, and the counts within tolerance.
+fn absorbed_power_notes(t: &AbsorbedPowerComparison) -> Vec<String> {
+    let mut notes = vec![format!(
+        "Reading: the {} (trackride_w), chosen because it reproduces these published tables best; the statistical_w column is the physical, statistical reading (the default of trackride ride, used by the sections without published values below) and linear_w the linear model.",
+        reading_label(&t.options)
+    )];
+    notes.extend(t.notes.iter().cloned());
+    notes.push(format!(
+        "trackride: {}; 'linear' is the linear model with nominal damping; 'statistical' the Gaussian equivalent linearization from the total rms response (the reading that agrees with direct integration over a synthesized terrain, 2 % for the A1 Model IV on pasture, where the thesis's own value is 30 % higher). Tolerance {:.0} %, as in the tests; known deviations are the classes of tests/data/known_deviations_absorbed_power.csv:",
+        reading(&t.options),
+        100.0 * ABSORBED_POWER_TOLERANCE
+    ));
+    for class in &t.classes {
+        // `models vehicles terrains axes bands`, each a `|` list or `*`.
+        let fields: Vec<&str> = class.entry.split_whitespace().collect();
+        let field = |k: usize| fields.get(k).copied().unwrap_or("*");
+        let (lo, hi) = class.error_band_pct;
+        notes.push(format!(
+            "Known deviation (models {}, vehicles {}, terrains {}, {} axis, band to {} Hz; errors {lo} to {hi} %): {}",
+            field(0),
+            field(1),
+            field(2),
+            field(3),
+            field(4),
+            class.reason
+        ));
+    }
+    let within = t.entries.iter().filter(|e| e.comparison.verdict == Verdict::Within).count();
+    let tracked: Vec<bool> = t
+        .entries
+        .iter()
+        .filter(|e| e.is_tracked_on_rough_terrain())
+        .map(|e| e.comparison.verdict == Verdict::Within)
+        .collect();
+    notes.push(format!(
+        "Within {:.0} %: {within} of {} entries; those of the tracked models (II, IV) on the rough terrains (pasture, plowed field, MVEE) below 10 Hz: {} of {}.",
+        100.0 * ABSORBED_POWER_TOLERANCE,
+        t.entries.len(),
+        tracked.iter().filter(|w| **w).count(),
+        tracked.len()
+    ));
+    notes.push("Eq 4.59 as printed (per-bin rms amplitudes, sub-millimetre) gives medians of 31 / 27 / 59 / 54 %: friction's equivalent damping then dominates. The harmonic reading's fixed amplitude is a finding about the published numbers (see the count of the tracked models above), not a derivation of eq 4.59.".into());
+    notes
+}
+
 /// One grouped bar chart per table (model) of Tables 5.2–5.5: per terrain, the vertical
 /// absorbed power 0.1–10 Hz of each preset, the thesis's (light) beside trackride's (solid).
-fn vertical_bars(values: &HashMap<(&str, &str, &str, &str), (f64, f64)>) -> Vec<Placed> {
+fn vertical_bars(values: &VerticalValues) -> Vec<Placed> {
     let mut tables: Vec<(&str, &str)> = values.keys().map(|(t, m, _, _)| (*t, *m)).collect();
     tables.sort_unstable();
     tables.dedup();
