@@ -12,9 +12,8 @@ use crate::plot::{Axis, Chart, Series, Style};
 use rayon::prelude::*;
 use std::path::PathBuf;
 use std::time::Instant;
-use trackride::frequency::linearize::{LinearizationOptions, Linearizer};
-use trackride::frequency::{self, InputPattern};
-use trackride::model::OutputKind;
+use trackride::frequency;
+use trackride::frequency::linearize::LinearizationOptions;
 use trackride::model::{ModelKind, RideModel};
 use trackride::thesis::{self, Finding, TransientCase, TransientCaseKey, Verdict};
 use trackride::transient::crossing::THESIS_BLOCK_LENGTH_M;
@@ -266,47 +265,24 @@ fn terrain_figures() -> Result<Vec<Placed>, CliError> {
 }
 
 /// Hull bounce and pitch (a_1 φ_h) transmissibility of Models I-IV for each preset, nominal
-/// shock absorbers with all nonlinearities locally linearized as for Table 4.17.
+/// shock absorbers with all nonlinearities locally linearized as for Table 4.17
+/// ([`thesis::transmissibility_curves`]).
 fn transmissibility_figures() -> Result<Vec<Placed>, CliError> {
-    let grid = frequency::thesis_grid();
-    let jobs: Vec<(&str, ModelKind)> =
-        VEHICLES.iter().flat_map(|v| ModelKind::ALL.iter().map(move |m| (*v, *m))).collect();
-    let curves = jobs
-        .par_iter()
-        .map(|&(vehicle, kind)| {
-            let m = models_for(vehicle, kind)?;
-            let n = m.station_count();
-            let u = |f: f64| frequency::input_vector(InputPattern::InPhase, &vec![0.0; n], f);
-            let responses: Vec<Vec<frequency::C64>> = Linearizer::new(&m, LinearizationOptions::default())
-                .over(&grid, &u)
-                .map_err(|e| CliError::Failure(format!("{vehicle} Model {kind}: {e}")))?
-                .into_iter()
-                .map(|p| p.response)
-                .collect();
-            [OutputKind::HullBounce, OutputKind::PitchAtFirstStation]
-                .iter()
-                .map(|k| {
-                    let row = m.output_row(*k).map_err(CliError::Failure)?;
-                    Ok(grid.iter().zip(&responses).map(|(f, q)| (*f, frequency::output(&row, q).norm())).collect())
-                })
-                .collect::<Result<Vec<Vec<(f64, f64)>>, CliError>>()
-        })
-        .collect::<Result<Vec<_>, CliError>>()?;
+    let curves = thesis::transmissibility_curves().map_err(failure)?;
     let mut figures = Vec::new();
     for vehicle in VEHICLES {
         let mut series = Vec::new();
-        for ((v, kind), c) in jobs.iter().zip(&curves) {
-            if *v == vehicle {
-                let colour = ModelKind::ALL.iter().position(|m| m == kind).unwrap_or(0);
-                series.push(Series::line(format!("Model {kind} bounce"), c[0].clone(), colour));
-                series.push(Series::line(format!("Model {kind} pitch"), c[1].clone(), colour).styled(Style::Dashed));
-            }
+        for c in curves.iter().filter(|c| c.vehicle == vehicle) {
+            let kind = c.model;
+            let colour = ModelKind::ALL.iter().position(|m| *m == kind).unwrap_or(0);
+            series.push(Series::line(format!("Model {kind} bounce"), c.bounce.clone(), colour));
+            series.push(Series::line(format!("Model {kind} pitch"), c.pitch.clone(), colour).styled(Style::Dashed));
         }
         figures.push((
             TRANSMISSIBILITY_ID,
             Figure {
                 id: format!("transmissibility_{vehicle}"),
-                caption: format!("Hull bounce (solid) and pitch a1·φh (dashed) transmissibility of the {vehicle} in Models I-IV under in-phase input, nominal shock absorbers and friction locally linearized at 0.0267 m (Figs 4.19-4.31)."),
+                caption: format!("Hull bounce (solid) and pitch a1·φh (dashed) transmissibility of the {vehicle} in Models I-IV under in-phase input, nominal shock absorbers and friction locally linearized at {} m (Figs 4.19-4.31).", LinearizationOptions::default().amplitude_m),
                 chart: Chart::new(
                     format!("{vehicle}: transmissibility, locally linearized"),
                     Axis::linear("frequency (Hz)"),

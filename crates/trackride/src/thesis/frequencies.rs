@@ -41,6 +41,11 @@ fn model_and_dominant(c: &Comparison) -> String {
     format!("{} {}", tokens[0], tokens[tokens.len() - 1])
 }
 
+/// Relative tolerance of a Table 4.5a entry of `model`: 0.1 % (Models I/II), 0.5 % (III/IV).
+fn tolerance_4_5a(model: &str) -> f64 {
+    if matches!(model, "III" | "IV") { 5e-3 } else { 1e-3 }
+}
+
 /// Table 4.5a: 84 undamped frequencies, Models I–IV, three vehicles. Tolerances 0.1 %
 /// (Models I/II) and 0.5 % (III/IV). Undamped modes do not depend on the damper's linkage
 /// reading.
@@ -66,7 +71,7 @@ pub fn table_4_5a() -> Result<TableComparison, ThesisError> {
         } else {
             printed
         };
-        let tolerance = if matches!(kind, "III" | "IV") { 5e-3 } else { 1e-3 };
+        let tolerance = tolerance_4_5a(kind);
         let error = computed.map(|c| (c - published) / published);
         let entry = format!("{kind} {vehicle} mode-{index} {dominant}");
         let (verdict, reason) = judge(&classes, "4.5a", &entry, error, error.is_some_and(|e| e.abs() <= tolerance));

@@ -15,7 +15,8 @@
 //! the physics.
 //!
 //! - Tables 4.5a, 4.5b: [`table_4_5a`], [`table_4_5b`] (natural frequencies).
-//! - Tables 4.6–4.11, 4.17: [`peak_tables`] (transmissibility peaks).
+//! - Tables 4.6–4.11, 4.17: [`peak_tables`] (transmissibility peaks); Figs 4.19–4.31:
+//!   [`transmissibility_curves`].
 //! - Fig 4.18: [`linearization_check`] (local equivalent linearization against direct
 //!   integration of the nonlinear model).
 //! - Figs 4.5–4.14 and the conclusions of §6.2.2: [`transient_cases`], [`transient_findings`].
@@ -47,7 +48,9 @@ pub use transients::{
     Expectation, Finding, FindingPair, FindingVerdict, SAME_RESPONSE_TOLERANCE, TRANSIENT_SPEEDS_KMH, TransientCase,
     TransientCaseKey, TransientCases, transient_case_count, transient_cases, transient_findings,
 };
-pub use transmissibility::{PEAK_TABLES, PeakTable, peak_comparisons, peak_table, peak_tables};
+pub use transmissibility::{
+    PEAK_TABLES, PeakTable, TransmissibilityCurves, peak_comparisons, peak_table, peak_tables, transmissibility_curves,
+};
 
 /// The thesis's three M113 presets, in the order of its tables.
 pub const VEHICLES: [&str; 3] = ["m113a1", "m113a2", "m113a1half"];

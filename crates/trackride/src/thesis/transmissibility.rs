@@ -6,7 +6,8 @@ use super::tables::{
     ReferenceTable, Row, TABLE_4_6, TABLE_4_7, TABLE_4_8, TABLE_4_9, TABLE_4_10, TABLE_4_11, TABLE_4_17,
 };
 use super::{
-    Comparison, LINKAGE_READINGS, Statistics, TableComparison, ThesisError, deviation_classes, judge, statistics,
+    Comparison, LINKAGE_READINGS, Statistics, TableComparison, ThesisError, VEHICLES, deviation_classes, judge,
+    statistics,
 };
 use crate::frequency::linearize::{LinearizationOptions, Linearizer};
 use crate::frequency::{self, InputPattern};
@@ -14,6 +15,7 @@ use crate::model::{LinearDamping, LinkageReading, ModelKind, OutputKind, RideMod
 use crate::vehicle::Override;
 use crate::vehicle::Vehicle;
 use rayon::prelude::*;
+use serde::Serialize;
 use std::collections::HashMap;
 
 /// One of the peak tables and how it is judged.
@@ -127,6 +129,48 @@ struct Configuration {
     damping: RowDamping,
 }
 
+/// The responses of hull bounce and pitch at the first station (a_1 φ_h), the outputs of the
+/// peak tables and of Figs 4.19–4.31.
+const RESPONSES: [(&str, OutputKind); 2] =
+    [("hull_bounce", OutputKind::HullBounce), ("hull_pitch", OutputKind::PitchAtFirstStation)];
+
+/// The coordinate responses of `m` to the unit in-phase input on the thesis's grid: locally
+/// linearized at the default options, or linear with `damping`.
+fn in_phase_responses(
+    m: &RideModel,
+    linearized: bool,
+    damping: LinearDamping,
+    case: &str,
+) -> Result<Vec<Vec<frequency::C64>>, ThesisError> {
+    let grid = frequency::thesis_grid();
+    let n = m.station_count();
+    let u = |f: f64| frequency::input_vector(InputPattern::InPhase, &vec![0.0; n], f);
+    if linearized {
+        Ok(Linearizer::new(m, LinearizationOptions::default())
+            .over(&grid, &u)
+            .computing(case)?
+            .into_iter()
+            .map(|p| p.response)
+            .collect())
+    } else {
+        let lin = m.linear(damping);
+        grid.iter().map(|&f| frequency::coordinate_response(&lin, f, &u(f)).computing(case)).collect()
+    }
+}
+
+/// |output| of each of [`RESPONSES`] over `responses`.
+fn response_magnitudes(
+    m: &RideModel,
+    responses: &[Vec<frequency::C64>],
+    case: &str,
+) -> Result<[Vec<f64>; 2], ThesisError> {
+    let magnitudes = |kind: OutputKind| -> Result<Vec<f64>, ThesisError> {
+        let row = m.output_row(kind).computing(case)?;
+        Ok(responses.iter().map(|q| frequency::output(&row, q).norm()).collect())
+    };
+    Ok([magnitudes(RESPONSES[0].1)?, magnitudes(RESPONSES[1].1)?])
+}
+
 /// Low/high peaks of hull bounce and pitch (a_1 φ_h) for one configuration and reading.
 fn configuration_peaks(c: &Configuration, linearized: bool, reading: LinkageReading) -> Result<Peaks, ThesisError> {
     let mut v = Vehicle::load(&c.vehicle).computing(&c.key)?;
@@ -139,30 +183,14 @@ fn configuration_peaks(c: &Configuration, linearized: bool, reading: LinkageRead
         v = v.with_overrides(&sets).computing(&c.key)?;
     }
     let m = RideModel::with_linkage_reading(&v, c.model, reading).computing(&c.key)?;
-    let grid = frequency::thesis_grid();
-    let n = m.station_count();
-    let u = |f: f64| frequency::input_vector(InputPattern::InPhase, &vec![0.0; n], f);
-    let responses: Vec<Vec<frequency::C64>> = if linearized {
-        Linearizer::new(&m, LinearizationOptions::default())
-            .over(&grid, &u)
-            .computing(&c.key)?
-            .into_iter()
-            .map(|p| p.response)
-            .collect()
-    } else {
-        let damping = match c.damping {
-            RowDamping::Constant(x) => LinearDamping::Constant(x),
-            _ => LinearDamping::Nominal,
-        };
-        let lin = m.linear(damping);
-        grid.iter()
-            .map(|&f| frequency::coordinate_response(&lin, f, &u(f)).computing(&c.key))
-            .collect::<Result<_, _>>()?
+    let damping = match c.damping {
+        RowDamping::Constant(x) => LinearDamping::Constant(x),
+        _ => LinearDamping::Nominal,
     };
+    let responses = in_phase_responses(&m, linearized, damping, &c.key)?;
+    let grid = frequency::thesis_grid();
     let mut out = HashMap::new();
-    for (name, kind) in [("hull_bounce", OutputKind::HullBounce), ("hull_pitch", OutputKind::PitchAtFirstStation)] {
-        let row = m.output_row(kind).computing(&c.key)?;
-        let values: Vec<f64> = responses.iter().map(|q| frequency::output(&row, q).norm()).collect();
+    for ((name, _), values) in RESPONSES.iter().zip(response_magnitudes(&m, &responses, &c.key)?) {
         let (low, high) = frequency::low_high_peaks(&grid, &values);
         for (label, p) in [("low", low), ("high", high)] {
             if let Some(p) = p {
@@ -171,6 +199,38 @@ fn configuration_peaks(c: &Configuration, linearized: bool, reading: LinkageRead
         }
     }
     Ok(out)
+}
+
+/// The hull bounce and pitch transmissibility of one preset in one model (Figs 4.19–4.31).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct TransmissibilityCurves {
+    /// Preset name.
+    pub vehicle: &'static str,
+    /// Model.
+    pub model: ModelKind,
+    /// (frequency Hz, hull bounce transmissibility m/m).
+    pub bounce: Vec<(f64, f64)>,
+    /// (frequency Hz, pitch transmissibility a_1 φ_h per m of input, m/m).
+    pub pitch: Vec<(f64, f64)>,
+}
+
+/// The transmissibility curves of every preset ([`VEHICLES`]) in Models I–IV, in that order:
+/// nominal shock absorbers with all nonlinearities locally linearized at the default options,
+/// as for Table 4.17, under the unit in-phase input on the thesis's grid.
+pub fn transmissibility_curves() -> Result<Vec<TransmissibilityCurves>, ThesisError> {
+    let jobs: Vec<(&'static str, ModelKind)> =
+        VEHICLES.iter().flat_map(|v| ModelKind::ALL.iter().map(move |m| (*v, *m))).collect();
+    let grid = frequency::thesis_grid();
+    jobs.par_iter()
+        .map(|&(vehicle, model)| {
+            let case = format!("{vehicle} Model {model}");
+            let m = RideModel::new(&Vehicle::load(vehicle).computing(&case)?, model).computing(&case)?;
+            let responses = in_phase_responses(&m, true, LinearDamping::Nominal, &case)?;
+            let [bounce, pitch] = response_magnitudes(&m, &responses, &case)?;
+            let curve = |values: Vec<f64>| grid.iter().copied().zip(values).collect();
+            Ok(TransmissibilityCurves { vehicle, model, bounce: curve(bounce), pitch: curve(pitch) })
+        })
+        .collect()
 }
 
 /// The comparisons of `spec` under one linkage reading (verdicts by that reading).
