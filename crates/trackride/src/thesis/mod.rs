@@ -84,11 +84,11 @@ impl Verdict {
 /// One published number against trackride's.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Comparison {
-    /// The entry, e.g. `III m113a1 c=5000 hull_pitch low` (the label the known-deviation
-    /// classes match).
+    /// The entry, e.g. `III m113a1 c=5000 hull_pitch low` or `IV m113a2 pasture vertical 10`
+    /// (the label the known-deviation classes match).
     pub entry: String,
-    /// The published value (transmissibility, or a frequency in Hz for Tables 4.5a/b); `None`
-    /// where the thesis prints "overdamped".
+    /// The published value (transmissibility; a frequency in Hz for Tables 4.5a/b; an
+    /// absorbed power in W for Tables 5.2–5.5); `None` where the thesis prints "overdamped".
     pub published: Option<f64>,
     /// trackride's value; `None` where there is none (no peak in the window, overdamped).
     pub computed: Option<f64>,

@@ -221,25 +221,21 @@ impl Finding {
     }
 }
 
+/// A case as (vehicle, model, obstacle, speed km/h), for pairing.
+type Key<'a> = (&'a str, ModelKind, &'a str, f64);
+
 /// The cases by key, for pairing.
 struct Lookup<'a>(&'a [TransientCase]);
 
 impl Lookup<'_> {
-    fn get(&self, vehicle: &str, model: ModelKind, obstacle: &str, speed_kmh: f64) -> Option<ObstacleResponse> {
+    fn get(&self, (vehicle, model, obstacle, speed_kmh): Key) -> Option<ObstacleResponse> {
         let key = TransientCaseKey { vehicle, model, obstacle, speed_kmh };
         self.0.iter().find(|c| c.is(&key)).map(|c| c.response)
     }
 
     /// The pair (first, second) of `value` for two cases, if both exist.
-    fn pair(
-        &self,
-        label: String,
-        first: (&str, ModelKind, &str, f64),
-        second: (&str, ModelKind, &str, f64),
-        value: fn(&ObstacleResponse) -> f64,
-    ) -> Option<FindingPair> {
-        let a = self.get(first.0, first.1, first.2, first.3)?;
-        let b = self.get(second.0, second.1, second.2, second.3)?;
+    fn pair(&self, label: String, first: Key, second: Key, value: fn(&ObstacleResponse) -> f64) -> Option<FindingPair> {
+        let (a, b) = (self.get(first)?, self.get(second)?);
         Some(FindingPair { label, first: value(&a), second: value(&b) })
     }
 }
