@@ -79,6 +79,9 @@ pub enum Error {
     /// A file could not be read.
     #[error(transparent)]
     Read(#[from] crate::io::ReadError),
+    /// A comparison with the thesis's published tables could not be computed.
+    #[error(transparent)]
+    Thesis(#[from] crate::thesis::ThesisError),
     /// A sweep result file is unreadable, damaged or was changed after trackride wrote it.
     #[error(transparent)]
     Results(#[from] crate::study::results::ResultsError),
