@@ -27,6 +27,7 @@ pub mod plausibility;
 pub mod random_response;
 pub mod ride;
 pub mod signal;
+pub mod speed;
 pub mod study;
 pub mod terrain;
 pub mod thesis;

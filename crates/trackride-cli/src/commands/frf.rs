@@ -1,16 +1,24 @@
 //! `trackride frf`, `trackride peaks`, `trackride validate-linearization`: frequency response
 //! of the linear(ized) models (thesis §4.2.2, §4.6).
 
-use crate::commands::{Grid, ModelArgs, Number, damping_label, json, parse_damping, parse_grid, progress};
+use crate::commands::{Grid, ModelArgs, Number, damping_label, json, parse_damping, progress};
 use crate::fail::{CliError, CliResult};
 use crate::output::{Format, TextTable, print, sig, table_with_run};
 use crate::plot::{Axis, Chart, Series, Style};
 use crate::run_info::RunInfo;
-use trackride::frequency::linearize::{BumpStopTreatment, LinearizationOptions, Linearizer};
-use trackride::frequency::{self, C64, InputPattern};
-use trackride::model::forces::{Contact, DamperLaw, ForceLaws, FrictionLaw};
+use serde::Serialize;
+use trackride::frequency;
+use trackride::frequency::linearize::{BumpStopTreatment, LinearizationOptions};
+use trackride::frequency::request::FrequencyRequestError as E;
+use trackride::frequency::request::{
+    DEFAULT_MAX_FREQUENCIES, FrequencyGrid, FrequencyRequest, FrequencyResponse, MAX_FREQUENCIES, TransmissibilityPeak,
+    Treatment,
+};
 use trackride::model::{LinearDamping, OutputKind, RideModel};
-use trackride::transient::harmonic::{HarmonicOptions, steady_state_with_progress};
+use trackride::speed::Speed;
+use trackride::transient::request::{
+    DEFAULT_MAX_CHECK_FREQUENCIES, HarmonicRequestError, LinearizationCheck, LinearizationComparison,
+};
 
 /// `--bump-stops` of the linearization.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -40,7 +48,7 @@ pub struct FrequencyArgs {
     #[arg(long, allow_hyphen_values = true, value_parser = Number::speed())]
     pub speed_kmh: Option<f64>,
     /// Frequencies, Hz: start:stop:step or a list (default: the thesis's 0.1:20:0.1).
-    #[arg(long, allow_hyphen_values = true, value_parser = parse_grid)]
+    #[arg(long, allow_hyphen_values = true)]
     pub grid: Option<Grid>,
     /// Logarithmic grid start:stop:count instead of --grid.
     #[arg(long, allow_hyphen_values = true, conflicts_with = "grid")]
@@ -75,101 +83,58 @@ pub struct FrequencyArgs {
     pub force: bool,
 }
 
-/// Most frequencies `frf` and `peaks` compute without `--force` (with `--linearize` measured at
-/// 3.2 s on 2 cores and 78 MB for 100 000; 1 000 000 took 724 MB).
-pub const GRID_POINTS_WITHOUT_FORCE: usize = 100_000;
-
-/// Most frequencies `validate-linearization` integrates without `--force` (each a nonlinear
-/// steady state of up to 60 s simulated: about 0.16 s of computing).
-pub const VALIDATE_POINTS_WITHOUT_FORCE: usize = 2_000;
-
-/// Refuses a grid of `points` frequencies beyond `cap` unless `--force`, with an estimate of
-/// the work (`seconds_per_point` of computing) and of the memory (`bytes_per_point`).
-fn check_grid_size(points: usize, cap: usize, force: bool, seconds_per_point: f64, bytes_per_point: f64) -> CliResult {
-    if force || points <= cap {
-        return Ok(());
-    }
-    let threads = rayon::current_num_threads().max(1) as f64;
-    Err(bad(format!(
-        "the grid has {} frequencies, more than the {} computed without --force: estimated {:.0} s on {threads} threads and {:.0} MB; use a coarser grid, or give --force",
-        trackride::transient::stiffness::count(points),
-        trackride::transient::stiffness::count(cap),
-        points as f64 * seconds_per_point / threads,
-        points as f64 * bytes_per_point / 1e6
-    )))
-}
-
-/// One computed curve per output.
-pub struct Curves {
-    /// Vehicle name.
-    pub vehicle: String,
-    /// Frequencies, Hz.
-    pub frequencies: Vec<f64>,
-    /// Output names.
-    pub outputs: Vec<OutputKind>,
-    /// Complex response per output per frequency (per metre of input).
-    pub values: Vec<Vec<C64>>,
-    /// Whether the linearization converged at each frequency (all true when linear).
-    pub converged: Vec<bool>,
-}
-
 fn bad(m: impl Into<String>) -> CliError {
     CliError::BadInput(m.into())
 }
 
+/// The message of a refused or failed frequency response; `log_grid` is the `--log-grid` given.
+fn frequency_error(e: E, log_grid: Option<&str>) -> CliError {
+    use trackride::frequency::linearize::LinearizationError as L;
+    use trackride::transient::stiffness::count;
+    match e {
+        E::Output { reason, .. } => bad(reason),
+        E::LogGrid { .. } => log_grid_error(log_grid.unwrap_or_default()),
+        E::TooManyFrequencies { count: points, cap, estimated_s, estimated_mb, threads } => bad(format!(
+            "the grid has {} frequencies, more than the {} computed without --force: estimated {estimated_s:.0} s on {threads} threads and {estimated_mb:.0} MB; use a coarser grid, or give --force",
+            count(points),
+            count(cap),
+        )),
+        E::MovingWithoutSpeed { .. } => bad("--input moving needs a positive --speed-kmh"),
+        E::NoSuchWheel { wheel, stations } => bad(format!("--input wheel:{wheel}: stations are 1 to {stations}")),
+        E::Linearization(l @ L::Amplitude { .. }) => bad(format!("--amplitude {}", l.reason())),
+        E::Linearization(l @ L::FrictionBand { .. }) => bad(format!("--friction-band {}", l.reason())),
+        E::NonFiniteMatrix { matrix, damping } => super::non_finite_matrix(matrix, damping),
+        E::Solve(s) => s.into(),
+        E::NonFiniteResponse { .. } => CliError::Failure(e.to_string()),
+        E::Frequency { .. } | E::Linearization(_) => bad(e.to_string()),
+    }
+}
+
+fn log_grid_error(spec: &str) -> CliError {
+    bad(format!("--log-grid `{spec}`: need 0 < start < stop and a whole count from 2 to 1000000"))
+}
+
 impl FrequencyArgs {
-    fn grid(&self) -> Result<Vec<f64>, CliError> {
-        let grid = match (&self.grid, &self.log_grid) {
-            (Some(g), _) => g.0.clone(),
-            (None, Some(spec)) => {
-                let v: Vec<f64> = spec
-                    .split(':')
-                    .map(|p| p.trim().parse::<f64>())
-                    .collect::<Result<_, _>>()
-                    .map_err(|_| bad(format!("--log-grid `{spec}`: expected start:stop:count")))?;
-                if v.len() != 3
-                    || !(v[0] > 0.0 && v[1] > v[0] && v[1].is_finite())
-                    || !(2.0..=1e6).contains(&v[2])
-                    || v[2].fract() != 0.0
-                {
-                    return Err(bad(format!(
-                        "--log-grid `{spec}`: need 0 < start < stop and a whole count from 2 to 1000000"
-                    )));
-                }
-                frequency::log_grid(v[0], v[1], v[2] as usize)
-            }
-            (None, None) => frequency::thesis_grid(),
+    fn grid(&self) -> Result<FrequencyGrid, CliError> {
+        let Some(spec) = &self.log_grid else {
+            return Ok(self.grid.as_ref().map_or(FrequencyGrid::Thesis, |g| FrequencyGrid::Frequencies(g.0.clone())));
         };
-        if let Some(f) = grid.iter().find(|f| !(f.is_finite() && **f > 0.0)) {
-            return Err(bad(format!("frequencies must be positive, got {} Hz", trackride::numbers::compact(*f))));
-        }
-        Ok(grid)
-    }
-
-    fn pattern(&self) -> Result<InputPattern, CliError> {
-        match self.input.as_str() {
-            "in-phase" => Ok(InputPattern::InPhase),
-            "moving" => match self.speed_kmh {
-                Some(v) if v.is_finite() && v > 0.0 => Ok(InputPattern::Moving { speed_m_per_s: v / 3.6 }),
-                _ => Err(bad("--input moving needs a positive --speed-kmh")),
-            },
-            other => match other.strip_prefix("wheel:").and_then(|k| k.parse::<usize>().ok()) {
-                Some(k) => Ok(InputPattern::Wheel(k)),
-                None => Err(bad(format!("--input `{other}`: use in-phase, wheel:K or moving"))),
-            },
+        let v: Vec<f64> = spec
+            .split(':')
+            .map(|p| p.trim().parse::<f64>())
+            .collect::<Result<_, _>>()
+            .map_err(|_| bad(format!("--log-grid `{spec}`: expected start:stop:count")))?;
+        match v[..] {
+            [start_hz, stop_hz, count] if count.fract() == 0.0 && (2.0..=1e6).contains(&count) => {
+                Ok(FrequencyGrid::Log { start_hz, stop_hz, count: count as usize })
+            }
+            _ => Err(log_grid_error(spec)),
         }
     }
 
-    /// The linearization options these arguments ask for.
-    pub fn linearization(&self) -> Result<LinearizationOptions, CliError> {
-        if !(self.amplitude.is_finite() && self.amplitude > 0.0) {
-            return Err(bad(format!(
-                "--amplitude must be positive, got {} m",
-                trackride::numbers::compact(self.amplitude)
-            )));
-        }
-        super::check_linearized_friction_band(self.friction_band)?;
-        Ok(LinearizationOptions {
+    /// The linearization options these arguments ask for (checked by the library).
+    pub fn linearization(&self) -> LinearizationOptions {
+        LinearizationOptions {
             amplitude_m: self.amplitude,
             friction_band_m_per_s: self.friction_band,
             damper_friction: !self.no_friction,
@@ -180,51 +145,36 @@ impl FrequencyArgs {
                 BumpChoice::Describing => BumpStopTreatment::DescribingFunction,
             },
             ..LinearizationOptions::default()
+        }
+    }
+
+    fn outputs(&self) -> Result<Vec<OutputKind>, CliError> {
+        self.outputs.iter().map(|s| s.parse()).collect::<Result<_, _>>().map_err(CliError::BadInput)
+    }
+
+    /// The library's request of these arguments.
+    fn request(&self) -> Result<FrequencyRequest, CliError> {
+        Ok(FrequencyRequest {
+            outputs: self.outputs()?,
+            grid: self.grid()?,
+            input: self.input.parse().map_err(|e| bad(format!("--{e}")))?,
+            speed: self.speed_kmh.map(Speed::from_kmh),
+            treatment: if self.linearize {
+                Treatment::Linearized(self.linearization())
+            } else {
+                Treatment::Linear(self.damping)
+            },
+            max_frequencies: if self.force { MAX_FREQUENCIES } else { DEFAULT_MAX_FREQUENCIES },
         })
     }
 
-    /// Builds the model and computes every output's response over the grid.
-    pub fn curves(&self) -> Result<(RideModel, Curves), CliError> {
+    /// Loads the vehicle, builds the model and computes every output's response over the grid.
+    pub fn curves(&self) -> Result<(RideModel, String, FrequencyResponse), CliError> {
         let vehicle = self.target.load_vehicle()?;
         self.target.warn_frequency_domain(self.linearize);
         let model = self.target.build(&vehicle)?;
-        let outputs: Vec<OutputKind> =
-            self.outputs.iter().map(|s| s.parse()).collect::<Result<_, _>>().map_err(CliError::BadInput)?;
-        let rows: Vec<Vec<f64>> =
-            outputs.iter().map(|k| model.output_row(*k)).collect::<Result<_, _>>().map_err(CliError::BadInput)?;
-        let grid = self.grid()?;
-        // Measured with --linearize (2 outputs): 64 µs of computing and 0.75 kB per frequency.
-        check_grid_size(grid.len(), GRID_POINTS_WITHOUT_FORCE, self.force, 6.4e-5, 750.0)?;
-        let pattern = self.pattern()?;
-        if let InputPattern::Wheel(k) = pattern
-            && (k == 0 || k > model.station_count())
-        {
-            return Err(bad(format!("--input wheel:{k}: stations are 1 to {}", model.station_count())));
-        }
-        let wheels: Vec<f64> = model.contact_points()[..model.station_count()].to_vec();
-        let u = |f: f64| frequency::input_vector(pattern, &wheels, f);
-        let (responses, converged): (Vec<Vec<C64>>, Vec<bool>) = if self.linearize {
-            let lin = Linearizer::new(&model, self.linearization()?);
-            lin.over(&grid, &u)?.into_iter().map(|p| (p.response, p.converged)).unzip()
-        } else {
-            let lin = crate::commands::linear_model(&model, self.damping)?;
-            let solved: Vec<Vec<C64>> =
-                grid.iter().map(|&f| frequency::coordinate_response(&lin, f, &u(f))).collect::<Result<_, _>>()?;
-            let n = solved.len();
-            (solved, vec![true; n])
-        };
-        let values: Vec<Vec<C64>> =
-            rows.iter().map(|row| responses.iter().map(|q| frequency::output(row, q)).collect()).collect();
-        // A result that is not finite is a failed solve, never printed as a number.
-        for (k, v) in outputs.iter().zip(&values) {
-            if let Some(i) = v.iter().position(|z| !(z.re.is_finite() && z.im.is_finite())) {
-                return Err(CliError::Failure(format!(
-                    "the response `{k}` is not finite at {} Hz: the solve failed (an extreme parameter?)",
-                    trackride::numbers::compact(grid[i])
-                )));
-            }
-        }
-        Ok((model, Curves { vehicle: vehicle.name.clone(), frequencies: grid, outputs, values, converged }))
+        let response = self.request()?.run(&model).map_err(|e| frequency_error(e, self.log_grid.as_deref()))?;
+        Ok((model, vehicle.name, response))
     }
 
     /// Refuses a `--plot` file name that is not .png or .svg, before any work.
@@ -232,22 +182,21 @@ impl FrequencyArgs {
         self.plot.as_deref().map_or(Ok(()), |p| crate::plot::file_kind(p).map(|_| ()))
     }
 
-    /// Draws the magnitude of every curve to `--plot`, if given.
-    fn plot_curves(&self, c: &Curves, command: &str) -> Result<(), CliError> {
+    /// Draws the magnitude of every output to `--plot`, if given.
+    fn plot_curves(&self, vehicle: &str, response: &FrequencyResponse, command: &str) -> Result<(), CliError> {
         let Some(path) = &self.plot else { return Ok(()) };
-        let series = c
+        let series = response
             .outputs
             .iter()
-            .zip(&c.values)
             .enumerate()
-            .map(|(j, (k, v))| {
-                let points = c.frequencies.iter().zip(v).map(|(f, z)| (*f, z.norm())).collect();
-                Series::line(format!("{k} ({}/m)", k.unit()), points, j)
+            .map(|(j, o)| {
+                let points = response.frequencies_hz.iter().copied().zip(o.magnitude.iter().copied()).collect();
+                Series::line(format!("{} ({}/m)", o.output, o.unit_per_m), points, j)
             })
             .collect();
-        let title = format!("{} Model {}: {} input, {}", c.vehicle, self.target.model, self.input, self.describe());
+        let title = format!("{vehicle} Model {}: {} input, {}", self.target.model, self.input, self.describe());
         Chart::new(title, self.frequency_axis(), Axis::linear_from_zero("magnitude per metre of input"), series)
-            .with_footer(self.run_info(command, &c.vehicle).line())
+            .with_footer(self.run_info(command, vehicle).line())
             .write(path)
     }
 
@@ -282,49 +231,46 @@ impl FrequencyArgs {
     }
 }
 
+/// The JSON document of `frf`: what was run and the library's response.
+#[derive(Serialize)]
+struct FrfJson<'a> {
+    run: serde_json::Value,
+    vehicle: &'a str,
+    model: &'a str,
+    input: &'a str,
+    analysis: String,
+    #[serde(flatten)]
+    response: &'a FrequencyResponse,
+}
+
 /// Runs `frf`.
 pub fn run_frf(args: &FrequencyArgs) -> CliResult {
     args.check_plot()?;
-    let (_, c) = args.curves()?;
-    args.plot_curves(&c, "frf")?;
-    let run = args.run_info("frf", &c.vehicle);
+    let (_, vehicle, response) = args.curves()?;
+    args.plot_curves(&vehicle, &response, "frf")?;
+    let run = args.run_info("frf", &vehicle);
     match args.format {
-        Format::Json => {
-            let outputs: Vec<serde_json::Value> = c
-                .outputs
-                .iter()
-                .zip(&c.values)
-                .map(|(k, v)| {
-                    serde_json::json!({
-                        "output": k.to_string(),
-                        "unit_per_m": k.unit(),
-                        "magnitude": v.iter().map(|z| z.norm()).collect::<Vec<_>>(),
-                        "phase_deg": v.iter().map(|z| z.arg().to_degrees()).collect::<Vec<_>>(),
-                    })
-                })
-                .collect();
-            let doc = serde_json::json!({
-                "run": run.json(),
-                "vehicle": c.vehicle, "model": args.target.model.as_str(), "input": args.input, "analysis": args.describe(),
-                "frequency_hz": c.frequencies, "converged": c.converged, "outputs": outputs,
-            });
-            print(&json(&doc)?)
-        }
+        Format::Json => print(&json(&FrfJson {
+            run: run.json(),
+            vehicle: &vehicle,
+            model: args.target.model.as_str(),
+            input: &args.input,
+            analysis: args.describe(),
+            response: &response,
+        })?),
         Format::Table | Format::Csv => {
             let mut header = vec!["frequency_hz".to_string()];
-            for k in &c.outputs {
-                header.push(format!("{k}_magnitude"));
-                header.push(format!("{k}_phase_deg"));
+            for o in &response.outputs {
+                header.extend([format!("{}_magnitude", o.output), format!("{}_phase_deg", o.output)]);
             }
             header.push("converged".into());
             let mut t = TextTable { header, rows: Vec::new() };
-            for (i, f) in c.frequencies.iter().enumerate() {
+            for (i, f) in response.frequencies_hz.iter().enumerate() {
                 let mut row = vec![sig(*f, 4)];
-                for v in &c.values {
-                    row.push(sig(v[i].norm(), 5));
-                    row.push(format!("{:.1}", v[i].arg().to_degrees()));
+                for o in &response.outputs {
+                    row.extend([sig(o.magnitude[i], 5), format!("{:.1}", o.phase_deg[i])]);
                 }
-                row.push(c.converged[i].to_string());
+                row.push(response.converged[i].to_string());
                 t.push(row);
             }
             print(&table_with_run(args.format, &run, &t))
@@ -332,32 +278,58 @@ pub fn run_frf(args: &FrequencyArgs) -> CliResult {
     }
 }
 
-/// Runs `peaks`: the thesis's low (≤ 6 Hz) and high (≥ 9 Hz) peaks of each output.
+/// The JSON document of `peaks`.
+#[derive(Serialize)]
+struct PeaksJson<'a> {
+    run: serde_json::Value,
+    vehicle: &'a str,
+    model: &'a str,
+    analysis: String,
+    peaks: Vec<TransmissibilityPeak>,
+}
+
+/// Runs `peaks`: the thesis's low (≤ 6 Hz) and high (≥ 9 Hz) peaks of each output; a window
+/// without a local maximum is reported as "no peak" (`-`, JSON null), never as the curve's
+/// value at the window's edge.
 pub fn run_peaks(args: &FrequencyArgs) -> CliResult {
     args.check_plot()?;
-    let (_, c) = args.curves()?;
-    args.plot_curves(&c, "peaks")?;
-    let run = args.run_info("peaks", &c.vehicle);
-    let mut t = TextTable::new(&["output", "peak", "transmissibility", "frequency_hz"]);
-    let mut doc = Vec::new();
-    for (k, v) in c.outputs.iter().zip(&c.values) {
-        let mags: Vec<f64> = v.iter().map(|z| z.norm()).collect();
-        let (low, high) = frequency::low_high_peaks(&c.frequencies, &mags);
-        // A window without a local maximum is reported as "no peak" (`-`, JSON null), never as
-        // the curve's value at the window's edge.
-        for (label, p) in [("low", low), ("high", high)] {
-            let (value, hz) = (p.map(|p| p.value), p.map(|p| p.frequency_hz));
+    let (_, vehicle, response) = args.curves()?;
+    args.plot_curves(&vehicle, &response, "peaks")?;
+    let run = args.run_info("peaks", &vehicle);
+    let peaks = response.peaks();
+    match args.format {
+        Format::Json => print(&json(&PeaksJson {
+            run: run.json(),
+            vehicle: &vehicle,
+            model: args.target.model.as_str(),
+            analysis: args.describe(),
+            peaks,
+        })?),
+        _ => {
+            let mut t = TextTable::new(&["output", "peak", "transmissibility", "frequency_hz"]);
             let cell = |x: Option<f64>, digits| x.map_or_else(|| "-".to_string(), |x| sig(x, digits));
-            t.push(vec![k.to_string(), label.into(), cell(value, 4), cell(hz, 3)]);
-            doc.push(serde_json::json!({"output": k.to_string(), "peak": label, "transmissibility": value, "frequency_hz": hz}));
+            for p in &peaks {
+                t.push(vec![
+                    p.output.to_string(),
+                    p.peak.to_string(),
+                    cell(p.transmissibility, 4),
+                    cell(p.frequency_hz, 3),
+                ]);
+            }
+            print(&table_with_run(args.format, &run, &t))
         }
     }
-    match args.format {
-        Format::Json => print(&json(
-            &serde_json::json!({"run": run.json(), "vehicle": c.vehicle, "model": args.target.model.as_str(), "analysis": args.describe(), "peaks": doc}),
-        )?),
-        _ => print(&table_with_run(args.format, &run, &t)),
-    }
+}
+
+/// The JSON document of `validate-linearization`.
+#[derive(Serialize)]
+struct ValidateJson<'a> {
+    run: serde_json::Value,
+    vehicle: &'a str,
+    model: &'a str,
+    #[serde(flatten)]
+    comparison: &'a LinearizationComparison,
+    summary: String,
 }
 
 /// Runs `validate-linearization`: the linearized transmissibility next to the steady-state
@@ -367,66 +339,51 @@ pub fn run_validate(args: &FrequencyArgs) -> CliResult {
     let mut lin_args = args.clone();
     lin_args.linearize = true;
     lin_args.input = "in-phase".into();
-    let grid = match &args.grid {
-        Some(g) => g.0.clone(),
-        None => frequency::linear_grid(0.5, 20.0, 0.5),
+    let vehicle = args.target.load_vehicle()?;
+    args.target.warn_frequency_domain(true);
+    let model = args.target.build(&vehicle)?;
+    let check = LinearizationCheck {
+        outputs: args.outputs()?,
+        frequencies_hz: args.grid.as_ref().map_or_else(|| frequency::linear_grid(0.5, 20.0, 0.5), |g| g.0.clone()),
+        options: args.linearization(),
+        max_frequencies: if args.force { MAX_FREQUENCIES } else { DEFAULT_MAX_CHECK_FREQUENCIES },
     };
-    check_grid_size(grid.len(), VALIDATE_POINTS_WITHOUT_FORCE, args.force, 0.16, 2000.0)?;
-    lin_args.grid = Some(Grid(grid.clone()));
-    let (model, c) = lin_args.curves()?;
-    let options = lin_args.linearization()?;
-    let rows: Vec<Vec<f64>> =
-        c.outputs.iter().map(|k| model.output_row(*k)).collect::<Result<_, _>>().map_err(CliError::BadInput)?;
-    let laws = ForceLaws {
-        dampers: DamperLaw::Piecewise,
-        friction: if options.damper_friction {
-            FrictionLaw::Regularized { band_m_per_s: options.friction_band_m_per_s }
-        } else {
-            FrictionLaw::Off
-        },
-        bump_stops: options.bump_stops != BumpStopTreatment::Off,
-        contact: Contact::Bilateral,
-        track_segments: false,
-    };
-    let h = HarmonicOptions { amplitude_m: options.amplitude_m, laws, ..HarmonicOptions::default() };
-    let bar = progress(grid.len() as u64, "direct integration");
-    let points = steady_state_with_progress(&model, &rows, &grid, &h, &|| bar.inc(1)).map_err(CliError::from)?;
+    let bar = progress(check.frequencies_hz.len() as u64, "direct integration");
+    let comparison = check.run(&model, &|| bar.inc(1));
     bar.finish_and_clear();
-    let run = lin_args.run_info("validate-linearization", &c.vehicle);
+    let comparison = comparison.map_err(|e| match e {
+        HarmonicRequestError::Output { reason, .. } => bad(reason),
+        HarmonicRequestError::Frequencies(e) => frequency_error(e, None),
+        HarmonicRequestError::Transient(e) => e.into(),
+        HarmonicRequestError::Frequency { .. } => bad(e.to_string()),
+    })?;
+    let run = lin_args.run_info("validate-linearization", &vehicle.name);
     let mut header = vec!["frequency_hz".to_string()];
-    for k in &c.outputs {
+    for o in &comparison.outputs {
+        let k = o.output;
         header.extend([format!("{k}_linearized"), format!("{k}_direct"), format!("{k}_error_pct")]);
     }
     header.push("settled".into());
     let mut t = TextTable { header, rows: Vec::new() };
-    let mut errors: Vec<Vec<f64>> = vec![Vec::new(); c.outputs.len()];
-    for (i, p) in points.iter().enumerate() {
-        let mut row = vec![sig(p.frequency_hz, 4)];
-        for (j, v) in c.values.iter().enumerate() {
-            let lin = v[i].norm();
-            let direct = p.amplitude[j] / options.amplitude_m;
-            if direct > 0.0 {
-                let err = (lin - direct) / direct;
-                errors[j].push(err.abs());
-                row.extend([sig(lin, 5), sig(direct, 5), format!("{:+.2}", 100.0 * err)]);
-            } else {
-                row.extend([sig(lin, 5), sig(direct, 5), "-".into()]);
-            }
+    for (i, f) in comparison.frequencies_hz.iter().enumerate() {
+        let mut row = vec![sig(*f, 4)];
+        for o in &comparison.outputs {
+            let error = o.relative_error[i].map_or_else(|| "-".to_string(), |e| format!("{:+.2}", 100.0 * e));
+            row.extend([sig(o.linearized[i], 5), sig(o.direct[i], 5), error]);
         }
-        row.push(p.settled.to_string());
+        row.push(comparison.settled[i].to_string());
         t.push(row);
     }
     if let Some(path) = &args.plot {
         let mut series = Vec::new();
-        for (j, (k, v)) in c.outputs.iter().zip(&c.values).enumerate() {
-            let lin = c.frequencies.iter().zip(v).map(|(f, z)| (*f, z.norm())).collect();
-            let direct = points.iter().map(|p| (p.frequency_hz, p.amplitude[j] / options.amplitude_m)).collect();
-            series.push(Series::line(format!("{k} linearized"), lin, j));
-            series.push(Series::line(format!("{k} direct"), direct, j).styled(Style::Markers));
+        for (j, o) in comparison.outputs.iter().enumerate() {
+            let points = |v: &[f64]| comparison.frequencies_hz.iter().copied().zip(v.iter().copied()).collect();
+            series.push(Series::line(format!("{} linearized", o.output), points(&o.linearized), j));
+            series.push(Series::line(format!("{} direct", o.output), points(&o.direct), j).styled(Style::Markers));
         }
         let title = format!(
             "{} Model {}: linearized vs direct integration, {} m",
-            c.vehicle, args.target.model, options.amplitude_m
+            vehicle.name, args.target.model, comparison.amplitude_m
         );
         Chart::new(
             title,
@@ -438,19 +395,25 @@ pub fn run_validate(args: &FrequencyArgs) -> CliResult {
         .write(path)?;
     }
     let mut summary = String::new();
-    for (k, e) in c.outputs.iter().zip(&mut errors).filter(|(_, e)| !e.is_empty()) {
-        e.sort_by(f64::total_cmp);
-        summary.push_str(&format!(
-            "{k}: median |error| {:.2} %, max {:.2} %\n",
-            100.0 * e[e.len() / 2],
-            100.0 * e[e.len() - 1]
-        ));
+    for o in &comparison.outputs {
+        if let (Some(median), Some(max)) = (o.median_abs_error, o.max_abs_error) {
+            summary.push_str(&format!(
+                "{}: median |error| {:.2} %, max {:.2} %\n",
+                o.output,
+                100.0 * median,
+                100.0 * max
+            ));
+        }
     }
     match args.format {
         Format::Csv => print(&table_with_run(Format::Csv, &run, &t)),
-        Format::Json => print(&json(
-            &serde_json::json!({"run": run.json(), "vehicle": c.vehicle, "model": args.target.model.as_str(), "amplitude_m": options.amplitude_m, "table": t.rows, "columns": t.header, "summary": summary}),
-        )?),
+        Format::Json => print(&json(&ValidateJson {
+            run: run.json(),
+            vehicle: &vehicle.name,
+            model: args.target.model.as_str(),
+            comparison: &comparison,
+            summary,
+        })?),
         Format::Table => print(&format!("{}{}", table_with_run(Format::Table, &run, &t), summary)),
     }
 }

@@ -2,16 +2,17 @@
 //! harmonic input at all wheels, over a list of frequencies (the thesis's Fig 4.18 method).
 
 use super::laws::LawArgs;
-use crate::commands::{Grid, ModelArgs, Number, json, parse_grid, progress};
+use crate::commands::{Grid, ModelArgs, Number, json, progress};
 use crate::fail::{CliError, CliResult};
 use crate::output::{Format, TextTable, print, sig, table_with_run};
 use crate::plot::{Axis, Chart, Series};
 use crate::run_info::RunInfo;
+use serde::Serialize;
 use trackride::model::OutputKind;
 use trackride::model::forces::Contact;
-use trackride::ride::criteria::{SinusoidalComfort, sinusoidal_comfort};
 use trackride::transient::TransientError;
-use trackride::transient::harmonic::{HarmonicOptions, steady_state_with_progress};
+use trackride::transient::harmonic::HarmonicOptions;
+use trackride::transient::request::{HarmonicRequest, HarmonicRequestError, HarmonicResponse};
 
 /// Options of `trackride harmonic`.
 #[derive(clap::Args)]
@@ -23,7 +24,7 @@ pub struct Args {
     #[arg(long, default_value_t = 0.01, allow_hyphen_values = true, value_parser = Number::positive("m"))]
     pub amplitude: f64,
     /// Frequencies, Hz: start:stop:step or a list.
-    #[arg(long, default_value = "0.5:20:0.5", allow_hyphen_values = true, value_parser = parse_grid)]
+    #[arg(long, default_value = "0.5:20:0.5", allow_hyphen_values = true)]
     pub freqs: Grid,
     /// Outputs (comma-separated), e.g. hull-bounce,pitch-at-first-station,wheel-1,arm-rotation-1.
     #[arg(long, value_delimiter = ',', default_value = "hull-bounce,pitch-at-first-station")]
@@ -52,57 +53,62 @@ pub struct Args {
     pub plot: Option<std::path::PathBuf>,
 }
 
+/// The JSON document of `harmonic`: what was run and the library's response.
+#[derive(Serialize)]
+struct HarmonicJson<'a> {
+    run: serde_json::Value,
+    vehicle: &'a str,
+    model: &'a str,
+    #[serde(flatten)]
+    response: &'a HarmonicResponse,
+}
+
 /// Runs `harmonic`.
 pub fn run(args: &Args) -> CliResult {
     let vehicle = args.target.load_vehicle()?;
     let model = args.target.build(&vehicle)?;
-    let kinds: Vec<OutputKind> =
+    let outputs: Vec<OutputKind> =
         args.outputs.iter().map(|s| s.parse::<OutputKind>()).collect::<Result<_, _>>().map_err(CliError::BadInput)?;
-    let mut rows: Vec<Vec<f64>> =
-        kinds.iter().map(|k| model.output_row(*k)).collect::<Result<_, _>>().map_err(CliError::BadInput)?;
-    if args.comfort {
-        // The driver's vertical displacement, integrated alongside (last row).
-        rows.push(model.output_row(OutputKind::DriverVertical).map_err(CliError::BadInput)?);
-    }
     let laws = args.laws.laws(Contact::Bilateral).map_err(CliError::BadInput)?;
     if let Some(path) = &args.plot {
         crate::plot::file_kind(path)?;
     }
-    if let Some(f) = args.freqs.0.iter().find(|f| !(f.is_finite() && **f > 0.0)) {
-        return Err(CliError::BadInput(format!(
-            "--freqs: frequencies must be positive, got {} Hz",
-            trackride::numbers::compact(*f)
-        )));
-    }
-    let options = HarmonicOptions {
-        amplitude_m: args.amplitude,
-        laws,
-        tolerance: args.tolerance,
-        max_duration_s: args.max_duration,
-        ..HarmonicOptions::default()
+    let request = HarmonicRequest {
+        outputs: outputs.clone(),
+        frequencies_hz: args.freqs.0.clone(),
+        options: HarmonicOptions {
+            amplitude_m: args.amplitude,
+            laws,
+            tolerance: args.tolerance,
+            max_duration_s: args.max_duration,
+            ..HarmonicOptions::default()
+        },
+        comfort: args.comfort,
     };
     let run = RunInfo::for_model("harmonic", &args.target, &vehicle.name)
         .with("input", format!("harmonic, amplitude {} m at every wheel, in phase", args.amplitude))
         .with("treatment", laws);
     let bar = progress(args.freqs.0.len() as u64, "harmonic");
-    let points = steady_state_with_progress(&model, &rows, &args.freqs.0, &options, &|| bar.inc(1));
+    let response = request.run(&model, &|| bar.inc(1));
     bar.finish_and_clear();
     // A failed solve (too stiff to finish, diverged) exits with 1, a refused option with 2.
-    let points = points.map_err(|e| match e {
-        TransientError::Invalid { option: "frequency", reason } => CliError::BadInput(format!("--freqs: {reason}")),
-        other => CliError::from(other),
+    let response = response.map_err(|e| match e {
+        HarmonicRequestError::Output { reason, .. } => CliError::BadInput(reason),
+        HarmonicRequestError::Transient(TransientError::Invalid { option: "frequency", reason }) => {
+            CliError::BadInput(format!("--freqs: {reason}"))
+        }
+        HarmonicRequestError::Transient(other) => CliError::from(other),
+        HarmonicRequestError::Frequency { .. } | HarmonicRequestError::Frequencies(_) => {
+            CliError::BadInput(format!("--freqs: {e}"))
+        }
     })?;
-    let comfort: Vec<SinusoidalComfort> = if args.comfort {
-        points.iter().map(|p| sinusoidal_comfort(p.amplitude[kinds.len()], p.frequency_hz)).collect()
-    } else {
-        Vec::new()
-    };
     if let Some(path) = &args.plot {
-        let series = kinds
+        let series = outputs
             .iter()
             .enumerate()
             .map(|(j, k)| {
-                let points = points.iter().map(|p| (p.frequency_hz, p.amplitude[j] / args.amplitude)).collect();
+                let points =
+                    response.points.iter().map(|p| (p.frequency_hz, p.amplitude[j] / args.amplitude)).collect();
                 Series::line(format!("{k} ({}/m)", k.unit()), points, j)
             })
             .collect();
@@ -116,57 +122,48 @@ pub fn run(args: &Args) -> CliResult {
         .write(path)?;
     }
     match args.format {
-        Format::Json => {
-            let mut doc = serde_json::json!({
-                "run": run.json(),
-                "vehicle": vehicle.name,
-                "model": args.target.model.as_str(),
-                "amplitude_m": args.amplitude,
-                // The amplitudes of "points" follow these outputs (driver-vertical last with --comfort).
-                "outputs": kinds
-                    .iter()
-                    .map(|k| k.to_string())
-                    .chain(args.comfort.then(|| OutputKind::DriverVertical.to_string()))
-                    .collect::<Vec<_>>(),
-                "points": points,
-            });
-            if args.comfort {
-                doc["driver_vertical_comfort"] =
-                    serde_json::to_value(&comfort).map_err(|e| CliError::Failure(e.to_string()))?;
-            }
-            print(&json(&doc)?)
-        }
-        Format::Table | Format::Csv => {
-            let mut header = vec!["frequency_hz".to_string()];
-            for k in &kinds {
-                header.push(format!("{k}_amplitude_{}", k.unit()));
-                header.push(format!("{k}_ratio"));
-            }
-            if args.comfort {
-                for h in ["driver_amplitude_m", "dieckmann_k", "janeway_ratio", "k_factor", "k_step"] {
-                    header.push(h.into());
-                }
-            }
-            header.push("settled".into());
-            let mut t = TextTable { header, rows: Vec::new() };
-            for (i, p) in points.iter().enumerate() {
-                let mut row = vec![sig(p.frequency_hz, 4)];
-                for a in &p.amplitude[..kinds.len()] {
-                    row.push(sig(*a, 5));
-                    row.push(sig(a / args.amplitude, 5));
-                }
-                if let Some(c) = comfort.get(i) {
-                    let optional = |v: Option<f64>| v.map_or("-".to_string(), |v| sig(v, 4));
-                    row.push(sig(c.peak_displacement_m, 4));
-                    row.push(optional(c.dieckmann_k));
-                    row.push(optional(c.janeway_ratio));
-                    row.push(sig(c.k_factor, 4));
-                    row.push(c.k_step.to_string());
-                }
-                row.push(p.settled.to_string());
-                t.push(row);
-            }
-            print(&table_with_run(args.format, &run, &t))
+        Format::Json => print(&json(&HarmonicJson {
+            run: run.json(),
+            vehicle: &vehicle.name,
+            model: args.target.model.as_str(),
+            response: &response,
+        })?),
+        Format::Table | Format::Csv => print(&table_with_run(args.format, &run, &table(&outputs, &response, args))),
+    }
+}
+
+/// The table of `harmonic`: amplitude and ratio of each output, the comfort rating, whether
+/// the run settled.
+fn table(outputs: &[OutputKind], response: &HarmonicResponse, args: &Args) -> TextTable {
+    let mut header = vec!["frequency_hz".to_string()];
+    for k in outputs {
+        header.push(format!("{k}_amplitude_{}", k.unit()));
+        header.push(format!("{k}_ratio"));
+    }
+    if args.comfort {
+        for h in ["driver_amplitude_m", "dieckmann_k", "janeway_ratio", "k_factor", "k_step"] {
+            header.push(h.into());
         }
     }
+    header.push("settled".into());
+    let mut t = TextTable { header, rows: Vec::new() };
+    let comfort = response.driver_vertical_comfort.as_deref().unwrap_or_default();
+    for (i, p) in response.points.iter().enumerate() {
+        let mut row = vec![sig(p.frequency_hz, 4)];
+        for a in &p.amplitude[..outputs.len()] {
+            row.push(sig(*a, 5));
+            row.push(sig(a / args.amplitude, 5));
+        }
+        if let Some(c) = comfort.get(i) {
+            let optional = |v: Option<f64>| v.map_or("-".to_string(), |v| sig(v, 4));
+            row.push(sig(c.peak_displacement_m, 4));
+            row.push(optional(c.dieckmann_k));
+            row.push(optional(c.janeway_ratio));
+            row.push(sig(c.k_factor, 4));
+            row.push(c.k_step.to_string());
+        }
+        row.push(p.settled.to_string());
+        t.push(row);
+    }
+    t
 }

@@ -11,7 +11,11 @@ pub mod transient;
 pub mod vehicle;
 
 use crate::fail::CliError;
+use std::str::FromStr;
+use trackride::model::read_fields::check_read_by;
 use trackride::model::{LinearDamping, LinkageReading, ModelKind};
+use trackride::speed::{Speed, SpeedError};
+use trackride::vehicle::{LoadError, Override, Vehicle};
 
 /// Parses `--model`.
 pub fn parse_model(s: &str) -> Result<ModelKind, String> {
@@ -87,7 +91,7 @@ impl Number {
         let reason = match self.range {
             Range::Positive => (x <= 0.0).then(|| format!("must be positive, got {}{unit}", compact(x))),
             Range::NonNegative => (x < 0.0).then(|| format!("must not be negative, got {}{unit}", compact(x))),
-            Range::Speed => trackride::random_response::check_speed_kmh(x).err(),
+            Range::Speed => Speed::from_kmh(x).checked().err().map(|e| e.reason()),
         };
         match reason {
             Some(r) => Err(format!("{flag} {r}")),
@@ -96,35 +100,18 @@ impl Number {
     }
 }
 
-/// Narrowest friction band the frequency domain takes, m/s: its equivalent damping of a
-/// Coulomb friction F is up to F/v_f, which beyond this leaves the range a solve can resolve
-/// (1e-308 m/s made it infinite). The time domain takes narrower bands and stops, naming the
-/// friction, when they stall the integration.
-pub const MIN_LINEARIZED_FRICTION_BAND_M_PER_S: f64 = 1e-9;
-
-/// Checks `--friction-band` (m/s) of a frequency-domain analysis: finite and at least
-/// [`MIN_LINEARIZED_FRICTION_BAND_M_PER_S`] (bad input, exit 2, otherwise).
-pub fn check_linearized_friction_band(band: f64) -> Result<(), CliError> {
-    use trackride::numbers::compact;
-    if band.is_finite() && band >= MIN_LINEARIZED_FRICTION_BAND_M_PER_S {
-        return Ok(());
-    }
-    let why = if band.is_finite() && band > 0.0 {
-        format!("at least {} m/s in the frequency domain", compact(MIN_LINEARIZED_FRICTION_BAND_M_PER_S))
-    } else {
-        "positive".to_string()
-    };
-    Err(CliError::BadInput(format!("--friction-band must be {why}, got {} m/s", compact(band))))
-}
-
 /// Checks every speed (km/h) of the flag `flag` (e.g. `--speeds`): finite, positive and at most
 /// [`trackride::random_response::MAX_SPEED_KMH`] (bad input, exit 2, otherwise).
 pub fn check_speeds(flag: &str, speeds: &[f64]) -> Result<(), CliError> {
     for &v in speeds {
-        trackride::random_response::check_speed_kmh(v)
-            .map_err(|r| CliError::BadInput(format!("{flag}: a speed {r}")))?;
+        Speed::from_kmh(v).checked().map_err(|e| speed_error(flag, &e))?;
     }
     Ok(())
+}
+
+/// The message of a refused speed of the flag `flag`: "--speeds: a speed must be positive, got 0 km/h".
+pub fn speed_error(flag: &str, e: &SpeedError) -> CliError {
+    CliError::BadInput(format!("{flag}: a speed {}", e.reason()))
 }
 
 /// ` (in m)` for a message, or nothing without a unit.
@@ -147,34 +134,37 @@ impl clap::builder::TypedValueParser for Number {
     }
 }
 
+/// The message of a linear model refused by [`trackride::frequency::request::finite_linear_model`]
+/// (exit 2): a `--damping` coefficient (N·s/m) or a vehicle value so large that its matrices
+/// overflow the floating-point range.
+pub fn non_finite_matrix(matrix: &str, damping: LinearDamping) -> CliError {
+    CliError::BadInput(match (matrix, damping) {
+        ("damping", LinearDamping::Constant(c)) => format!(
+            "--damping {} N·s/m is beyond the floating-point range: the damping matrix it gives (both sides, \
+             times the damper levers squared) is not finite",
+            trackride::numbers::compact(c)
+        ),
+        ("damping", _) => {
+            "the damping matrix is not finite: a shock absorber's damping is beyond the floating-point range"
+                .to_string()
+        }
+        _ => format!(
+            "the {matrix} matrix of the model is not finite: a vehicle value is beyond the floating-point range"
+        ),
+    })
+}
+
 /// The linear model of `model` with `damping`, refused as bad input (exit 2) when one of its
-/// matrices holds a non-finite entry: a `--damping` coefficient (N·s/m) or a vehicle value so
-/// large that the matrices overflow the floating-point range.
+/// matrices holds a non-finite entry ([`non_finite_matrix`]).
 pub fn linear_model(
     model: &trackride::model::RideModel,
     damping: LinearDamping,
 ) -> Result<trackride::model::LinearModel, CliError> {
-    let lin = model.linear(damping);
-    let bad = |m: &trackride::numeric::linalg::Matrix| m.iter().any(|x| !x.is_finite());
-    if bad(&lin.damping) {
-        return Err(CliError::BadInput(match damping {
-            LinearDamping::Constant(c) => format!(
-                "--damping {} N·s/m is beyond the floating-point range: the damping matrix it gives (both sides, \
-                 times the damper levers squared) is not finite",
-                trackride::numbers::compact(c)
-            ),
-            _ => "the damping matrix is not finite: a shock absorber's damping is beyond the floating-point range"
-                .to_string(),
-        }));
-    }
-    for (name, m) in [("mass", &lin.mass), ("stiffness", &lin.stiffness), ("input", &lin.input)] {
-        if bad(m) {
-            return Err(CliError::BadInput(format!(
-                "the {name} matrix of the model is not finite: a vehicle value is beyond the floating-point range"
-            )));
-        }
-    }
-    Ok(lin)
+    use trackride::frequency::request::{FrequencyRequestError, finite_linear_model};
+    finite_linear_model(model, damping).map_err(|e| match e {
+        FrequencyRequestError::NonFiniteMatrix { matrix, damping } => non_finite_matrix(matrix, damping),
+        other => CliError::BadInput(other.to_string()),
+    })
 }
 
 /// Describes the damping choice for output.
@@ -193,36 +183,40 @@ pub fn json<T: serde::Serialize>(value: &T) -> Result<String, CliError> {
         .map_err(|e| CliError::Failure(format!("cannot encode JSON: {e}")))
 }
 
-/// A list of values from `start:stop:step` or `a,b,c`.
+/// A list of values from `start:stop:step` (inclusive of `stop` within round-off, at most a
+/// million points) or `a,b,c`, each finite.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Grid(pub Vec<f64>);
 
-/// Parses a grid `start:stop:step` (inclusive of `stop` within round-off) or a comma list.
-pub fn parse_grid(s: &str) -> Result<Grid, String> {
-    parse_values(s).map(Grid)
+impl FromStr for Grid {
+    type Err = String;
+
+    fn from_str(s: &str) -> Result<Self, String> {
+        let bad = || format!("`{s}` is not a grid start:stop:step or a list a,b,c of numbers");
+        let parts: Vec<&str> = s.split(':').collect();
+        if let [start, stop, step] = parts[..] {
+            let number = |p: &str| p.trim().parse::<f64>().map_err(|_| bad());
+            let (start, stop, step) = (number(start)?, number(stop)?, number(step)?);
+            if !(start.is_finite() && stop.is_finite() && step.is_finite() && step > 0.0 && stop >= start) {
+                return Err(format!("grid `{s}`: need finite start <= stop and step > 0"));
+            }
+            if ((stop - start) / step + 1e-9).floor() as usize + 1 > 1_000_000 {
+                return Err(format!("grid `{s}` has more than a million points"));
+            }
+            return Ok(Grid(trackride::frequency::linear_grid(start, stop, step)));
+        }
+        let values: Vec<f64> =
+            s.split(',').map(|p| p.trim().parse::<f64>().map_err(|_| bad())).collect::<Result<_, _>>()?;
+        match values.iter().find(|v| !v.is_finite()) {
+            Some(v) => Err(format!("`{s}`: {} is not a finite number", trackride::numbers::compact(*v))),
+            None => Ok(Grid(values)),
+        }
+    }
 }
 
-fn parse_values(s: &str) -> Result<Vec<f64>, String> {
-    let bad = || format!("`{s}` is not a grid start:stop:step or a list a,b,c of numbers");
-    let parts: Vec<&str> = s.split(':').collect();
-    if parts.len() == 3 {
-        let v: Vec<f64> = parts.iter().map(|p| p.trim().parse::<f64>()).collect::<Result<_, _>>().map_err(|_| bad())?;
-        let (start, stop, step) = (v[0], v[1], v[2]);
-        if !(start.is_finite() && stop.is_finite() && step.is_finite() && step > 0.0 && stop >= start) {
-            return Err(format!("grid `{s}`: need finite start <= stop and step > 0"));
-        }
-        let count = ((stop - start) / step + 1e-9).floor() as usize + 1;
-        if count > 1_000_000 {
-            return Err(format!("grid `{s}` has more than a million points"));
-        }
-        return Ok((0..count).map(|k| start + k as f64 * step).collect());
-    }
-    let values: Vec<f64> =
-        s.split(',').map(|p| p.trim().parse::<f64>().map_err(|_| bad())).collect::<Result<_, _>>()?;
-    match values.iter().find(|v| !v.is_finite()) {
-        Some(v) => Err(format!("`{s}`: {} is not a finite number", trackride::numbers::compact(*v))),
-        None => Ok(values),
-    }
+/// Parses a [`Grid`] (the value parser of the study commands' grids).
+pub fn parse_grid(s: &str) -> Result<Grid, String> {
+    s.parse()
 }
 
 /// A progress bar on stderr (drawn only when stderr is a terminal).
@@ -304,24 +298,8 @@ impl RunProgress {
 }
 
 /// Parses `--set FIELD=VALUE`.
-pub fn parse_override(s: &str) -> Result<trackride::vehicle::Override, String> {
+pub fn parse_override(s: &str) -> Result<Override, String> {
     s.parse().map_err(|e: trackride::vehicle::OverrideError| e.to_string())
-}
-
-/// Loads a vehicle (preset or file) and applies the `--set` overrides.
-pub fn load_vehicle(
-    name: &str,
-    sets: &[trackride::vehicle::Override],
-) -> Result<trackride::vehicle::Vehicle, CliError> {
-    crate::inputs::register_name(name);
-    let vehicle = trackride::vehicle::Vehicle::load(name)?;
-    let vehicle = if sets.is_empty() {
-        vehicle
-    } else {
-        vehicle.with_overrides(sets).map_err(|e| CliError::BadInput(e.to_string()))?
-    };
-    crate::warn::vehicle(&vehicle);
-    Ok(vehicle)
 }
 
 /// The vehicle, model and `--set` overrides every analysis command takes.
@@ -337,7 +315,7 @@ pub struct ModelArgs {
     /// `stations[*].trailing_arm.k_theta_nm_per_rad=9000` or `shock_absorbers[1].stations=[1,2,4,5]`.
     /// A field the model never reads is refused (naming the field it reads).
     #[arg(long = "set", value_parser = parse_override)]
-    pub sets: Vec<trackride::vehicle::Override>,
+    pub sets: Vec<Override>,
     /// How the trailing arms' shock absorbers stroke (Models III/IV): `physical` (one lever about
     /// the torsion bar) or `thesis` (a reading of the thesis's published numbers, not physics:
     /// see docs/thesis-reading.md#damper-lever).
@@ -353,44 +331,29 @@ pub fn parse_linkage_reading(s: &str) -> Result<LinkageReading, String> {
 impl ModelArgs {
     /// Loads the vehicle, refuses `--set` overrides of fields the model never reads, applies the
     /// others and prints the vehicle's warnings.
-    pub fn load_vehicle(&self) -> Result<trackride::vehicle::Vehicle, CliError> {
-        let base = trackride::vehicle::Vehicle::load(&self.vehicle)?;
-        trackride::model::read_fields::check_read_by(&self.sets, &base, self.model, self.linkage_reading)
-            .map_err(|e| CliError::BadInput(e.to_string()))?;
-        load_vehicle(&self.vehicle, &self.sets)
+    pub fn load_vehicle(&self) -> Result<Vehicle, CliError> {
+        crate::inputs::register_name(&self.vehicle);
+        let (model, reading) = (self.model, self.linkage_reading);
+        let read = |base: &Vehicle, sets: &[Override]| check_read_by(sets, base, model, reading);
+        let vehicle = Vehicle::load_checked(&self.vehicle, &self.sets, read)
+            .map_err(|e: LoadError| CliError::BadInput(e.to_string()))?;
+        crate::warn::vehicle(&vehicle);
+        Ok(vehicle)
     }
 
     /// Builds the model of `vehicle` with the chosen linkage reading and prints its warnings.
-    pub fn build(&self, vehicle: &trackride::vehicle::Vehicle) -> Result<trackride::model::RideModel, CliError> {
+    pub fn build(&self, vehicle: &Vehicle) -> Result<trackride::model::RideModel, CliError> {
         let built = trackride::model::RideModel::with_linkage_reading(vehicle, self.model, self.linkage_reading)?;
         crate::warn::model(&built);
         Ok(built)
     }
 
-    /// Warns (stderr) about `--set` overrides that a frequency-domain analysis reads only
-    /// through the symmetric averages of eq 4.37 or not at all: the linear model (modes, linear
-    /// frequency response) takes C̄1 = (C1 + C3)/2 only; the locally linearized one (random
-    /// response, `--linearize`) C̄1, C̄2 = (C2 + C4)/2 and the break velocity vp1, never vp2.
+    /// Warns (stderr) about `--set` overrides that a frequency-domain analysis reads otherwise
+    /// than the time domain ([`trackride::frequency::request::frequency_domain_reading`]).
     pub fn warn_frequency_domain(&self, linearized: bool) {
         for o in &self.sets {
             let field = o.keys().last().copied().unwrap_or_default();
-            let note = match (field, linearized) {
-                ("vp2_m_per_s", _) => Some(
-                    "the compression break velocity vp2 is not used: the frequency domain takes the symmetric averages of eq 4.37 with vp1",
-                ),
-                ("c1_ns_per_m" | "c3_ns_per_m", _) => Some(
-                    "C1 and C3 enter only through their average C1bar = (C1 + C3)/2 (eq 4.37): the asymmetry is lost",
-                ),
-                ("c2_ns_per_m" | "c4_ns_per_m", true) => {
-                    Some("C2 and C4 enter only through their average C2bar = (C2 + C4)/2 (eq 4.37)")
-                }
-                ("c2_ns_per_m" | "c4_ns_per_m" | "vp1_m_per_s", false) => {
-                    Some("the linear model uses the low-velocity slope C1bar only")
-                }
-                ("friction_n" | "linkage_friction_n", false) => Some("the linear model has no Coulomb friction"),
-                _ => None,
-            };
-            if let Some(note) = note {
+            if let Some(note) = trackride::frequency::request::frequency_domain_reading(field, linearized) {
                 eprintln!("warning: --set {o:#}: {note}; the time domain (`transient`, `harmonic`) reads it as given");
             }
         }

@@ -1,15 +1,21 @@
 //! `trackride ride`, `trackride psd`, `trackride terrain list|show`: response to random terrain
 //! and ride quality at the driver's seat (thesis §4.7, Chapter 5).
 
-use crate::commands::{Grid, ModelArgs, Number, json, parse_grid};
+use crate::commands::{Grid, ModelArgs, Number, json};
 use crate::fail::{CliError, CliResult};
 use crate::output::{Format, TextTable, print, sig, table_with_run};
 use crate::plot::{Axis, Chart, Series, Style};
 use crate::run_info::RunInfo;
-use trackride::frequency::linearize::LinearizationOptions;
-use trackride::model::{LinearDamping, OutputKind};
-use trackride::random_response::{HARMONIC_AMPLITUDE_M, RandomLinearization, RandomOptions, random_response};
-use trackride::ride::quality::{RideQuality, ride_quality};
+use serde::Serialize;
+use std::str::FromStr;
+use trackride::frequency::linearize::LinearizationError;
+use trackride::model::LinearDamping;
+use trackride::random_response::request::{
+    RandomRequestError, ResponseSpectra, RideAtSpeed, RideReport, RideRequest, SpectraRequest,
+};
+use trackride::random_response::{HARMONIC_AMPLITUDE_M, RandomError, RandomLinearization, RandomOptions};
+use trackride::ride::quality::RideQuality;
+use trackride::speed::Speed;
 use trackride::terrain::spectrum::{NAMES, TerrainSpectrum};
 
 /// `--linearization`.
@@ -67,7 +73,7 @@ pub struct RandomArgs {
     #[arg(long, default_value_t = 15.0, allow_hyphen_values = true, value_parser = Number::speed())]
     pub speed_kmh: f64,
     /// Speeds, km/h (start:stop:step or a list), instead of --speed-kmh.
-    #[arg(long, allow_hyphen_values = true, value_parser = parse_grid)]
+    #[arg(long, allow_hyphen_values = true)]
     pub speeds: Option<Grid>,
     /// Treatment of the nonlinearities.
     #[arg(long, value_enum, default_value = "statistical")]
@@ -83,8 +89,8 @@ pub struct RandomArgs {
     pub max_hz: f64,
     /// Extra absorbed-power band LO:HI in Hz (bin centres, repeatable), reported after the
     /// thesis's 0.1–10 Hz and 0.1–max-hz bands, e.g. `--band 4:8`.
-    #[arg(long = "band", value_name = "LO:HI", allow_hyphen_values = true, value_parser = parse_band)]
-    pub bands: Vec<(f64, f64)>,
+    #[arg(long = "band", value_name = "LO:HI", allow_hyphen_values = true)]
+    pub bands: Vec<Band>,
     /// Output format.
     #[arg(long, value_enum, default_value = "table")]
     pub format: Format,
@@ -94,30 +100,44 @@ pub struct RandomArgs {
     pub plot: Option<std::path::PathBuf>,
 }
 
-/// Parses `LO:HI` (Hz) of `--band`.
-pub fn parse_band(text: &str) -> Result<(f64, f64), String> {
-    let (lo, hi) = text.split_once(':').ok_or_else(|| format!("expected LO:HI in Hz, got `{text}`"))?;
-    let number = |s: &str| s.trim().parse::<f64>().map_err(|_| format!("`{s}` in `{text}` is not a number (Hz)"));
-    let (lo, hi) = (number(lo)?, number(hi)?);
-    if !(lo.is_finite() && hi.is_finite() && lo > 0.0 && hi > lo) {
-        let c = trackride::numbers::compact;
-        return Err(format!("the band needs 0 < LO < HI, got {}:{} Hz", c(lo), c(hi)));
+/// `--band LO:HI`: an absorbed-power band, bin centres in Hz, 0 < LO < HI.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Band {
+    /// Lowest bin centre, Hz.
+    pub low_hz: f64,
+    /// Highest bin centre, Hz.
+    pub high_hz: f64,
+}
+
+impl FromStr for Band {
+    type Err = String;
+
+    fn from_str(text: &str) -> Result<Self, String> {
+        let (lo, hi) = text.split_once(':').ok_or_else(|| format!("expected LO:HI in Hz, got `{text}`"))?;
+        let number = |s: &str| s.trim().parse::<f64>().map_err(|_| format!("`{s}` in `{text}` is not a number (Hz)"));
+        let (low_hz, high_hz) = (number(lo)?, number(hi)?);
+        if !(low_hz.is_finite() && high_hz.is_finite() && low_hz > 0.0 && high_hz > low_hz) {
+            let c = trackride::numbers::compact;
+            return Err(format!("the band needs 0 < LO < HI, got {}:{} Hz", c(low_hz), c(high_hz)));
+        }
+        Ok(Band { low_hz, high_hz })
     }
-    Ok((lo, hi))
+}
+
+/// Parses `LO:HI` (Hz) of `--band` (the value parser of the study commands' bands).
+pub fn parse_band(text: &str) -> Result<(f64, f64), String> {
+    text.parse::<Band>().map(|b| (b.low_hz, b.high_hz))
 }
 
 fn bad(m: impl Into<String>) -> CliError {
     CliError::BadInput(m.into())
 }
 
-/// A terrain by name or CSV path, scaled.
+/// A terrain spectrum by name or CSV path ([`TerrainSpectrum::load`]), scaled, its warnings
+/// printed.
 pub fn terrain(name: &str, scale: f64) -> Result<TerrainSpectrum, CliError> {
     crate::inputs::register_name(name);
-    let spectrum = if name.ends_with(".csv") || name.contains('/') {
-        TerrainSpectrum::from_file(std::path::Path::new(name)).map_err(|e| bad(e.to_string()))?
-    } else {
-        TerrainSpectrum::named(name).map_err(|e| bad(e.to_string()))?
-    };
+    let spectrum = TerrainSpectrum::load(name).map_err(|e| bad(e.to_string()))?;
     let spectrum = if (scale - 1.0).abs() > 0.0 {
         spectrum.scaled(scale).map_err(|e| bad(format!("--roughness-scale: {e}")))?
     } else {
@@ -127,95 +147,91 @@ pub fn terrain(name: &str, scale: f64) -> Result<TerrainSpectrum, CliError> {
     Ok(spectrum)
 }
 
+/// The message of a refused or failed random-terrain workflow: `speeds` names the flag of the
+/// speeds, `terrain` the terrain given.
+pub fn random_error(e: RandomRequestError, speeds: &str, terrain: &str) -> CliError {
+    use RandomRequestError as E;
+    let c = trackride::numbers::compact;
+    match e {
+        E::Linearization(l @ LinearizationError::FrictionBand { .. }) => bad(format!("--friction-band {}", l.reason())),
+        E::MaxFrequency { .. } => bad(format!("--max-hz {}", e.reason())),
+        E::HarmonicAmplitude { .. } => bad(format!("--amplitude-m {}", e.reason())),
+        E::BandOutsideBins { low_hz, high_hz, .. } => {
+            bad(format!("--band {}:{} {} (raise --max-hz?)", c(low_hz), c(high_hz), e.reason()))
+        }
+        E::BandWithoutBin { low_hz, high_hz, .. } => bad(format!("--band {}:{} {}", c(low_hz), c(high_hz), e.reason())),
+        E::NoSpeed => bad(format!("{speeds}: give at least one speed")),
+        E::Speed(s) => super::speed_error(speeds, &s),
+        E::Random(r @ RandomError::OutsideSpectrum(_)) => bad(format!("terrain {terrain}: {r}")),
+        E::Random(r) => r.into(),
+        E::Quality(q) => q.into(),
+        E::Output { reason, .. } => CliError::Failure(reason),
+        E::NonFiniteSpectrum { .. } => CliError::Failure(e.to_string()),
+        E::Linearization(_) => bad(e.to_string()),
+    }
+}
+
 /// Checks the tabulated spectrum `spectrum` (terrain `name`) against the bins of `options` at
-/// each of `speeds_kmh` (km/h): bad input if at some speed no bin gets terrain input (the table
-/// lies entirely outside the spatial band f/V the bins need), a warning on stderr if some bins
-/// fall outside it. Nothing for a power law.
+/// each of `speeds_kmh` (km/h): bad input if at some speed no bin gets terrain input, a warning
+/// on stderr if some bins fall outside it. Nothing for a power law.
 pub fn check_coverage(
     name: &str,
     spectrum: &TerrainSpectrum,
     speeds_kmh: &[f64],
     options: &RandomOptions,
 ) -> Result<(), CliError> {
-    let speeds: Vec<f64> = speeds_kmh.iter().map(|v| v / 3.6).collect();
-    for &v in &speeds {
-        if let Some(c) = trackride::random_response::spectrum_coverage(spectrum, v, options)
-            && c.covered_hz.is_none()
-        {
-            return Err(bad(format!(
-                "terrain {name}: {}",
-                trackride::random_response::RandomError::OutsideSpectrum(c)
-            )));
-        }
-    }
-    crate::warn::print(&format!("terrain `{name}`: "), &spectrum.coverage_warnings(&speeds, options));
+    let speeds: Vec<Speed> = speeds_kmh.iter().map(|v| Speed::from_kmh(*v)).collect();
+    let warnings = trackride::random_response::request::check_coverage(spectrum, &speeds, options)
+        .map_err(|e| random_error(e, "--speeds", name))?;
+    crate::warn::print(&format!("terrain `{name}`: "), &warnings);
     Ok(())
 }
 
 /// Checks `--max-hz` (Hz): 10..1000, so that the 0.1–10 Hz band lies within the bins.
 pub fn check_max_hz(max_hz: f64) -> Result<(), CliError> {
-    if !(max_hz.is_finite() && (10.0..=1000.0).contains(&max_hz)) {
-        return Err(bad(format!(
-            "--max-hz must lie in 10..1000 (the 0.1-10 Hz band is always reported), got {}",
-            trackride::numbers::compact(max_hz)
-        )));
-    }
-    Ok(())
+    trackride::random_response::request::check_max_hz(max_hz).map_err(|e| random_error(e, "", ""))
 }
 
 /// Checks each `--band` LO:HI (Hz) against the 0.1 Hz bins up to `max_hz` (Hz): within them,
 /// and holding at least one bin centre.
 pub fn check_bands(bands: &[(f64, f64)], max_hz: f64) -> Result<(), CliError> {
     let step = RandomOptions::default().step_hz;
-    if let Some((lo, hi)) = bands.iter().find(|(lo, hi)| *lo < step - 1e-9 || *hi > max_hz + 1e-9) {
-        let c = trackride::numbers::compact;
-        return Err(bad(format!(
-            "--band {}:{} lies outside the computed bins {}..{} Hz (raise --max-hz?)",
-            c(*lo),
-            c(*hi),
-            c(step),
-            c(max_hz)
-        )));
-    }
-    if let Some((lo, hi)) = bands.iter().find(|(lo, hi)| (hi / step + 1e-9).floor() < (lo / step - 1e-9).ceil()) {
-        let c = trackride::numbers::compact;
-        return Err(bad(format!("--band {}:{} holds no {} Hz bin centre: widen it", c(*lo), c(*hi), c(step))));
-    }
-    Ok(())
+    trackride::random_response::request::check_bands(bands, step, max_hz).map_err(|e| random_error(e, "", ""))
 }
 
 impl RandomArgs {
-    fn options(&self) -> Result<RandomOptions, CliError> {
-        super::check_linearized_friction_band(self.friction_band)?;
-        check_max_hz(self.max_hz)?;
-        Ok(RandomOptions {
+    /// The flag of the speeds.
+    fn speeds_flag(&self) -> &'static str {
+        if self.speeds.is_some() { "--speeds" } else { "--speed-kmh" }
+    }
+
+    fn error(&self, e: RandomRequestError) -> CliError {
+        random_error(e, self.speeds_flag(), &self.terrain)
+    }
+
+    /// The library's ride request of these arguments.
+    fn ride_request(&self) -> Result<RideRequest, CliError> {
+        let speeds = self.speeds.as_ref().map_or_else(|| vec![self.speed_kmh], |g| g.0.clone());
+        Ok(RideRequest {
+            speeds: speeds.into_iter().map(Speed::from_kmh).collect(),
             max_hz: self.max_hz,
+            bands: self.bands.iter().map(|b| (b.low_hz, b.high_hz)).collect(),
             linearization: self.linearization.reading(self.amplitude_m)?,
-            elements: LinearizationOptions {
-                friction_band_m_per_s: self.friction_band,
-                ..LinearizationOptions::default()
-            },
-            ..RandomOptions::default()
+            friction_band_m_per_s: self.friction_band,
         })
     }
 
-    /// The thesis's bands (0.1–10 Hz, 0.1–max-hz), then the `--band`s, each checked against the bins.
-    fn bands(&self) -> Result<Vec<(f64, f64)>, CliError> {
-        check_bands(&self.bands, self.max_hz)?;
-        let mut bands = vec![(0.1, 10.0), (0.1, self.max_hz)];
-        bands.extend(&self.bands);
-        Ok(bands)
+    /// The library's spectra request of these arguments (at `--speed-kmh`).
+    fn spectra_request(&self) -> Result<SpectraRequest, CliError> {
+        Ok(SpectraRequest {
+            speed: Speed::from_kmh(self.speed_kmh),
+            max_hz: self.max_hz,
+            linearization: self.linearization.reading(self.amplitude_m)?,
+            friction_band_m_per_s: self.friction_band,
+            ..SpectraRequest::default()
+        })
     }
 
-    fn speeds(&self) -> Result<Vec<f64>, CliError> {
-        let speeds = self.speeds.as_ref().map_or_else(|| vec![self.speed_kmh], |g| g.0.clone());
-        let flag = if self.speeds.is_some() { "--speeds" } else { "--speed-kmh" };
-        crate::commands::check_speeds(flag, &speeds)?;
-        Ok(speeds)
-    }
-}
-
-impl RandomArgs {
     /// What `command` ran with these arguments, for the outputs' headers.
     fn run_info(&self, command: &str, vehicle: &str) -> RunInfo {
         let terrain = if self.roughness_scale == 1.0 {
@@ -231,7 +247,7 @@ impl RandomArgs {
         };
         let reading = match (self.linearization, self.amplitude_m) {
             (LinearizationChoice::Harmonic, a) => {
-                format!("harmonic, amplitude {} m", a.unwrap_or(trackride::random_response::HARMONIC_AMPLITUDE_M))
+                format!("harmonic, amplitude {} m", a.unwrap_or(HARMONIC_AMPLITUDE_M))
             }
             (c, _) => format!("{c:?}").to_lowercase(),
         };
@@ -243,6 +259,17 @@ impl RandomArgs {
     }
 }
 
+/// The JSON document of `ride`: what was run and the library's report.
+#[derive(Serialize)]
+struct RideJson<'a> {
+    run: serde_json::Value,
+    vehicle: &'a str,
+    model: &'a str,
+    terrain: &'a str,
+    #[serde(flatten)]
+    report: &'a RideReport,
+}
+
 /// Runs `ride`: absorbed power (0.1–10 Hz and 0.1 Hz to `--max-hz` bands, and the `--band`s)
 /// and ISO 2631-1 weighted rms (0.1 Hz to `--max-hz`) per speed; every output says which band
 /// each number covers.
@@ -252,89 +279,25 @@ pub fn run_ride(args: &RandomArgs) -> CliResult {
     args.target.warn_frequency_domain(args.linearization != LinearizationChoice::Linear);
     let model = args.target.build(&vehicle)?;
     let spectrum = terrain(&args.terrain, args.roughness_scale)?;
-    let options = args.options()?;
-    let bands = args.bands()?;
-    let speeds = args.speeds()?;
-    check_coverage(&args.terrain, &spectrum, &speeds, &options)?;
-    let mut results = Vec::new();
-    for speed in speeds {
-        results.push(ride_quality(&model, &spectrum, speed, &options, &bands)?);
-    }
+    let request = args.ride_request()?;
+    let warnings = request.check(&spectrum).map_err(|e| args.error(e))?;
+    crate::warn::print(&format!("terrain `{}`: ", args.terrain), &warnings);
+    let report = request.run(&model, &spectrum).map_err(|e| args.error(e))?;
     let run = args.run_info("ride", &vehicle.name);
     if let Some(path) = &args.plot {
         let what = format!("{} Model {}, {}", vehicle.name, args.target.model, args.terrain);
-        ride_chart(&what, &results, args.speeds.is_some()).with_footer(run.line()).write(path)?;
+        ride_chart(&what, &report.results, args.speeds.is_some()).with_footer(run.line()).write(path)?;
     }
-    // bands[0] is 0.1–10 Hz, bands[1] 0.1 Hz to --max-hz (that of vertical_w, horizontal_w,
-    // total_w and the rms values).
-    let whole = [0.1, args.max_hz];
-    let ten = [0.1, 10.0];
     match args.format {
-        Format::Json => {
-            let docs: Vec<serde_json::Value> = results
-                .iter()
-                .map(|q| {
-                    serde_json::json!({
-                        "speed_kmh": q.speed_kmh, "vertical_w": q.vertical_w, "horizontal_w": q.horizontal_w, "total_w": q.total_w,
-                        "vertical_10hz_w": q.bands[0].vertical_w, "horizontal_10hz_w": q.bands[0].horizontal_w,
-                        "total_10hz_w": q.bands[0].total_w,
-                        "bands": q.bands, "iso_vertical_wk_m_s2": q.iso_vertical_wk_m_s2, "iso_horizontal_wd_m_s2": q.iso_horizontal_wd_m_s2,
-                        "rms_vertical_m_s2": q.rms_vertical_m_s2, "rms_horizontal_m_s2": q.rms_horizontal_m_s2,
-                        "beyond_break": q.beyond_break, "converged": q.converged,
-                        "frequencies_hz": q.frequencies_hz, "vertical_contributions_w": q.vertical_contributions_w,
-                        "horizontal_contributions_w": q.horizontal_contributions_w,
-                    })
-                })
-                .collect();
-            let field_bands = serde_json::json!({
-                "vertical_w": whole, "horizontal_w": whole, "total_w": whole,
-                "vertical_10hz_w": ten, "horizontal_10hz_w": ten, "total_10hz_w": ten,
-                "iso_vertical_wk_m_s2": whole, "iso_horizontal_wd_m_s2": whole,
-                "rms_vertical_m_s2": whole, "rms_horizontal_m_s2": whole,
-                "bands": "each its own low_hz..high_hz",
-            });
-            print(&json(
-                &serde_json::json!({"run": run.json(), "vehicle": vehicle.name, "model": args.target.model.as_str(), "terrain": args.terrain,
-                    "field_bands_hz": field_bands, "results": docs}),
-            )?)
-        }
+        Format::Json => print(&json(&RideJson {
+            run: run.json(),
+            vehicle: &vehicle.name,
+            model: args.target.model.as_str(),
+            terrain: &args.terrain,
+            report: &report,
+        })?),
         Format::Table | Format::Csv => {
-            let mut t = TextTable::new(&[
-                "speed_kmh",
-                "vertical_10hz_w",
-                "horizontal_10hz_w",
-                "total_10hz_w",
-                "vertical_w",
-                "horizontal_w",
-                "total_w",
-                "iso_wk_m_s2",
-                "iso_wd_m_s2",
-                "converged",
-            ]);
-            for (lo, hi) in &args.bands {
-                for axis in ["vertical", "horizontal", "total"] {
-                    t.header.push(format!("{axis}_{lo}_{hi}hz_w"));
-                }
-            }
-            for q in &results {
-                t.push(vec![
-                    sig(q.speed_kmh, 3),
-                    sig(q.bands[0].vertical_w, 4),
-                    sig(q.bands[0].horizontal_w, 4),
-                    sig(q.bands[0].total_w, 4),
-                    sig(q.vertical_w, 4),
-                    sig(q.horizontal_w, 4),
-                    sig(q.total_w, 4),
-                    sig(q.iso_vertical_wk_m_s2, 4),
-                    sig(q.iso_horizontal_wd_m_s2, 4),
-                    q.converged.to_string(),
-                ]);
-                if let Some(row) = t.rows.last_mut() {
-                    for b in &q.bands[2..] {
-                        row.extend([sig(b.vertical_w, 4), sig(b.horizontal_w, 4), sig(b.total_w, 4)]);
-                    }
-                }
-            }
+            let t = ride_table(&report.results, &args.bands);
             if args.format == Format::Csv {
                 print(&table_with_run(Format::Csv, &run, &t))
             } else {
@@ -350,6 +313,59 @@ pub fn run_ride(args: &RandomArgs) -> CliResult {
     }
 }
 
+/// The table of `ride`: one row per speed, the `--band`s (`bands`) last.
+fn ride_table(results: &[RideAtSpeed], bands: &[Band]) -> TextTable {
+    let mut t = TextTable::new(&[
+        "speed_kmh",
+        "vertical_10hz_w",
+        "horizontal_10hz_w",
+        "total_10hz_w",
+        "vertical_w",
+        "horizontal_w",
+        "total_w",
+        "iso_wk_m_s2",
+        "iso_wd_m_s2",
+        "converged",
+    ]);
+    for b in bands {
+        for axis in ["vertical", "horizontal", "total"] {
+            t.header.push(format!("{axis}_{}_{}hz_w", b.low_hz, b.high_hz));
+        }
+    }
+    for r in results {
+        let q = &r.quality;
+        let mut row = vec![
+            sig(q.speed_kmh, 3),
+            sig(r.vertical_10hz_w, 4),
+            sig(r.horizontal_10hz_w, 4),
+            sig(r.total_10hz_w, 4),
+            sig(q.vertical_w, 4),
+            sig(q.horizontal_w, 4),
+            sig(q.total_w, 4),
+            sig(q.iso_vertical_wk_m_s2, 4),
+            sig(q.iso_horizontal_wd_m_s2, 4),
+            q.converged.to_string(),
+        ];
+        for b in &q.bands[2..] {
+            row.extend([sig(b.vertical_w, 4), sig(b.horizontal_w, 4), sig(b.total_w, 4)]);
+        }
+        t.push(row);
+    }
+    t
+}
+
+/// The JSON document of `psd`: what was run and the library's spectra.
+#[derive(Serialize)]
+struct PsdJson<'a> {
+    run: serde_json::Value,
+    vehicle: &'a str,
+    model: &'a str,
+    terrain: &'a str,
+    speed_kmh: f64,
+    #[serde(flatten)]
+    spectra: &'a ResponseSpectra,
+}
+
 /// Runs `psd`: response spectra of the driver's accelerations and the hull coordinates.
 pub fn run_psd(args: &RandomArgs) -> CliResult {
     check_plot(args)?;
@@ -360,33 +376,10 @@ pub fn run_psd(args: &RandomArgs) -> CliResult {
     args.target.warn_frequency_domain(args.linearization != LinearizationChoice::Linear);
     let model = args.target.build(&vehicle)?;
     let spectrum = terrain(&args.terrain, args.roughness_scale)?;
-    let options = args.options()?;
-    check_coverage(&args.terrain, &spectrum, &[args.speed_kmh], &options)?;
-    let response = random_response(&model, &spectrum, args.speed_kmh / 3.6, &options)?;
-    let outputs =
-        [OutputKind::DriverVertical, OutputKind::DriverLongitudinal, OutputKind::HullBounce, OutputKind::HullPitch];
-    let mut t = TextTable::new(&[
-        "frequency_hz",
-        "input_m2_hz",
-        "driver_vertical_acc",
-        "driver_longitudinal_acc",
-        "hull_bounce_acc",
-        "hull_pitch_acc",
-    ]);
-    let columns: Vec<Vec<f64>> = outputs
-        .iter()
-        .map(|k| model.output_row(*k).map(|row| response.acceleration_psd(&row)))
-        .collect::<Result<_, _>>()
-        .map_err(CliError::Failure)?;
-    // A spectrum that overflowed is a failed solve, never printed as a number.
-    for (k, column) in outputs.iter().zip(&columns) {
-        if let Some(i) = column.iter().position(|v| !v.is_finite()) {
-            return Err(CliError::Failure(format!(
-                "the acceleration PSD of {k} at {} Hz is not a finite number: the response overflowed (an extreme parameter?)",
-                trackride::numbers::compact(response.frequencies[i])
-            )));
-        }
-    }
+    let request = args.spectra_request()?;
+    let error = |e| random_error(e, "--speed-kmh", &args.terrain);
+    crate::warn::print(&format!("terrain `{}`: ", args.terrain), &request.check(&spectrum).map_err(error)?);
+    let spectra = request.run(&model, &spectrum).map_err(error)?;
     let run = args.run_info("psd", &vehicle.name);
     if let Some(path) = &args.plot {
         let names = [
@@ -397,10 +390,11 @@ pub fn run_psd(args: &RandomArgs) -> CliResult {
         ];
         let series = names
             .iter()
-            .zip(&columns)
+            .zip(&spectra.outputs)
             .enumerate()
-            .map(|(k, (name, c))| {
-                Series::line(*name, response.frequencies.iter().copied().zip(c.iter().copied()).collect(), k)
+            .map(|(k, (name, o))| {
+                let points = spectra.frequencies_hz.iter().copied().zip(o.acceleration_psd.iter().copied()).collect();
+                Series::line(*name, points, k)
             })
             .collect();
         Chart::new(
@@ -412,16 +406,31 @@ pub fn run_psd(args: &RandomArgs) -> CliResult {
         .with_footer(run.line())
         .write(path)?;
     }
-    for (j, f) in response.frequencies.iter().enumerate() {
-        let mut row = vec![sig(*f, 3), sig(response.input_psd[j], 4)];
-        row.extend(columns.iter().map(|c| sig(c[j], 4)));
-        t.push(row);
-    }
     match args.format {
-        Format::Json => print(&json(
-            &serde_json::json!({"run": run.json(), "columns": t.header, "units": "input m^2/Hz; accelerations (m/s^2)^2/Hz, pitch (rad/s^2)^2/Hz", "rows": t.rows}),
-        )?),
-        _ => print(&table_with_run(args.format, &run, &t)),
+        Format::Json => print(&json(&PsdJson {
+            run: run.json(),
+            vehicle: &vehicle.name,
+            model: args.target.model.as_str(),
+            terrain: &args.terrain,
+            speed_kmh: args.speed_kmh,
+            spectra: &spectra,
+        })?),
+        _ => {
+            let mut t = TextTable::new(&[
+                "frequency_hz",
+                "input_m2_hz",
+                "driver_vertical_acc",
+                "driver_longitudinal_acc",
+                "hull_bounce_acc",
+                "hull_pitch_acc",
+            ]);
+            for (j, f) in spectra.frequencies_hz.iter().enumerate() {
+                let mut row = vec![sig(*f, 3), sig(spectra.input_psd_m2_per_hz[j], 4)];
+                row.extend(spectra.outputs.iter().map(|o| sig(o.acceleration_psd[j], 4)));
+                t.push(row);
+            }
+            print(&table_with_run(args.format, &run, &t))
+        }
     }
 }
 
@@ -431,7 +440,8 @@ fn check_plot(args: &RandomArgs) -> Result<(), CliError> {
 
 /// Absorbed power at the driver's seat: against speed (`over_speed`), or per 0.1 Hz bin at the
 /// one speed of `results`.
-pub fn ride_chart(what: &str, results: &[RideQuality], over_speed: bool) -> Chart {
+pub fn ride_chart(what: &str, results: &[RideAtSpeed], over_speed: bool) -> Chart {
+    let results: Vec<&RideQuality> = results.iter().map(|r| &r.quality).collect();
     // The band of vertical_w, horizontal_w, total_w and of the per-bin contributions: every bin.
     let band = results.first().map_or(String::new(), |q| {
         let (lo, hi) =
@@ -507,7 +517,7 @@ pub enum TerrainAction {
         /// Name or CSV path.
         terrain: String,
         /// Spatial frequencies, cycles/m (start:stop:step or a list).
-        #[arg(long, default_value = "0.05,0.1,0.2,0.5,1,2,5", allow_hyphen_values = true, value_parser = parse_grid)]
+        #[arg(long, default_value = "0.05,0.1,0.2,0.5,1,2,5", allow_hyphen_values = true)]
         frequencies: Grid,
         /// Also plot the spectrum, log-log over the range of the frequencies (FILE.png or
         /// FILE.svg), with the listed frequencies marked.

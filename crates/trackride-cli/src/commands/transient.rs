@@ -6,17 +6,18 @@ use crate::fail::{CliError, CliResult};
 use crate::output::{TextTable, print, sig, write_atomic};
 use crate::plot::{Axis, Chart, Series};
 use crate::run_info::RunInfo;
+use serde::Serialize;
 use std::path::PathBuf;
-use trackride::model::RideModel;
 use trackride::model::forces::Contact;
-use trackride::ride::record::{AxisEvaluation, SeatEvaluation, evaluate_seat};
+use trackride::ride::record::AxisEvaluation;
+use trackride::speed::Speed;
 use trackride::terrain::{Profile, Terrain};
-use trackride::transient::crossing::{LEAD_IN_M, crossing_duration};
-use trackride::transient::excitation::Excitation;
-use trackride::transient::integrate::Limits;
-use trackride::transient::integrate::Method;
+use trackride::transient::integrate::{Limits, Method, Stats};
+use trackride::transient::request::{
+    DEFAULT_MAX_SAMPLES, DriverSeat, DurationSource, TransientReport, TransientRequest, TransientRequestError,
+};
 use trackride::transient::stiffness::{count, short};
-use trackride::transient::{MAX_SAMPLES, TransientOptions, TransientResult, channel_names, simulate_monitored};
+use trackride::transient::{ChannelSummary, MAX_SAMPLES, TransientOptions, TransientResult};
 
 /// `--obstacle`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -109,57 +110,53 @@ pub struct Args {
     pub force: bool,
 }
 
-/// Most samples per channel `transient` records without `--force` (1000 s at the default 1 ms:
-/// about 0.5 GB in memory and 1 GB of CSV for every channel of Model IV).
-pub const RECORD_SAMPLES_WITHOUT_FORCE: f64 = 1e6;
-
-/// Refuses a record beyond [`RECORD_SAMPLES_WITHOUT_FORCE`] samples (unless `force`) or the
-/// library's [`MAX_SAMPLES`], naming what makes it long: the duration (given, or the crossing
-/// time at the speed) and the output interval.
-fn check_record(args: &Args, model: &RideModel, terrain: &Terrain, channels: usize, duration_s: f64) -> CliResult {
-    let samples = duration_s / args.output_interval;
-    let cap = if args.force { MAX_SAMPLES } else { RECORD_SAMPLES_WITHOUT_FORCE };
-    if samples <= cap {
-        return Ok(());
-    }
-    let written = if args.channels.is_empty() { channels } else { args.channels.len() };
-    let cause = match args.duration {
-        Some(_) => format!("the duration is --duration {} s", short(duration_s)),
-        None => {
-            let points = model.contact_points();
-            let front = points.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-            let rear = points.iter().copied().fold(f64::INFINITY, f64::min);
-            format!(
-                "the duration {} s is the crossing time (1 m lead-in + {} m between the foremost and rearmost contact points + {} m of terrain{}) / {} m/s (--speed-kmh {}) + 3 s to settle",
-                short(duration_s),
-                short(front - rear),
-                short(terrain.end() - terrain.start()),
-                args.profile.as_ref().map_or(String::new(), |p| format!(", the length of {}", p.display())),
-                short(args.speed_kmh / 3.6),
-                args.speed_kmh
-            )
+/// The message of a refused or failed `transient` run of `args`.
+fn transient_error(e: TransientRequestError, args: &Args) -> CliError {
+    use TransientRequestError as E;
+    match e {
+        E::Speed(s) => bad(format!("--speed-kmh {}", s.reason())),
+        E::WallClockLimit { max_wall_s } => {
+            bad(format!("--max-seconds must be positive, got {} s", trackride::numbers::compact(max_wall_s)))
         }
-    };
-    let remedy = match args.duration {
-        Some(_) => "set a shorter --duration or a longer --output-interval",
-        None => "raise --speed-kmh, shorten the terrain, set a shorter --duration or a longer --output-interval",
-    };
-    let allowed = if args.force {
-        format!("more than the {} a record may hold", count(MAX_SAMPLES as usize))
-    } else {
-        format!(
-            "more than the {} allowed without --force (which allows {})",
-            count(RECORD_SAMPLES_WITHOUT_FORCE as usize),
-            count(MAX_SAMPLES as usize)
-        )
-    };
-    Err(bad(format!(
-        "the record would hold {} samples per channel ({written} channels: about {} GB in memory and {} GB of CSV), {allowed}: {cause}, sampled every {} s (--output-interval); {remedy}",
-        short(samples),
-        short(samples * channels as f64 * 8.0 / 1e9),
-        short(samples * (written + 1) as f64 * 16.0 / 1e9),
-        short(args.output_interval)
-    )))
+        E::UnknownChannel { .. } => bad(format!("--channels: {e}")),
+        E::RecordTooLong { samples, channels, wanted, duration_s, duration, output_interval_s, speed, .. } => {
+            let cause = match duration {
+                DurationSource::Given => format!("the duration is --duration {} s", short(duration_s)),
+                DurationSource::Crossing { contact_span_m, terrain_m } => format!(
+                    "the duration {} s is the crossing time (1 m lead-in + {} m between the foremost and rearmost contact points + {} m of terrain{}) / {} m/s (--speed-kmh {}) + 3 s to settle",
+                    short(duration_s),
+                    short(contact_span_m),
+                    short(terrain_m),
+                    args.profile.as_ref().map_or(String::new(), |p| format!(", the length of {}", p.display())),
+                    short(speed.m_per_s()),
+                    args.speed_kmh
+                ),
+            };
+            let remedy = match duration {
+                DurationSource::Given => "set a shorter --duration or a longer --output-interval",
+                DurationSource::Crossing { .. } => {
+                    "raise --speed-kmh, shorten the terrain, set a shorter --duration or a longer --output-interval"
+                }
+            };
+            let allowed = if args.force {
+                format!("more than the {} a record may hold", count(MAX_SAMPLES as usize))
+            } else {
+                format!(
+                    "more than the {} allowed without --force (which allows {})",
+                    count(DEFAULT_MAX_SAMPLES as usize),
+                    count(MAX_SAMPLES as usize)
+                )
+            };
+            bad(format!(
+                "the record would hold {} samples per channel ({wanted} channels: about {} GB in memory and {} GB of CSV), {allowed}: {cause}, sampled every {} s (--output-interval); {remedy}",
+                short(samples),
+                short(samples * channels as f64 * 8.0 / 1e9),
+                short(samples * (wanted + 1) as f64 * 16.0 / 1e9),
+                short(output_interval_s)
+            ))
+        }
+        E::Transient(t) => t.into(),
+    }
 }
 
 fn bad(message: impl Into<String>) -> CliError {
@@ -188,6 +185,30 @@ fn terrain(args: &Args) -> Result<Terrain, CliError> {
     }
 }
 
+/// The summary file of `transient`: what was run and the library's report, the driver's seat
+/// unavailable naming the flag that sets its sampling.
+#[derive(Serialize)]
+struct SummaryJson<'a> {
+    run: serde_json::Value,
+    vehicle: &'a str,
+    model: &'a str,
+    speed_kmh: f64,
+    options: &'a TransientOptions,
+    integrator_stats: &'a Stats,
+    channels: &'a [ChannelSummary],
+    driver_seat: DriverSeat,
+}
+
+/// Why the driver's seat was not evaluated, naming the flag of the sampling rate.
+fn seat_unavailable(seat: &DriverSeat) -> DriverSeat {
+    match seat {
+        DriverSeat::Unavailable { unavailable } => {
+            DriverSeat::Unavailable { unavailable: format!("{unavailable} (sampling at 1/--output-interval)") }
+        }
+        evaluated => evaluated.clone(),
+    }
+}
+
 /// Runs `transient`.
 pub fn run(args: &Args) -> CliResult {
     let vehicle = args.target.load_vehicle()?;
@@ -198,71 +219,52 @@ pub fn run(args: &Args) -> CliResult {
     }
     // Written in a temporary directory, swapped in complete (see `crate::output_dir`).
     let out = crate::output_dir::OutputDir::begin(&args.out)?;
-    let speed = args.speed_kmh / 3.6;
-    if !(speed.is_finite() && speed > 0.0) {
-        return Err(bad(format!(
-            "--speed-kmh must be positive, got {} km/h",
-            trackride::numbers::compact(args.speed_kmh)
-        )));
-    }
     let laws = args.laws.laws(Contact::Unilateral).map_err(bad)?;
-    if let Some(s) = args.max_seconds.filter(|s| !(s.is_finite() && *s > 0.0)) {
-        return Err(bad(format!("--max-seconds must be positive, got {} s", trackride::numbers::compact(s))));
-    }
-    let method = match args.integrator {
-        IntegratorKind::Rk4 => Method::Rk4 { dt: args.dt },
-        IntegratorKind::Adaptive => Method::Adaptive { rtol: args.rtol, atol: args.atol, max_step: 0.01, events: true },
-    };
-    let duration_s = args.duration.unwrap_or_else(|| crossing_duration(&model, &terrain, speed, 3.0));
-    let options = TransientOptions {
-        duration_s,
-        method,
+    let request = TransientRequest {
+        terrain,
+        speed: Speed::from_kmh(args.speed_kmh),
+        duration_s: args.duration,
+        method: match args.integrator {
+            IntegratorKind::Rk4 => Method::Rk4 { dt: args.dt },
+            IntegratorKind::Adaptive => {
+                Method::Adaptive { rtol: args.rtol, atol: args.atol, max_step: 0.01, events: true }
+            }
+        },
         output_interval_s: args.output_interval,
         laws,
         limits: Limits { max_wall_s: args.max_seconds, ..Limits::default() },
-        ..TransientOptions::default()
+        channels: args.channels.clone(),
+        max_samples: if args.force { MAX_SAMPLES } else { DEFAULT_MAX_SAMPLES },
     };
-    let known = channel_names(&model, options.record);
-    if let Some(name) = args.channels.iter().find(|n| !known.contains(n)) {
-        return Err(bad(format!("--channels: unknown channel `{name}`; channels are: {}", known.join(", "))));
-    }
-    if args.output_interval.is_finite() && args.output_interval > 0.0 && duration_s.is_finite() {
-        check_record(args, &model, &terrain, known.len(), duration_s)?;
-    }
-    let run = run_info(args, &vehicle.name, &options);
-    let excitation = Excitation::drive(terrain, speed, &model.contact_points(), LEAD_IN_M);
     // A bar on a terminal, periodic lines otherwise (see `RunProgress`).
     let mut shown = RunProgress::new("transient");
-    let initial = vec![0.0; 2 * model.dof()];
-    let result = simulate_monitored(&model, &excitation, &options, &initial, &mut |p| shown.update(p));
+    let report = request.run(&model, &mut |p| shown.update(p));
     shown.finish();
-    let result = result.map_err(CliError::from)?;
+    let report = report.map_err(|e| transient_error(e, args))?;
+    let run = run_info(args, &vehicle.name, &report.options);
     if args.format != Some(RecordFiles::Json) {
-        write_atomic(
-            &out.path().join("transient.csv"),
-            &(run.csv_comment() + &channels_csv(&result, &args.channels)?),
-        )?;
+        write_atomic(&out.path().join("transient.csv"), &(run.csv_comment() + &channels_csv(&report)))?;
     }
-    let seat = seat_evaluation(&result, args.output_interval);
-    let summary = serde_json::json!({
-        "run": run.json(),
-        "vehicle": vehicle.name,
-        "model": args.target.model.as_str(),
-        "speed_kmh": args.speed_kmh,
-        "options": options,
-        "integrator_stats": result.stats,
-        "channels": result.summary(),
-        "driver_seat": match &seat { Ok(e) => serde_json::json!(e), Err(reason) => serde_json::json!({"unavailable": reason}) },
-    });
+    let seat = seat_unavailable(&report.driver_seat);
     if args.format != Some(RecordFiles::Csv) {
+        let summary = SummaryJson {
+            run: run.json(),
+            vehicle: &vehicle.name,
+            model: args.target.model.as_str(),
+            speed_kmh: args.speed_kmh,
+            options: &report.options,
+            integrator_stats: &report.integrator_stats,
+            channels: &report.channels,
+            driver_seat: seat.clone(),
+        };
         write_atomic(&out.path().join("summary.json"), &json(&summary)?)?;
     }
     out.commit()?;
     if let Some(path) = &args.plot {
         let title = format!("{} Model {}, {} km/h", vehicle.name, args.target.model, args.speed_kmh);
-        acceleration_chart(&title, &result).with_footer(run.line()).write(path)?;
+        acceleration_chart(&title, &report.record).with_footer(run.line()).write(path)?;
     }
-    print(&format!("{}\n{}{}", run.line(), key_table(&result).to_text(), seat_text(&seat)))
+    print(&format!("{}\n{}{}", run.line(), key_table(&report.channels).to_text(), seat_text(&seat)))
 }
 
 /// What the run was: the excitation (obstacle or profile), speed, force laws and integrator.
@@ -287,19 +289,13 @@ fn run_info(args: &Args, vehicle: &str, options: &TransientOptions) -> RunInfo {
         .with("duration", format!("{} s, sampled every {} s", sig(options.duration_s, 4), options.output_interval_s))
 }
 
-/// ISO 2631-1 and absorbed power at the driver's seat from the recorded accelerations, or why
-/// not (a sampling rate the weighting filters cannot take).
-fn seat_evaluation(result: &TransientResult, interval_s: f64) -> Result<SeatEvaluation, String> {
-    let values = |name: &str| result.channel(name).map(|c| c.values.as_slice()).ok_or(format!("no channel {name}"));
-    let (v, h) = (values("driver_vertical_acc_m_s2")?, values("driver_longitudinal_acc_m_s2")?);
-    evaluate_seat(v, h, 1.0 / interval_s).map_err(|e| format!("{e} (sampling at 1/--output-interval)"))
-}
-
 /// The seat evaluation as lines under the key table.
-fn seat_text(seat: &Result<SeatEvaluation, String>) -> String {
+fn seat_text(seat: &DriverSeat) -> String {
     match seat {
-        Err(reason) => format!("driver's seat (ISO 2631-1): not evaluated: {reason}\n"),
-        Ok(e) => {
+        DriverSeat::Unavailable { unavailable } => {
+            format!("driver's seat (ISO 2631-1): not evaluated: {unavailable}\n")
+        }
+        DriverSeat::Evaluated(e) => {
             let line = |name: &str, w: &str, a: &AxisEvaluation| {
                 format!(
                     "driver's seat {name} ({w}): a_w {} m/s2, peak {} m/s2, crest factor {}, VDV {} m/s^1.75, absorbed power {} W\n",
@@ -334,40 +330,30 @@ pub fn acceleration_chart(title: &str, result: &TransientResult) -> Chart {
     Chart::new(title, Axis::linear("time (s)"), Axis::linear("acceleration (m/s², positive down)"), series)
 }
 
-fn channels_csv(result: &TransientResult, wanted: &[String]) -> Result<String, CliError> {
-    let chosen: Vec<&trackride::transient::Channel> = if wanted.is_empty() {
-        result.channels.iter().collect()
-    } else {
-        wanted
-            .iter()
-            .map(|name| {
-                result.channel(name).ok_or_else(|| {
-                    let names: Vec<&str> = result.channels.iter().map(|c| c.name.as_str()).collect();
-                    bad(format!("unknown channel `{name}`; channels are: {}", names.join(", ")))
-                })
-            })
-            .collect::<Result<_, _>>()?
-    };
+/// The channels the run asked for as CSV: time, then one column per channel.
+fn channels_csv(report: &TransientReport) -> String {
+    let chosen = report.selected();
     let mut out = String::from("time_s");
     for c in &chosen {
         out.push(',');
         out.push_str(&c.name);
     }
     out.push('\n');
-    for (k, t) in result.time.iter().enumerate() {
+    for (k, t) in report.record.time.iter().enumerate() {
         out.push_str(&format!("{t:.6}"));
         for c in &chosen {
             out.push_str(&format!(",{:.9e}", c.values[k]));
         }
         out.push('\n');
     }
-    Ok(out)
+    out
 }
 
-fn key_table(result: &TransientResult) -> TextTable {
+/// The peak, its time and the rms of the hull's and the driver's accelerations.
+fn key_table(channels: &[ChannelSummary]) -> TextTable {
     let mut t = TextTable::new(&["channel", "unit", "peak", "time_of_peak_s", "rms"]);
     let keys = ["y_h_acc_m_s2", "phi_h_acc_rad_s2", "driver_vertical_acc_m_s2", "driver_longitudinal_acc_m_s2"];
-    for s in result.summary().iter().filter(|s| keys.contains(&s.name.as_str())) {
+    for s in channels.iter().filter(|s| keys.contains(&s.name.as_str())) {
         t.push(vec![s.name.clone(), s.unit.into(), sig(s.peak, 5), sig(s.time_of_peak_s, 4), sig(s.rms, 4)]);
     }
     t

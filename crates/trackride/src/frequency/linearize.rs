@@ -140,6 +140,103 @@ impl Default for LinearizationOptions {
     }
 }
 
+/// Narrowest friction band v_f the linearization takes, m/s: the equivalent damping of a
+/// Coulomb friction F is up to F/v_f (eq 4.51), which beyond this leaves the range a solve can
+/// resolve (1e-308 m/s made it infinite). The time domain takes narrower bands and stops,
+/// naming the friction, when they stall the integration.
+pub const MIN_FRICTION_BAND_M_PER_S: f64 = 1e-9;
+
+/// Why [`LinearizationOptions`] cannot be used.
+#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
+pub enum LinearizationError {
+    /// The harmonic input amplitude y0 is not a positive number.
+    #[error("the linearization's input amplitude {}", self.reason())]
+    Amplitude {
+        /// The amplitude given, m.
+        amplitude_m: f64,
+    },
+    /// The friction band v_f is not positive or narrower than [`MIN_FRICTION_BAND_M_PER_S`].
+    #[error("the linearization's friction band {}", self.reason())]
+    FrictionBand {
+        /// The band given, m/s.
+        band_m_per_s: f64,
+    },
+    /// The relative tolerance of the iteration is not a positive number.
+    #[error("the linearization's tolerance {}", self.reason())]
+    Tolerance {
+        /// The tolerance given.
+        tolerance: f64,
+    },
+    /// The relaxation factor lies outside (0, 1].
+    #[error("the linearization's relaxation {}", self.reason())]
+    Relaxation {
+        /// The factor given.
+        relaxation: f64,
+    },
+    /// No iteration allowed.
+    #[error("the linearization needs at least one iteration, got max_iterations = 0")]
+    NoIterations,
+}
+
+impl LinearizationError {
+    /// What is wrong, as a predicate with the value: e.g. "must be at least 1e-9 m/s in the
+    /// frequency domain, got 1e-12 m/s".
+    pub fn reason(&self) -> String {
+        use crate::numbers::compact;
+        match *self {
+            LinearizationError::Amplitude { amplitude_m } => {
+                format!("must be positive, got {} m", compact(amplitude_m))
+            }
+            LinearizationError::FrictionBand { band_m_per_s } => {
+                let why = if band_m_per_s.is_finite() && band_m_per_s > 0.0 {
+                    format!("at least {} m/s in the frequency domain", compact(MIN_FRICTION_BAND_M_PER_S))
+                } else {
+                    "positive".to_string()
+                };
+                format!("must be {why}, got {} m/s", compact(band_m_per_s))
+            }
+            LinearizationError::Tolerance { tolerance } => format!("must be positive, got {}", compact(tolerance)),
+            LinearizationError::Relaxation { relaxation } => {
+                format!("must lie in (0, 1], got {}", compact(relaxation))
+            }
+            LinearizationError::NoIterations => "must allow at least one iteration".to_string(),
+        }
+    }
+}
+
+impl LinearizationOptions {
+    /// Checks the options: a positive amplitude (m), a friction band of at least
+    /// [`MIN_FRICTION_BAND_M_PER_S`], a positive tolerance, a relaxation in (0, 1] and at least
+    /// one iteration.
+    ///
+    /// ```
+    /// use trackride::frequency::linearize::{LinearizationError, LinearizationOptions};
+    /// assert_eq!(LinearizationOptions::default().validate(), Ok(()));
+    /// let narrow = LinearizationOptions { friction_band_m_per_s: 1e-12, ..LinearizationOptions::default() };
+    /// assert_eq!(narrow.validate(), Err(LinearizationError::FrictionBand { band_m_per_s: 1e-12 }));
+    /// ```
+    pub fn validate(&self) -> Result<(), LinearizationError> {
+        let positive = |x: f64| x.is_finite() && x > 0.0;
+        if !positive(self.amplitude_m) {
+            return Err(LinearizationError::Amplitude { amplitude_m: self.amplitude_m });
+        }
+        let band = self.friction_band_m_per_s;
+        if !(band.is_finite() && band >= MIN_FRICTION_BAND_M_PER_S) {
+            return Err(LinearizationError::FrictionBand { band_m_per_s: band });
+        }
+        if !positive(self.tolerance) {
+            return Err(LinearizationError::Tolerance { tolerance: self.tolerance });
+        }
+        if !(self.relaxation > 0.0 && self.relaxation <= 1.0) {
+            return Err(LinearizationError::Relaxation { relaxation: self.relaxation });
+        }
+        if self.max_iterations == 0 {
+            return Err(LinearizationError::NoIterations);
+        }
+        Ok(())
+    }
+}
+
 /// An element the linearization replaces.
 #[derive(Debug, Clone)]
 struct Nonlinear {

@@ -2,6 +2,7 @@
 //! (eq 4.8 with the inverse where it belongs, docs/thesis-reading.md#frequency-response-inverse).
 
 pub mod linearize;
+pub mod request;
 
 use crate::model::LinearModel;
 pub use crate::numeric::linalg::C64;

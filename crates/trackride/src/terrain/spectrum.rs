@@ -573,6 +573,28 @@ impl TerrainSpectrum {
         Self::from_csv_str(&text, &file)
     }
 
+    /// A spectrum by built-in name ([`TerrainSpectrum::named`]) or, when `name_or_path` looks
+    /// like a path (ends in `.csv` or holds a `/`), a CSV file ([`TerrainSpectrum::from_file`]).
+    ///
+    /// ```
+    /// use trackride::terrain::spectrum::TerrainSpectrum;
+    /// assert_eq!(TerrainSpectrum::load("pasture").unwrap(), TerrainSpectrum::named("pasture").unwrap());
+    /// let missing = TerrainSpectrum::load("no/such/spectrum.csv").unwrap_err();
+    /// assert!(missing.to_string().starts_with("cannot read spectrum no/such/spectrum.csv"));
+    /// ```
+    pub fn load(name_or_path: &str) -> Result<Self, SpectrumError> {
+        if Self::names_a_file(name_or_path) {
+            Self::from_file(std::path::Path::new(name_or_path))
+        } else {
+            Self::named(name_or_path)
+        }
+    }
+
+    /// Whether [`TerrainSpectrum::load`] reads `name_or_path` as a file path.
+    pub fn names_a_file(name_or_path: &str) -> bool {
+        name_or_path.ends_with(".csv") || name_or_path.contains('/')
+    }
+
     /// The spatial frequencies over which the spectrum is given, cycles/m: a table's range
     /// (Φ is zero outside it), `None` for a power law (given for every Ω > 0).
     pub fn tabulated_range(&self) -> Option<(f64, f64)> {

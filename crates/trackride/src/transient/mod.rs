@@ -10,6 +10,7 @@ pub mod crossing;
 pub mod excitation;
 pub mod harmonic;
 pub mod integrate;
+pub mod request;
 pub mod stiffness;
 
 use crate::model::RideModel;

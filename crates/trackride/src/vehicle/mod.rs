@@ -25,12 +25,14 @@
 
 pub(crate) mod error;
 pub mod geometry;
+mod load;
 pub mod overrides;
 mod presets;
 mod source_map;
 mod validate;
 
 pub use error::VehicleError;
+pub use load::LoadError;
 pub use overrides::{Override, OverrideError};
 pub use presets::{PRESETS, Preset, preset, preset_names};
 

@@ -25,6 +25,8 @@
 //!   whole band, iterated to convergence. The physically consistent reading: it agrees with
 //!   direct integration over a synthesized terrain (Monte Carlo) to 2 %.
 
+pub mod request;
+
 use crate::frequency::linearize::{LinearizationOptions, Linearizer};
 use crate::frequency::{self, C64, InputPattern};
 use crate::model::{LinearDamping, RideModel};
