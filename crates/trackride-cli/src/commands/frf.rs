@@ -14,7 +14,7 @@ use trackride::frequency::request::{
     DEFAULT_MAX_FREQUENCIES, FrequencyGrid, FrequencyRequest, FrequencyResponse, MAX_FREQUENCIES, TransmissibilityPeak,
     Treatment,
 };
-use trackride::model::{LinearDamping, OutputKind, RideModel};
+use trackride::model::{LinearDamping, OutputKind};
 use trackride::speed::Speed;
 use trackride::transient::request::{
     DEFAULT_MAX_CHECK_FREQUENCIES, HarmonicRequestError, LinearizationCheck, LinearizationComparison,
@@ -168,13 +168,14 @@ impl FrequencyArgs {
         })
     }
 
-    /// Loads the vehicle, builds the model and computes every output's response over the grid.
-    pub fn curves(&self) -> Result<(RideModel, String, FrequencyResponse), CliError> {
+    /// Loads the vehicle, builds the model and computes every output's response over the grid:
+    /// the vehicle's name and the response.
+    fn curves(&self) -> Result<(String, FrequencyResponse), CliError> {
         let vehicle = self.target.load_vehicle()?;
         self.target.warn_frequency_domain(self.linearize);
         let model = self.target.build(&vehicle)?;
         let response = self.request()?.run(&model).map_err(|e| frequency_error(e, self.log_grid.as_deref()))?;
-        Ok((model, vehicle.name, response))
+        Ok((vehicle.name, response))
     }
 
     /// Refuses a `--plot` file name that is not .png or .svg, before any work.
@@ -246,7 +247,7 @@ struct FrfJson<'a> {
 /// Runs `frf`.
 pub fn run_frf(args: &FrequencyArgs) -> CliResult {
     args.check_plot()?;
-    let (_, vehicle, response) = args.curves()?;
+    let (vehicle, response) = args.curves()?;
     args.plot_curves(&vehicle, &response, "frf")?;
     let run = args.run_info("frf", &vehicle);
     match args.format {
@@ -293,7 +294,7 @@ struct PeaksJson<'a> {
 /// value at the window's edge.
 pub fn run_peaks(args: &FrequencyArgs) -> CliResult {
     args.check_plot()?;
-    let (_, vehicle, response) = args.curves()?;
+    let (vehicle, response) = args.curves()?;
     args.plot_curves(&vehicle, &response, "peaks")?;
     let run = args.run_info("peaks", &vehicle);
     let peaks = response.peaks();

@@ -34,19 +34,12 @@ pub enum LinearizationChoice {
 }
 
 impl LinearizationChoice {
-    /// The library's reading; `amplitude_m` (m) is the harmonic reading's input amplitude and
-    /// is refused with the others.
+    /// The library's reading; `amplitude_m` (m) is the harmonic reading's input amplitude
+    /// (checked by the library) and is refused with the others.
     pub fn reading(self, amplitude_m: Option<f64>) -> Result<RandomLinearization, CliError> {
         match (self, amplitude_m) {
             (LinearizationChoice::Harmonic, a) => {
-                let amplitude_m = a.unwrap_or(HARMONIC_AMPLITUDE_M);
-                if !(amplitude_m.is_finite() && amplitude_m > 0.0) {
-                    return Err(bad(format!(
-                        "--amplitude-m must be positive, got {} m",
-                        trackride::numbers::compact(amplitude_m)
-                    )));
-                }
-                Ok(RandomLinearization::Harmonic { amplitude_m })
+                Ok(RandomLinearization::Harmonic { amplitude_m: a.unwrap_or(HARMONIC_AMPLITUDE_M) })
             }
             (_, Some(_)) => Err(bad("--amplitude-m applies to --linearization harmonic only")),
             (LinearizationChoice::Statistical, None) => Ok(RandomLinearization::Statistical),

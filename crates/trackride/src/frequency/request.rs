@@ -538,6 +538,7 @@ impl FrequencyResponse {
 
 #[cfg(test)]
 mod tests {
+    #![allow(clippy::unwrap_used)]
     use super::*;
     use crate::model::ModelKind;
     use crate::vehicle::Vehicle;

@@ -31,6 +31,7 @@ use crate::frequency::linearize::{LinearizationOptions, Linearizer};
 use crate::frequency::{self, C64, InputPattern};
 use crate::model::{LinearDamping, RideModel};
 use crate::numbers::compact;
+use crate::speed::Speed;
 use crate::terrain::spectrum::TerrainSpectrum;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -220,7 +221,7 @@ impl SpectrumCoverage {
             num(self.needed_cpm.1),
             num(self.band_hz.0),
             num(self.band_hz.1),
-            num(self.speed_m_per_s * 3.6)
+            num(Speed::from_m_per_s(self.speed_m_per_s).kmh())
         )
     }
 }
@@ -265,8 +266,8 @@ pub fn random_response(
     speed_m_per_s: f64,
     options: &RandomOptions,
 ) -> Result<RandomResponse, RandomError> {
-    if let Err(reason) = check_speed_kmh(speed_m_per_s * 3.6) {
-        return Err(RandomError::Invalid { option: "speed", reason });
+    if let Err(e) = Speed::from_m_per_s(speed_m_per_s).checked() {
+        return Err(RandomError::Invalid { option: "speed", reason: e.reason() });
     }
     if let RandomLinearization::Harmonic { amplitude_m } = options.linearization
         && !(amplitude_m.is_finite() && amplitude_m > 0.0)

@@ -350,6 +350,20 @@ impl RideRequest {
 
 /// Acceleration spectra at the driver's seat and of the hull over a random terrain at one
 /// speed.
+///
+/// ```
+/// use trackride::model::{ModelKind, RideModel};
+/// use trackride::random_response::request::SpectraRequest;
+/// use trackride::speed::Speed;
+/// use trackride::terrain::spectrum::TerrainSpectrum;
+/// use trackride::vehicle::Vehicle;
+/// let model = RideModel::new(&Vehicle::load("m113a1").unwrap(), ModelKind::II).unwrap();
+/// let request = SpectraRequest { speed: Speed::from_kmh(20.0), ..SpectraRequest::default() };
+/// let spectra = request.run(&model, &TerrainSpectrum::load("pasture").unwrap()).unwrap();
+/// assert_eq!(spectra.frequencies_hz.len(), 200); // 0.1 Hz bins to 20 Hz
+/// assert_eq!(spectra.outputs[0].unit, "(m/s^2)^2/Hz"); // the driver's vertical acceleration
+/// assert!(spectra.outputs[0].acceleration_psd.iter().all(|s| *s >= 0.0));
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SpectraRequest {
     /// The speed.
@@ -455,6 +469,7 @@ impl SpectraRequest {
 
 #[cfg(test)]
 mod tests {
+    #![allow(clippy::unwrap_used)]
     use super::*;
     use crate::frequency::linearize::MIN_FRICTION_BAND_M_PER_S;
 

@@ -514,9 +514,10 @@ fn check_options(excitation: &Excitation, o: &TransientOptions) -> Result<(), Tr
         _ => {}
     }
     match excitation {
-        Excitation::Path { speed_m_per_s, .. } if !(speed_m_per_s.is_finite() && *speed_m_per_s > 0.0) => {
-            bad("speed", format!("must be positive, got {} km/h", speed_m_per_s * 3.6))
-        }
+        Excitation::Path { speed_m_per_s, .. } if !(speed_m_per_s.is_finite() && *speed_m_per_s > 0.0) => bad(
+            "speed",
+            format!("must be positive, got {} km/h", crate::speed::Speed::from_m_per_s(*speed_m_per_s).kmh()),
+        ),
         Excitation::Harmonic { amplitude_m, frequency_hz }
             if !(amplitude_m.is_finite() && frequency_hz.is_finite() && *frequency_hz > 0.0) =>
         {

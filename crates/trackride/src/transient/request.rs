@@ -325,6 +325,21 @@ fn rows(model: &RideModel, outputs: &[OutputKind]) -> Result<Vec<Vec<f64>>, Harm
 
 /// Steady-state amplitudes of the nonlinear model under h = A sin(2π f t) at every wheel, in
 /// phase, at each frequency.
+///
+/// ```
+/// use trackride::model::{ModelKind, OutputKind, RideModel};
+/// use trackride::transient::request::HarmonicRequest;
+/// use trackride::vehicle::Vehicle;
+/// let model = RideModel::new(&Vehicle::load("m113a1").unwrap(), ModelKind::I).unwrap();
+/// let request = HarmonicRequest {
+///     outputs: vec![OutputKind::HullBounce],
+///     frequencies_hz: vec![0.2],
+///     ..HarmonicRequest::default()
+/// };
+/// let response = request.run(&model, &|| {}).unwrap();
+/// let ratio = response.points[0].amplitude[0] / response.amplitude_m;
+/// assert!((ratio - 1.0).abs() < 0.1); // far below the hull's resonance the hull follows the ground
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct HarmonicRequest {
     /// The outputs.
@@ -407,6 +422,17 @@ pub const DEFAULT_MAX_CHECK_FREQUENCIES: usize = 2_000;
 /// nonlinear model has the elements the linearization replaces (piecewise dampers, the
 /// frictions it includes, the bump stops unless they are off), bilateral contact and no track
 /// segments.
+///
+/// ```
+/// use trackride::model::{ModelKind, RideModel};
+/// use trackride::transient::request::LinearizationCheck;
+/// use trackride::vehicle::Vehicle;
+/// let model = RideModel::new(&Vehicle::load("m113a1").unwrap(), ModelKind::I).unwrap();
+/// let check = LinearizationCheck { frequencies_hz: vec![1.5, 8.0], ..LinearizationCheck::default() };
+/// let comparison = check.run(&model, &|| {}).unwrap();
+/// let bounce = &comparison.outputs[0];
+/// assert!(bounce.max_abs_error.unwrap() < 0.2); // within 20 % of the nonlinear model
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct LinearizationCheck {
     /// The outputs.
@@ -536,6 +562,7 @@ fn compare(output: OutputKind, linearized: &[f64], direct: impl Iterator<Item = 
 
 #[cfg(test)]
 mod tests {
+    #![allow(clippy::unwrap_used)]
     use super::*;
     use crate::model::ModelKind;
     use crate::vehicle::Vehicle;
