@@ -400,6 +400,11 @@ pub(crate) fn display<T: fmt::Display, S: Serializer>(value: &T, serializer: S) 
     serializer.collect_str(value)
 }
 
+/// Writes each value by its `Display`.
+pub(crate) fn display_each<T: fmt::Display, S: Serializer>(values: &[T], serializer: S) -> Result<S::Ok, S::Error> {
+    serializer.collect_seq(values.iter().map(|v| v.to_string()))
+}
+
 /// The state of the local linearization at one frequency (a [`LinearizedPoint`] without its
 /// response).
 #[derive(Debug, Clone, PartialEq, Serialize)]

@@ -29,7 +29,7 @@ use super::{Channel, ChannelSummary, MAX_SAMPLES, Record, TransientError, Transi
 use super::{channel_names, simulate_monitored};
 use crate::frequency::linearize::{BumpStopTreatment, LinearizationOptions};
 use crate::frequency::request::{
-    FrequencyGrid, FrequencyRequest, FrequencyRequestError, Input, Treatment, check_count, display,
+    FrequencyGrid, FrequencyRequest, FrequencyRequestError, Input, Treatment, check_count, display, display_each,
 };
 use crate::model::forces::{Contact, DamperLaw, ForceLaws, FrictionLaw};
 use crate::model::{OutputKind, RideModel};
@@ -372,19 +372,15 @@ pub struct HarmonicResponse {
     /// The input amplitude, m.
     pub amplitude_m: f64,
     /// The outputs the amplitudes of `points` follow (`driver-vertical` last with the
-    /// comfort rating).
-    pub outputs: Vec<Named>,
+    /// comfort rating; written by name).
+    #[serde(serialize_with = "display_each")]
+    pub outputs: Vec<OutputKind>,
     /// The steady state at each frequency.
     pub points: Vec<HarmonicPoint>,
     /// The sinusoidal criteria of the driver's vertical vibration at each frequency.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub driver_vertical_comfort: Option<Vec<SinusoidalComfort>>,
 }
-
-/// An output written by its name (`hull-bounce`).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-#[serde(transparent)]
-pub struct Named(#[serde(serialize_with = "display")] pub OutputKind);
 
 impl HarmonicRequest {
     /// Integrates `model` at each frequency (in parallel, calling `done()` after each) until
@@ -403,12 +399,7 @@ impl HarmonicRequest {
         let driver_vertical_comfort = self
             .comfort
             .then(|| points.iter().map(|p| sinusoidal_comfort(p.amplitude[driver], p.frequency_hz)).collect());
-        Ok(HarmonicResponse {
-            amplitude_m: self.options.amplitude_m,
-            outputs: outputs.into_iter().map(Named).collect(),
-            points,
-            driver_vertical_comfort,
-        })
+        Ok(HarmonicResponse { amplitude_m: self.options.amplitude_m, outputs, points, driver_vertical_comfort })
     }
 }
 
@@ -625,7 +616,7 @@ mod tests {
             ..HarmonicRequest::default()
         };
         let response = request.run(&model_i(), &|| {}).unwrap();
-        assert_eq!(response.outputs.last(), Some(&Named(OutputKind::DriverVertical)));
+        assert_eq!(response.outputs.last(), Some(&OutputKind::DriverVertical));
         assert_eq!(response.points[0].amplitude.len(), 3);
         assert_eq!(response.driver_vertical_comfort.map(|c| c.len()), Some(1));
         let bad = HarmonicRequest { frequencies_hz: vec![0.0], ..HarmonicRequest::default() };
