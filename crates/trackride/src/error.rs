@@ -40,6 +40,30 @@ pub enum Error {
     /// An override could not be applied.
     #[error(transparent)]
     Override(#[from] crate::vehicle::OverrideError),
+    /// A vehicle could not be loaded by name or path with overrides.
+    #[error(transparent)]
+    Load(#[from] crate::vehicle::LoadError),
+    /// A speed outside the range the analyses take.
+    #[error(transparent)]
+    Speed(#[from] crate::speed::SpeedError),
+    /// An input pattern (`in-phase`, `wheel:K`, `moving`) could not be read.
+    #[error(transparent)]
+    Input(#[from] crate::frequency::request::InputParseError),
+    /// Impossible options of the local equivalent linearization.
+    #[error(transparent)]
+    Linearization(#[from] crate::frequency::linearize::LinearizationError),
+    /// A frequency-response request is impossible or failed.
+    #[error(transparent)]
+    FrequencyRequest(#[from] crate::frequency::request::FrequencyRequestError),
+    /// A random-terrain (ride-quality) request is impossible or failed.
+    #[error(transparent)]
+    RandomRequest(#[from] crate::random_response::request::RandomRequestError),
+    /// A transient request is impossible or failed.
+    #[error(transparent)]
+    TransientRequest(#[from] crate::transient::request::TransientRequestError),
+    /// A harmonic (steady-state) request is impossible or failed.
+    #[error(transparent)]
+    HarmonicRequest(#[from] crate::transient::request::HarmonicRequestError),
     /// The model could not be built (static equilibrium, unknown model).
     #[error(transparent)]
     Model(#[from] crate::model::ModelError),

@@ -145,8 +145,7 @@ pub fn absorbed_power_values(readings: &[RandomOptions]) -> Result<Vec<AbsorbedP
     entries
         .iter()
         .map(|e| {
-            let missing =
-                || ThesisError::Missing { case: e.label(), what: "no value for the entry's band" };
+            let missing = || ThesisError::Missing { case: e.label(), what: "no value for the entry's band" };
             let computed_w = computed
                 .get(&e.case)
                 .ok_or_else(missing)?
