@@ -543,7 +543,6 @@ impl FrequencyResponse {
 
 #[cfg(test)]
 mod tests {
-    #![allow(clippy::unwrap_used)]
     use super::*;
     use crate::model::ModelKind;
     use crate::vehicle::Vehicle;

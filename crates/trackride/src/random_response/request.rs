@@ -469,7 +469,6 @@ impl SpectraRequest {
 
 #[cfg(test)]
 mod tests {
-    #![allow(clippy::unwrap_used)]
     use super::*;
     use crate::frequency::linearize::MIN_FRICTION_BAND_M_PER_S;
 

@@ -553,7 +553,6 @@ fn compare(output: OutputKind, linearized: &[f64], direct: impl Iterator<Item = 
 
 #[cfg(test)]
 mod tests {
-    #![allow(clippy::unwrap_used)]
     use super::*;
     use crate::model::ModelKind;
     use crate::vehicle::Vehicle;
