@@ -213,7 +213,8 @@ fn linearization_tracks_direct_integration_of_the_nonlinear_model() {
             e.sort_by(f64::total_cmp);
             let (median, max) = (e[e.len() / 2], e[e.len() - 1]);
             eprintln!("{vehicle} {name}: median {:.2} %, max {:.2} %", 100.0 * median, 100.0 * max);
-            assert!(median < 0.01 && max < 0.14, "{vehicle} {name}: median {median}, max {max}");
+            let (median_bound, max_bound) = trackride::thesis::FIG_4_18_BOUNDS;
+            assert!(median < median_bound && max < max_bound, "{vehicle} {name}: median {median}, max {max}");
         }
     }
 }

@@ -128,15 +128,20 @@ pub const PROGRESS_EVERY: usize = 1024;
 /// Receives the progress of a run every [`PROGRESS_EVERY`] steps.
 pub type Monitor<'a> = dyn FnMut(&Progress) + 'a;
 
-/// Why an integration stopped early.
-#[derive(Debug, Clone, PartialEq)]
+/// Why an integration stopped early. (The time-domain analyses report it as a
+/// [`super::TransientError`], with a diagnosis of the model's stiffest element.)
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum Halt {
     /// The state became non-finite or exceeded `limit` at time `time`.
+    #[error("the integration diverged at t = {time} s")]
     Diverged {
         /// Time, s.
         time: f64,
     },
     /// The adaptive step fell below the minimum of [`Limits::min_step_relative`] at `time`.
+    #[error(
+        "the adaptive step fell to {step_s} s, below its minimum of {min_step_s} s, at t = {time} s after {steps} steps"
+    )]
     StepTooSmall {
         /// Time, s.
         time: f64,
@@ -149,6 +154,9 @@ pub enum Halt {
     },
     /// The adaptive method took more of its own steps per simulated second than
     /// [`Limits::max_steps_per_second`] over a window of [`Limits::window_steps`].
+    #[error(
+        "the adaptive method took {window_steps} steps for {window_s} s of simulated time, more than {max_steps_per_second} per second, at t = {time} s"
+    )]
     TooManySteps {
         /// Time, s.
         time: f64,
@@ -166,6 +174,7 @@ pub enum Halt {
         max_steps_per_second: f64,
     },
     /// The wall-clock limit [`Limits::max_wall_s`] was reached.
+    #[error("the wall-clock limit of {limit_s} s was reached at t = {time} s after {steps} steps")]
     WallClock {
         /// Time, s.
         time: f64,
@@ -588,6 +597,12 @@ fn hermite(a: Knot, b: Knot, t: f64, out: &mut [f64]) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_halt_is_an_error_saying_when_it_stopped() {
+        let halt: &dyn std::error::Error = &Halt::WallClock { time: 1.5, steps: 40, elapsed_s: 2.0, limit_s: 2.0 };
+        assert_eq!(halt.to_string(), "the wall-clock limit of 2 s was reached at t = 1.5 s after 40 steps");
+    }
 
     /// y' = y grows without bound: both integrators stop with `Diverged` near ln(limit).
     struct Growth;
