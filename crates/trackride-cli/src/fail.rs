@@ -146,3 +146,23 @@ impl From<trackride::Error> for CliError {
         }
     }
 }
+
+impl From<trackride_report::Error> for CliError {
+    /// An output that may not be written is bad input (exit 2); a failed write or rendering a
+    /// failure (exit 1); a failed computation keeps its own mapping.
+    fn from(e: trackride_report::Error) -> Self {
+        use trackride_report::Error as R;
+        match e {
+            R::Refused(m) => CliError::BadInput(m),
+            R::Trackride(e) => e.into(),
+            other => CliError::Failure(other.to_string()),
+        }
+    }
+}
+
+impl From<trackride::study::results::ResultsError> for CliError {
+    /// As the report crate maps it (a file that is not a sweep result is bad input).
+    fn from(e: trackride::study::results::ResultsError) -> Self {
+        trackride_report::Error::from(e).into()
+    }
+}

@@ -5,17 +5,10 @@
 
 mod commands;
 mod fail;
-mod html;
-mod inputs;
 mod output;
-mod output_dir;
-mod plot;
-mod run_info;
-mod studies;
-mod sweep_file;
-mod sweep_stream;
-mod temp;
 mod warn;
+
+use trackride_report::{inputs, output_dir, plot, sweep_file, temp};
 
 use clap::{Parser, Subcommand};
 

@@ -19,6 +19,7 @@
 
 mod error;
 pub mod frequency;
+pub mod grid;
 pub mod io;
 pub mod modal;
 pub mod model;

@@ -1,11 +1,9 @@
 //! `trackride frf`, `trackride peaks`, `trackride validate-linearization`: frequency response
 //! of the linear(ized) models (thesis §4.2.2, §4.6).
 
-use crate::commands::{Grid, ModelArgs, Number, damping_label, json, parse_damping, progress};
+use crate::commands::{Grid, ModelArgs, Number, damping_label, json, parse_damping};
 use crate::fail::{CliError, CliResult};
 use crate::output::{Format, TextTable, print, sig, table_with_run};
-use crate::plot::{Axis, Chart, Series, Style};
-use crate::run_info::RunInfo;
 use serde::Serialize;
 use trackride::frequency;
 use trackride::frequency::linearize::{BumpStopTreatment, LinearizationOptions};
@@ -19,6 +17,8 @@ use trackride::speed::Speed;
 use trackride::transient::request::{
     DEFAULT_MAX_CHECK_FREQUENCIES, HarmonicRequestError, LinearizationCheck, LinearizationComparison,
 };
+use trackride_report::progress::progress;
+use trackride_report::run_info::RunInfo;
 
 /// `--bump-stops` of the linearization.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -180,34 +180,20 @@ impl FrequencyArgs {
 
     /// Refuses a `--plot` file name that is not .png or .svg, before any work.
     fn check_plot(&self) -> Result<(), CliError> {
-        self.plot.as_deref().map_or(Ok(()), |p| crate::plot::file_kind(p).map(|_| ()))
+        self.plot.as_deref().map_or(Ok(()), |p| Ok(crate::plot::file_kind(p).map(|_| ())?))
     }
 
     /// Draws the magnitude of every output to `--plot`, if given.
     fn plot_curves(&self, vehicle: &str, response: &FrequencyResponse, command: &str) -> Result<(), CliError> {
         let Some(path) = &self.plot else { return Ok(()) };
-        let series = response
-            .outputs
-            .iter()
-            .enumerate()
-            .map(|(j, o)| {
-                let points = response.frequencies_hz.iter().copied().zip(o.magnitude.iter().copied()).collect();
-                Series::line(format!("{} ({}/m)", o.output, o.unit_per_m), points, j)
-            })
-            .collect();
         let title = format!("{vehicle} Model {}: {} input, {}", self.target.model, self.input, self.describe());
-        Chart::new(title, self.frequency_axis(), Axis::linear_from_zero("magnitude per metre of input"), series)
-            .with_footer(self.run_info(command, vehicle).line())
-            .write(path)
-    }
-
-    fn frequency_axis(&self) -> Axis {
-        if self.log_grid.is_some() { Axis::log("frequency (Hz)") } else { Axis::linear("frequency (Hz)") }
+        let chart = trackride_report::charts::response_chart(title, response, self.log_grid.is_some());
+        Ok(chart.with_footer(self.run_info(command, vehicle).line()).write(path)?)
     }
 
     /// What `command` ran with these arguments, for the outputs' headers.
     fn run_info(&self, command: &str, vehicle: &str) -> RunInfo {
-        let run = RunInfo::for_model(command, &self.target, vehicle).with("input", &self.input);
+        let run = self.target.run_info(command, vehicle).with("input", &self.input);
         let run = match self.speed_kmh {
             Some(v) if self.input == "moving" => run.with("speed", format!("{v} km/h")),
             _ => run,
@@ -376,24 +362,9 @@ pub fn run_validate(args: &FrequencyArgs) -> CliResult {
         t.push(row);
     }
     if let Some(path) = &args.plot {
-        let mut series = Vec::new();
-        for (j, o) in comparison.outputs.iter().enumerate() {
-            let points = |v: &[f64]| comparison.frequencies_hz.iter().copied().zip(v.iter().copied()).collect();
-            series.push(Series::line(format!("{} linearized", o.output), points(&o.linearized), j));
-            series.push(Series::line(format!("{} direct", o.output), points(&o.direct), j).styled(Style::Markers));
-        }
-        let title = format!(
-            "{} Model {}: linearized vs direct integration, {} m",
-            vehicle.name, args.target.model, comparison.amplitude_m
-        );
-        Chart::new(
-            title,
-            Axis::linear("frequency (Hz)"),
-            Axis::linear_from_zero("magnitude per metre of input"),
-            series,
-        )
-        .with_footer(run.line())
-        .write(path)?;
+        let model = args.target.model.as_str();
+        let chart = trackride_report::charts::linearization_check_chart(&vehicle.name, model, &comparison);
+        chart.with_footer(run.line()).write(path)?;
     }
     let mut summary = String::new();
     for o in &comparison.outputs {

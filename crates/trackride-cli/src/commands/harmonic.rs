@@ -2,17 +2,16 @@
 //! harmonic input at all wheels, over a list of frequencies (the thesis's Fig 4.18 method).
 
 use super::laws::LawArgs;
-use crate::commands::{Grid, ModelArgs, Number, json, progress};
+use crate::commands::{Grid, ModelArgs, Number, json};
 use crate::fail::{CliError, CliResult};
 use crate::output::{Format, TextTable, print, sig, table_with_run};
-use crate::plot::{Axis, Chart, Series};
-use crate::run_info::RunInfo;
 use serde::Serialize;
 use trackride::model::OutputKind;
 use trackride::model::forces::Contact;
 use trackride::transient::TransientError;
 use trackride::transient::harmonic::HarmonicOptions;
 use trackride::transient::request::{HarmonicRequest, HarmonicRequestError, HarmonicResponse};
+use trackride_report::progress::progress;
 
 /// Options of `trackride harmonic`.
 #[derive(clap::Args)]
@@ -85,7 +84,9 @@ pub fn run(args: &Args) -> CliResult {
         },
         comfort: args.comfort,
     };
-    let run = RunInfo::for_model("harmonic", &args.target, &vehicle.name)
+    let run = args
+        .target
+        .run_info("harmonic", &vehicle.name)
         .with("input", format!("harmonic, amplitude {} m at every wheel, in phase", args.amplitude))
         .with("treatment", laws);
     let bar = progress(args.freqs.0.len() as u64, "harmonic");
@@ -103,23 +104,9 @@ pub fn run(args: &Args) -> CliResult {
         }
     })?;
     if let Some(path) = &args.plot {
-        let series = outputs
-            .iter()
-            .enumerate()
-            .map(|(j, k)| {
-                let points =
-                    response.points.iter().map(|p| (p.frequency_hz, p.amplitude[j] / args.amplitude)).collect();
-                Series::line(format!("{k} ({}/m)", k.unit()), points, j)
-            })
-            .collect();
-        Chart::new(
-            format!("{} Model {}: nonlinear steady state, input {} m", vehicle.name, args.target.model, args.amplitude),
-            Axis::linear("frequency (Hz)"),
-            Axis::linear_from_zero("amplitude per input amplitude"),
-            series,
-        )
-        .with_footer(run.line())
-        .write(path)?;
+        let model = args.target.model.as_str();
+        let chart = trackride_report::charts::harmonic_chart(&vehicle.name, model, &outputs, &response, args.amplitude);
+        chart.with_footer(run.line()).write(path)?;
     }
     match args.format {
         Format::Json => print(&json(&HarmonicJson {

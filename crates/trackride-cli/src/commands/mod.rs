@@ -11,7 +11,6 @@ pub mod transient;
 pub mod vehicle;
 
 use crate::fail::CliError;
-use std::str::FromStr;
 use trackride::model::read_fields::check_read_by;
 use trackride::model::{LinearDamping, LinkageReading, ModelKind};
 use trackride::speed::{Speed, SpeedError};
@@ -176,125 +175,12 @@ pub fn damping_label(d: LinearDamping) -> String {
     }
 }
 
-/// Turns a serialization failure into a CLI failure.
-pub fn json<T: serde::Serialize>(value: &T) -> Result<String, CliError> {
-    serde_json::to_string_pretty(value)
-        .map(|s| s + "\n")
-        .map_err(|e| CliError::Failure(format!("cannot encode JSON: {e}")))
-}
-
-/// A list of values from `start:stop:step` (inclusive of `stop` within round-off, at most a
-/// million points) or `a,b,c`, each finite.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Grid(pub Vec<f64>);
-
-impl FromStr for Grid {
-    type Err = String;
-
-    fn from_str(s: &str) -> Result<Self, String> {
-        let bad = || format!("`{s}` is not a grid start:stop:step or a list a,b,c of numbers");
-        let parts: Vec<&str> = s.split(':').collect();
-        if let [start, stop, step] = parts[..] {
-            let number = |p: &str| p.trim().parse::<f64>().map_err(|_| bad());
-            let (start, stop, step) = (number(start)?, number(stop)?, number(step)?);
-            if !(start.is_finite() && stop.is_finite() && step.is_finite() && step > 0.0 && stop >= start) {
-                return Err(format!("grid `{s}`: need finite start <= stop and step > 0"));
-            }
-            if ((stop - start) / step + 1e-9).floor() as usize + 1 > 1_000_000 {
-                return Err(format!("grid `{s}` has more than a million points"));
-            }
-            return Ok(Grid(trackride::frequency::linear_grid(start, stop, step)));
-        }
-        let values: Vec<f64> =
-            s.split(',').map(|p| p.trim().parse::<f64>().map_err(|_| bad())).collect::<Result<_, _>>()?;
-        match values.iter().find(|v| !v.is_finite()) {
-            Some(v) => Err(format!("`{s}`: {} is not a finite number", trackride::numbers::compact(*v))),
-            None => Ok(Grid(values)),
-        }
-    }
-}
+pub use trackride::grid::Grid;
+pub use trackride_report::json;
 
 /// Parses a [`Grid`] (the value parser of the study commands' grids).
-pub fn parse_grid(s: &str) -> Result<Grid, String> {
+pub fn parse_grid(s: &str) -> Result<Grid, trackride::ParseError> {
     s.parse()
-}
-
-/// A progress bar on stderr (drawn only when stderr is a terminal).
-pub fn progress(len: u64, what: &str) -> indicatif::ProgressBar {
-    let bar = indicatif::ProgressBar::new(len);
-    if let Ok(style) = indicatif::ProgressStyle::with_template("{msg} [{bar:30}] {pos}/{len} eta {eta}") {
-        bar.set_style(style);
-    }
-    bar.set_message(what.to_string());
-    bar
-}
-
-/// Seconds between two progress lines of a long run when stderr is not a terminal; the
-/// environment variable `TRACKRIDE_PROGRESS_INTERVAL_S` changes it (for tests).
-pub const PROGRESS_LINE_INTERVAL_S: f64 = 5.0;
-
-/// Progress of one long integration on stderr: on a terminal the indicatif bar (after the
-/// first second); otherwise a line every [`PROGRESS_LINE_INTERVAL_S`] seconds, e.g.
-/// `transient: t = 2.31 of 6.00 s simulated, 1.2e6 steps, 12 s elapsed` (a run shorter than
-/// that prints none). Feed it the library's [`trackride::transient::integrate::Progress`].
-pub struct RunProgress {
-    what: &'static str,
-    terminal: bool,
-    interval_s: f64,
-    bar: indicatif::ProgressBar,
-    shown: bool,
-    next_line_s: f64,
-}
-
-impl RunProgress {
-    /// Progress of the run called `what` (the line's prefix).
-    pub fn new(what: &'static str) -> Self {
-        use std::io::IsTerminal;
-        let interval_s = std::env::var("TRACKRIDE_PROGRESS_INTERVAL_S")
-            .ok()
-            .and_then(|v| v.parse::<f64>().ok())
-            .filter(|v| v.is_finite() && *v >= 0.0)
-            .unwrap_or(PROGRESS_LINE_INTERVAL_S);
-        let bar = indicatif::ProgressBar::hidden();
-        bar.set_length(1000);
-        RunProgress {
-            what,
-            terminal: std::io::stderr().is_terminal(),
-            interval_s,
-            bar,
-            shown: false,
-            next_line_s: interval_s,
-        }
-    }
-
-    /// Reports `p`.
-    pub fn update(&mut self, p: &trackride::transient::integrate::Progress) {
-        if self.terminal {
-            // Only runs longer than a second get a bar.
-            if !self.shown && p.elapsed_s > 1.0 {
-                self.bar.set_draw_target(indicatif::ProgressDrawTarget::stderr());
-                self.shown = true;
-            }
-            self.bar.set_position((1000.0 * p.time_s / p.end_s.max(f64::MIN_POSITIVE)) as u64);
-        } else if p.elapsed_s >= self.next_line_s {
-            eprintln!(
-                "{}: t = {:.2} of {:.2} s simulated, {} steps, {:.1} s elapsed",
-                self.what,
-                p.time_s,
-                p.end_s,
-                trackride::transient::stiffness::short(p.steps as f64),
-                p.elapsed_s
-            );
-            while self.next_line_s <= p.elapsed_s {
-                self.next_line_s += self.interval_s.max(1e-3);
-            }
-        }
-    }
-
-    /// Clears the bar.
-    pub fn finish(&self) {
-        self.bar.finish_and_clear();
-    }
 }
 
 /// Parses `--set FIELD=VALUE`.
@@ -329,6 +215,12 @@ pub fn parse_linkage_reading(s: &str) -> Result<LinkageReading, String> {
 }
 
 impl ModelArgs {
+    /// What `command` ran on these arguments (the vehicle loaded as `vehicle`), for the outputs.
+    pub fn run_info(&self, command: &str, vehicle: &str) -> trackride_report::run_info::RunInfo {
+        let model = (self.model, self.linkage_reading);
+        trackride_report::run_info::RunInfo::for_model(command, &self.vehicle, vehicle, model, &self.sets)
+    }
+
     /// Loads the vehicle, refuses `--set` overrides of fields the model never reads, applies the
     /// others and prints the vehicle's warnings.
     pub fn load_vehicle(&self) -> Result<Vehicle, CliError> {

@@ -3,11 +3,9 @@
 use crate::commands::{ModelArgs, damping_label, json, parse_damping};
 use crate::fail::CliResult;
 use crate::output::{Format, TextTable, print, sig, table_with_run};
-use crate::plot::{Axis, Chart, Series, Style};
-use crate::run_info::RunInfo;
 use serde::Serialize;
 use trackride::modal::{self, Mode};
-use trackride::model::{LinearDamping, ModelKind};
+use trackride::model::LinearDamping;
 
 /// Options of `trackride modes`.
 #[derive(clap::Args)]
@@ -74,9 +72,9 @@ pub fn run(args: &Args) -> CliResult {
         crate::plot::file_kind(path)?;
     }
     let modes = modal::modes(&crate::commands::linear_model(&model, args.damping)?)?;
-    let run = RunInfo::for_model("modes", &args.target, &vehicle.name).with("damping", damping_label(args.damping));
+    let run = args.target.run_info("modes", &vehicle.name).with("damping", damping_label(args.damping));
     if let Some(path) = &args.plot {
-        mode_chart(&vehicle.name, args.target.model, &model.coordinate_names(), &modes)
+        trackride_report::charts::mode_chart(&vehicle.name, args.target.model, &model.coordinate_names(), &modes)
             .with_footer(run.line())
             .write(path)?;
     }
@@ -114,25 +112,4 @@ pub fn run(args: &Args) -> CliResult {
             print(&table_with_run(args.format, &run, &t))
         }
     }
-}
-
-/// Mode shapes, one series per mode over the coordinates, each scaled to a largest component of 1.
-pub fn mode_chart(vehicle: &str, model: ModelKind, coordinates: &[String], modes: &[Mode]) -> Chart {
-    let series = modes
-        .iter()
-        .enumerate()
-        .map(|(k, m)| {
-            let largest = m.shape.iter().fold(0.0f64, |a, v| a.max(v.abs()));
-            let scale = if largest > 0.0 { 1.0 / largest } else { 1.0 };
-            let points = m.shape.iter().enumerate().map(|(j, v)| ((j + 1) as f64, v * scale)).collect();
-            Series::line(format!("{} {} ({} Hz)", m.index, m.label, sig(m.undamped_hz, 3)), points, k)
-        })
-        .flat_map(|s| [s.clone(), Series { label: String::new(), ..s.styled(Style::Markers) }])
-        .collect();
-    Chart::new(
-        format!("{vehicle} Model {model}: undamped mode shapes"),
-        Axis::categorical("coordinate", coordinates.to_vec()),
-        Axis::linear("mode shape (largest component = 1; m or rad)"),
-        series,
-    )
 }

@@ -4,8 +4,7 @@
 use crate::commands::{Grid, ModelArgs, Number, json};
 use crate::fail::{CliError, CliResult};
 use crate::output::{Format, TextTable, print, sig, table_with_run};
-use crate::plot::{Axis, Chart, Series, Style};
-use crate::run_info::RunInfo;
+use crate::plot::{Axis, Chart, Series};
 use serde::Serialize;
 use std::str::FromStr;
 use trackride::frequency::linearize::LinearizationError;
@@ -14,9 +13,9 @@ use trackride::random_response::request::{
     RandomRequestError, ResponseSpectra, RideAtSpeed, RideReport, RideRequest, SpectraRequest,
 };
 use trackride::random_response::{HARMONIC_AMPLITUDE_M, RandomError, RandomLinearization, RandomOptions};
-use trackride::ride::quality::RideQuality;
 use trackride::speed::Speed;
 use trackride::terrain::spectrum::{NAMES, TerrainSpectrum};
+use trackride_report::run_info::RunInfo;
 
 /// `--linearization`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -244,7 +243,8 @@ impl RandomArgs {
             }
             (c, _) => format!("{c:?}").to_lowercase(),
         };
-        RunInfo::for_model(command, &self.target, vehicle)
+        self.target
+            .run_info(command, vehicle)
             .with("terrain", terrain)
             .with("speed", speeds)
             .with("nonlinearities", format!("{reading} linearization, friction band {} m/s", self.friction_band))
@@ -279,7 +279,9 @@ pub fn run_ride(args: &RandomArgs) -> CliResult {
     let run = args.run_info("ride", &vehicle.name);
     if let Some(path) = &args.plot {
         let what = format!("{} Model {}, {}", vehicle.name, args.target.model, args.terrain);
-        ride_chart(&what, &report.results, args.speeds.is_some()).with_footer(run.line()).write(path)?;
+        trackride_report::charts::ride_chart(&what, &report.results, args.speeds.is_some())
+            .with_footer(run.line())
+            .write(path)?;
     }
     match args.format {
         Format::Json => print(&json(&RideJson {
@@ -428,74 +430,7 @@ pub fn run_psd(args: &RandomArgs) -> CliResult {
 }
 
 fn check_plot(args: &RandomArgs) -> Result<(), CliError> {
-    args.plot.as_deref().map_or(Ok(()), |p| crate::plot::file_kind(p).map(|_| ()))
-}
-
-/// Absorbed power at the driver's seat: against speed (`over_speed`), or per 0.1 Hz bin at the
-/// one speed of `results`.
-pub fn ride_chart(what: &str, results: &[RideAtSpeed], over_speed: bool) -> Chart {
-    let results: Vec<&RideQuality> = results.iter().map(|r| &r.quality).collect();
-    // The band of vertical_w, horizontal_w, total_w and of the per-bin contributions: every bin.
-    let band = results.first().map_or(String::new(), |q| {
-        let (lo, hi) =
-            (q.frequencies_hz.first().copied().unwrap_or(0.0), q.frequencies_hz.last().copied().unwrap_or(0.0));
-        // Bin centres to the millihertz, without padding: "0.1-20 Hz".
-        let hz = |f: f64| (f * 1000.0).round() / 1000.0;
-        format!("{}-{} Hz", hz(lo), hz(hi))
-    });
-    if over_speed {
-        let pick = |f: fn(&RideQuality) -> f64| results.iter().map(|q| (q.speed_kmh, f(q))).collect::<Vec<_>>();
-        let mut lines = vec![
-            Series::line(format!("vertical, {band}"), pick(|q| q.vertical_w), 0),
-            Series::line(format!("fore-aft, {band}"), pick(|q| q.horizontal_w), 1),
-            Series::line(format!("total, {band}"), pick(|q| q.total_w), 2),
-        ];
-        // The total over 0.1–10 Hz (the band of the 6 W criterion), where it was computed.
-        let ten = |q: &RideQuality| q.bands.iter().find(|b| b.low_hz == 0.1 && b.high_hz == 10.0).map(|b| b.total_w);
-        if results.iter().all(|q| ten(q).is_some()) {
-            let points = results.iter().filter_map(|q| Some((q.speed_kmh, ten(q)?))).collect();
-            lines.push(Series::line("total, 0.1-10 Hz", points, 3).styled(Style::Dashed));
-        }
-        let series = lines
-            .into_iter()
-            .flat_map(|s| [s.clone(), Series { label: String::new(), ..s.styled(Style::Markers) }])
-            .collect();
-        return Chart::new(
-            format!("{what}: absorbed power at the driver's seat, {band}"),
-            Axis::linear_from_zero("speed (km/h)"),
-            Axis::linear_from_zero("absorbed power (W)"),
-            series,
-        );
-    }
-    let mut series = Vec::new();
-    if let Some(q) = results.first() {
-        let bins = |v: &[f64]| q.frequencies_hz.iter().copied().zip(v.iter().copied()).collect::<Vec<_>>();
-        series.push(Series::line("vertical", bins(&q.vertical_contributions_w), 0).styled(Style::Bars(0.1)));
-        series.push(Series::line("fore-aft", bins(&q.horizontal_contributions_w), 1).styled(Style::Bars(0.1)));
-    }
-    let speed = results.first().map_or(String::new(), |q| format!(" at {} km/h", q.speed_kmh));
-    Chart::new(
-        format!("{what}{speed}: absorbed power per 0.1 Hz bin, {band}"),
-        Axis::linear_from_zero("frequency (Hz)"),
-        Axis::linear_from_zero("absorbed power (W)"),
-        series,
-    )
-}
-
-/// The roughness PSD of `spectrum` (named `name`), log-log: a curve over the range of
-/// `frequencies` (a factor 3 either side of a single one) and markers at `frequencies` themselves.
-fn spectrum_chart(name: &str, spectrum: &TerrainSpectrum, frequencies: &[f64]) -> Chart {
-    let lo = frequencies.iter().copied().fold(f64::INFINITY, f64::min);
-    let hi = frequencies.iter().copied().fold(0.0_f64, f64::max);
-    let (lo, hi) = if hi > lo { (lo, hi) } else { (lo / 3.0, lo * 3.0) };
-    let curve = trackride::frequency::log_grid(lo, hi, 200).into_iter().map(|w| (w, spectrum.psd(w))).collect();
-    let marks = frequencies.iter().map(|&w| (w, spectrum.psd(w))).collect();
-    Chart::new(
-        format!("Roughness spectrum: {name}"),
-        Axis::log("spatial frequency Ω (cycles/m)"),
-        Axis::log("roughness PSD Φ(Ω) (m³)"),
-        vec![Series::line(name, curve, 0), Series::line("listed frequencies", marks, 1).styled(Style::Markers)],
-    )
+    args.plot.as_deref().map_or(Ok(()), |p| Ok(crate::plot::file_kind(p).map(|_| ())?))
 }
 
 /// `terrain` actions.
@@ -543,7 +478,7 @@ pub fn run_terrain(action: &TerrainAction) -> CliResult {
                 )));
             }
             if let Some(path) = plot {
-                spectrum_chart(name, &s, &frequencies.0).write(path)?;
+                trackride_report::charts::spectrum_chart(name, &s, &frequencies.0).write(path)?;
             }
             let mut t = TextTable::new(&["spatial_frequency_cycles_per_m", "psd_m3"]);
             for f in &frequencies.0 {

@@ -1,23 +1,22 @@
 //! `trackride sweep`, `sweep-merge`, `ride-limit`, `monte-carlo`, `synth`: design studies
 //! and the checks of the random-terrain chain.
 
-use crate::commands::{Grid, ModelArgs, json, parse_grid, progress};
+use crate::commands::{Grid, ModelArgs, json, parse_grid};
 use crate::fail::{CliError, CliResult};
 use crate::output::{Format, TextTable, print, sig, table_with_run, write_atomic};
-use crate::plot::{Axis, Chart, Series, Style};
-use crate::run_info::RunInfo;
-use crate::sweep_file::{Cell, FileFormat, Identity, Kind, Row, SweepTable, column_kinds};
+use crate::sweep_file::{Cell, FileFormat, Identity, Kind, Row, SweepTable};
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 use trackride::frequency::linearize::LinearizationOptions;
 use trackride::model::LinkageReading;
-use trackride::random_response::RandomLinearization;
 use trackride::random_response::RandomOptions;
-use trackride::ride::limit::{DEFAULT_LIMIT_W, LimitWindow, PowerLimit, RideLimit, RoughnessPoint, ride_limit_curve};
-use trackride::ride::monte_carlo::{MonteCarlo, MonteCarloOptions, TimeDomainPower, time_domain_power_monitored};
-use trackride::ride::quality::{RideQuality, ride_quality};
+use trackride::ride::limit::{DEFAULT_LIMIT_W, PowerLimit, ride_limit_curve};
+use trackride::ride::monte_carlo::{MonteCarlo, MonteCarloOptions, time_domain_power_monitored};
+use trackride::ride::quality::ride_quality;
 use trackride::study::sweep::{Design, Metric, Sweep, Variation};
 use trackride::terrain::synthesis::{SynthesisOptions, synthesize};
+use trackride_report::run_info::RunInfo;
+use trackride_report::sweep_writer::{SweepOutput, SweepWriter};
 
 use super::ride::{LinearizationChoice, terrain};
 
@@ -107,68 +106,6 @@ pub struct SweepArgs {
     pub output: SweepOutputArgs,
 }
 
-/// The settings of a sweep's run line: varied fields and design, configurations, terrains,
-/// speeds, metrics, the treatment of the nonlinearities and the bins.
-fn sweep_run(run: RunInfo, sweep: &Sweep) -> RunInfo {
-    let values = |v: &[f64]| {
-        let shown: Vec<String> = v.iter().map(|x| format!("{x}")).collect();
-        if shown.len() <= 12 {
-            shown.join(", ")
-        } else {
-            format!("{}, {}, ..., {} ({} values)", shown[0], shown[1], shown[shown.len() - 1], shown.len())
-        }
-    };
-    let varied: Vec<String> =
-        sweep.variations.iter().map(|v| format!("{}={}:{}:{}", v.field, v.from, v.to, v.count)).collect();
-    let design = match sweep.design {
-        Design::Grid => "grid".to_string(),
-        Design::LatinHypercube { samples, seed } => format!("Latin hypercube, {samples} samples, seed {seed}"),
-    };
-    let mut run =
-        run.with("varied", if varied.is_empty() { "none".into() } else { varied.join(", ") }).with("design", design);
-    if !sweep.configurations.is_empty() {
-        let each: Vec<String> = sweep
-            .configurations
-            .iter()
-            .map(|c| {
-                let set: Vec<String> = c.overrides.iter().map(|o| o.to_string()).collect();
-                format!("{}: {}", c.name, if set.is_empty() { "no overrides".to_string() } else { set.join(", ") })
-            })
-            .collect();
-        run = run.with("configurations", each.join("; "));
-    }
-    let band = sweep.random.elements.friction_band_m_per_s;
-    let reading = match sweep.random.linearization {
-        RandomLinearization::Statistical => format!("statistical linearization, friction band {band} m/s"),
-        RandomLinearization::Harmonic { amplitude_m } => {
-            format!("harmonic linearization, amplitude {amplitude_m} m, friction band {band} m/s")
-        }
-        RandomLinearization::Thesis => format!("thesis linearization (eq 4.59 as printed), friction band {band} m/s"),
-        RandomLinearization::Linear(_) => "linear model, nominal damping (no friction, no bump stops)".to_string(),
-    };
-    let any = |f: fn(&Metric) -> bool| sweep.metrics.iter().any(f);
-    let max_hz = sweep.random.max_hz;
-    let mut treatment = Vec::new();
-    if sweep.metrics.iter().any(|m| m.band_hz(max_hz).is_some() || *m == Metric::IsoVertical) {
-        treatment.push(format!("ride metrics: {reading}"));
-    }
-    if any(|m| matches!(m, Metric::PitchHz | Metric::BounceHz)) {
-        treatment.push("modes: linear model, undamped".to_string());
-    }
-    if any(|m| matches!(m, Metric::BouncePeak | Metric::PitchPeak | Metric::BouncePeakHigh)) {
-        treatment.push("transmissibility peaks: locally linearized, in-phase input".to_string());
-    }
-    if any(|m| matches!(m, Metric::PeakDriverAcc | Metric::DriverVdv)) {
-        treatment.push("obstacle metrics: all nonlinearities, the thesis's laws (20.32 cm semicircle)".to_string());
-    }
-    let metrics: Vec<String> = sweep.metrics.iter().map(|m| m.name()).collect();
-    run.with("terrains", if sweep.terrains.is_empty() { "none".into() } else { sweep.terrains.join(", ") })
-        .with("speeds", format!("{} km/h", values(&sweep.speeds)))
-        .with("metrics", metrics.join(", "))
-        .with("nonlinearities", treatment.join("; "))
-        .with("bins", format!("{} Hz, {}-{max_hz} Hz", sweep.random.step_hz, sweep.random.step_hz))
-}
-
 fn parse_shard(s: Option<&str>) -> Result<(usize, usize), CliError> {
     let Some(s) = s else { return Ok((0, 1)) };
     let parsed =
@@ -224,10 +161,10 @@ pub fn run_sweep(args: &SweepArgs) -> CliResult {
     };
     sweep.check_size(shards, rayon::current_num_threads(), args.output.force)?;
     warn_all(sweep.validate()?);
-    let spec = sweep.fingerprint("sweep", crate::run_info::VERSION, &args.target.sets, LinkageReading::Physical)?;
-    let run = sweep_run(RunInfo::for_model("sweep", &args.target, &vehicle.name), &sweep);
-    let out = Output { path: &args.output.out, resume: args.output.resume.as_deref(), plain: args.output.plain_csv };
-    run_and_write(&sweep, &spec, &run, (shard, shards), out)
+    let spec =
+        sweep.fingerprint("sweep", trackride_report::run_info::VERSION, &args.target.sets, LinkageReading::Physical)?;
+    let run = args.target.run_info("sweep", &vehicle.name).with_sweep(&sweep);
+    run_and_write(&sweep, &spec, &run, (shard, shards), &args.output)
 }
 
 /// Prints each of a sweep's warnings on stderr.
@@ -237,137 +174,27 @@ fn warn_all(warnings: Vec<String>) {
     }
 }
 
-/// Where a sweep writes: `--out`, `--resume`, `--plain-csv`.
-struct Output<'a> {
-    path: &'a std::path::Path,
-    resume: Option<&'a std::path::Path>,
-    plain: bool,
-}
-
-/// Runs shard `(i, n)` of `sweep` (fingerprint `spec`, what was run `run`) and writes its
-/// result file (CSV: first line the case count, shard and fingerprint, second the run line,
-/// last the end line; a plain CSV with them in its sidecar; or Parquet, with them in the
-/// metadata). A CSV is streamed as the cases complete and can be completed after an
-/// interruption with `--resume` (see [`crate::sweep_stream`]); a Parquet file is written at the
-/// end.
-fn run_and_write(
-    sweep: &Sweep,
-    spec: &str,
-    run: &RunInfo,
-    (shard, shards): (usize, usize),
-    Output { path: out, resume, plain }: Output<'_>,
-) -> CliResult {
-    let parquet = out.extension().is_some_and(|e| e.eq_ignore_ascii_case("parquet"));
-    if resume.is_some() && parquet {
-        return Err(bad(format!(
-            "--resume needs a CSV output: {} is written as Parquet at the end only, so an interrupted run keeps nothing to resume",
-            out.display()
-        )));
-    }
-    if plain && parquet {
-        return Err(bad(format!("--plain-csv needs a CSV output, not {}", out.display())));
-    }
-    let format = FileFormat::for_output(out)?;
-    let total = sweep.case_count()?;
+/// Runs shard `(i, n)` of `sweep` (fingerprint `spec`, what was run `run`) into its result file
+/// (see [`trackride_report::sweep_writer`]), after warning of fields no case reads.
+fn run_and_write(sweep: &Sweep, spec: &str, run: &RunInfo, shard: (usize, usize), out: &SweepOutputArgs) -> CliResult {
     warn_all(sweep.check_fields_read()?);
     crate::warn::model_if_built(&sweep.vehicle, sweep.model);
-    let mut names = vec!["case".to_string(), "configuration".to_string()];
-    names.extend(sweep.variations.iter().map(|v| v.field.clone()));
-    names.extend(["terrain".to_string(), "speed_kmh".to_string()]);
-    names.extend(sweep.metrics.iter().map(|m| m.name().to_string()));
-    names.push("error".into());
-    let kinds = column_kinds(&names).ok_or_else(|| CliError::Failure(format!("unexpected sweep columns {names:?}")))?;
-    let identity = Identity { cases: total, shards, shard: shard + 1, spec: spec.to_string() };
-    let columns = names.into_iter().zip(kinds).collect::<Vec<(String, Kind)>>();
-    // Refused before any work: an output that is an input, or not a regular file.
-    if let Some(file) = resume {
-        crate::inputs::register(file);
+    let output = SweepOutput { path: out.out.clone(), resume: out.resume.clone(), plain: out.plain_csv };
+    let writer = SweepWriter::prepare(sweep, spec, run.line(), shard, output)?;
+    if let Some(file) = &out.resume {
+        eprintln!("resuming: {} completed cases kept from {}", writer.resumed_cases(), file.display());
     }
-    crate::inputs::check_file(out)?;
-    crate::output::replaceable(out)?;
-    if plain {
-        crate::sweep_file::check_plain_output(out)?;
-    }
-    let mut form = crate::sweep_stream::CsvForm::new(identity.clone(), run.line(), columns.clone());
-    let resumed = match resume {
-        Some(file) => crate::sweep_stream::read_resume(file, &mut form, (0..total).filter(|i| i % shards == shard))?,
-        None => crate::sweep_stream::Resumed::default(),
-    };
-    if let Some(file) = resume {
-        eprintln!("resuming: {} completed cases kept from {}", resumed.rows, file.display());
-    }
-    let mine = (0..total).filter(|i| i % shards == shard).count();
-    let to_row = |r: &trackride::study::sweep::CaseResult, at: usize| {
-        let mut cells = vec![Cell::Index(r.case.index), Cell::Text(r.case.configuration.clone())];
-        cells.extend(r.case.values.iter().map(|v| Cell::Number(*v)));
-        cells.extend([Cell::Text(r.case.terrain.clone()), Cell::Number(r.case.speed_kmh)]);
-        match &r.outcome {
-            Ok(values) => {
-                // A metric without a value (no peak in its window) is an empty cell.
-                cells.extend(values.iter().map(|v| v.map_or(Cell::Empty, Cell::Number)));
-                cells.push(Cell::Empty);
-            }
-            Err(e) => {
-                cells.extend(sweep.metrics.iter().map(|_| Cell::Empty));
-                cells.push(Cell::Text(e.to_string()));
-            }
-        }
-        Row { at, cells }
-    };
-    let mut stream = match format {
-        FileFormat::Csv | FileFormat::PlainCsv => Some(crate::sweep_stream::Stream::create(out, &form, &resumed)?),
-        FileFormat::Parquet => None,
-    };
-    let bar = progress(mine as u64, "sweep");
-    bar.inc(resumed.rows as u64);
-    let started = std::time::Instant::now();
-    let (mut count, mut failed) = (resumed.rows, resumed.failed);
-    let mut rows = Vec::new();
-    let mut error: Option<CliError> = None;
-    sweep.run_in_order(shard, shards, resumed.rows, &mut |r| {
-        // Lines: identity, run, header, then the rows.
-        let row = to_row(&r, count + 4);
-        failed += usize::from(r.outcome.is_err());
-        count += 1;
-        bar.inc(1);
-        let written = match &mut stream {
-            Some(stream) => form.row(row).and_then(|text| {
-                stream.push(&text).map_err(|e| {
-                    CliError::Failure(format!("cannot write {}: {e}; {}", stream.partial().display(), stream.note()))
-                })
-            }),
-            None => {
-                rows.push(row);
-                Ok(())
-            }
-        };
-        match written {
-            Ok(()) => std::ops::ControlFlow::Continue(()),
-            Err(e) => {
-                error = Some(e);
-                std::ops::ControlFlow::Break(())
-            }
-        }
-    });
-    bar.finish_and_clear();
-    if let Some(e) = error {
-        return Err(e);
-    }
-    let elapsed = started.elapsed().as_secs_f64();
-    match stream {
-        Some(stream) => stream.finish(out, plain)?,
-        None => {
-            let table = SweepTable { identity, columns, rows, source: FileFormat::Csv, run: Some(run.line()) };
-            crate::sweep_file::write(out, &table, format)?;
-        }
-    }
-    let ran = count - resumed.rows;
+    let done = writer.run()?;
     crate::output::note(&format!(
-        "{} of {total} cases (shard {}/{shards}) in {elapsed:.2} s ({:.1} cases/s), {failed} failed; written to {}\n",
-        count,
-        shard + 1,
-        ran as f64 / elapsed.max(1e-9),
-        out.display()
+        "{} of {} cases (shard {}/{}) in {:.2} s ({:.1} cases/s), {} failed; written to {}\n",
+        done.cases,
+        done.total,
+        shard.0 + 1,
+        shard.1,
+        done.elapsed_s,
+        done.ran as f64 / done.elapsed_s.max(1e-9),
+        done.failed,
+        out.out.display()
     ))
 }
 
@@ -402,20 +229,12 @@ pub fn run_study(args: &StudyArgs) -> CliResult {
     warn_all(sweep.validate().map_err(|e| bad(format!("{file}: {e}")))?);
     // The fingerprint covers what the study file and the files it names say, not their text:
     // the vehicle's description, the terrains' spectra, every option.
-    let spec = sweep.fingerprint("sweep-study", crate::run_info::VERSION, &[], LinkageReading::Physical)?;
-    let run = RunInfo {
-        trackride: crate::run_info::VERSION,
-        command: "sweep-study".into(),
-        vehicle: sweep.vehicle.name.clone(),
-        vehicle_source: crate::run_info::vehicle_source(&study.vehicle),
-        model: Some(sweep.model.to_string()),
-        linkage_reading: sweep.model.linkage().then(|| LinkageReading::Physical.to_string()),
-        overrides: Vec::new(),
-        settings: vec![("study".into(), format!("{file} ({})", study.name))],
-    };
-    let run = sweep_run(run, &sweep);
-    let out = Output { path: &args.output.out, resume: args.output.resume.as_deref(), plain: args.output.plain_csv };
-    run_and_write(&sweep, &spec, &run, (shard, shards), out)
+    let spec = sweep.fingerprint("sweep-study", trackride_report::run_info::VERSION, &[], LinkageReading::Physical)?;
+    let model = (sweep.model, LinkageReading::Physical);
+    let run = RunInfo::for_model("sweep-study", &study.vehicle, &sweep.vehicle.name, model, &[])
+        .with("study", format!("{file} ({})", study.name))
+        .with_sweep(&sweep);
+    run_and_write(&sweep, &spec, &run, (shard, shards), &args.output)
 }
 
 /// Options of `trackride sweep-merge`.
@@ -520,7 +339,7 @@ pub struct LimitArgs {
     pub band: (f64, f64),
     /// Speeds of the sweep that brackets the crossings, km/h (a window over the limit narrower
     /// than their spacing can be missed).
-    #[arg(long, default_value = DEFAULT_LIMIT_SPEEDS, allow_hyphen_values = true, value_parser = parse_grid)]
+    #[arg(long, default_value = trackride::ride::limit::DEFAULT_SPEEDS_KMH, allow_hyphen_values = true, value_parser = parse_grid)]
     pub speeds: Grid,
     /// Factors on the roughness coefficient (the ride-limited-speed curve against roughness).
     #[arg(long, default_value = "1", allow_hyphen_values = true, value_parser = parse_grid)]
@@ -541,50 +360,9 @@ pub struct LimitArgs {
     pub plot: Option<PathBuf>,
 }
 
-/// The speed sweep of `ride-limit` by default, km/h (start:stop:step).
-pub const DEFAULT_LIMIT_SPEEDS: &str = "2:60:2";
-
-/// The speed windows of `limit` over the limit, km/h, as text: `from to to` each, `;` between
-/// them; `<=` marks a window already open at the lowest speed of the sweep, `>=` one still open
-/// at the highest; `-` for none.
-pub fn windows_text(limit: &RideLimit) -> String {
-    let one = |w: &LimitWindow| {
-        let from = if w.from_lowest { format!("<={:.2}", w.from_kmh) } else { format!("{:.2}", w.from_kmh) };
-        let to = if w.to_highest { format!(">={:.2}", w.to_kmh) } else { format!("{:.2}", w.to_kmh) };
-        format!("{from} to {to}")
-    };
-    if limit.windows.is_empty() { "-".into() } else { limit.windows.iter().map(one).collect::<Vec<_>>().join("; ") }
-}
-
-/// One sentence on `limit` against `limit_w` (W): where the limit is first reached (or that it
-/// is not reached up to the highest speed of the sweep, or already exceeded at its lowest), and
-/// where the power falls back below it.
-pub fn limit_note(limit: &RideLimit, limit_w: f64) -> String {
-    // Sweep speeds as given (2, 60), not padded.
-    let speed = |v: f64| format!("{v}");
-    let highest = speed(limit.sweep.last().map_or(f64::NAN, |p| p.0));
-    let Some(first) = limit.windows.first() else {
-        return format!("{limit_w} W not reached up to {highest} km/h");
-    };
-    let start = if limit.above_at_lowest {
-        format!("above {limit_w} W already at {} km/h", speed(first.from_kmh))
-    } else {
-        format!("reaches {limit_w} W at {:.2} km/h", first.from_kmh)
-    };
-    let gaps: Vec<String> =
-        limit.windows.windows(2).map(|w| format!("{:.2} to {:.2}", w[0].to_kmh, w[1].from_kmh)).collect();
-    let rest = if !gaps.is_empty() {
-        format!(
-            "above it in {} speed windows, back below it from {} km/h",
-            limit.windows.len(),
-            gaps.join(" and from ")
-        )
-    } else if first.to_highest {
-        format!("above it up to {highest} km/h")
-    } else {
-        format!("back below it from {:.2} km/h up to {highest} km/h", first.to_kmh)
-    };
-    format!("{start}; {rest}")
+/// The names a figure's title gives.
+fn labels<'a>(model: &'a str, terrain: &'a str, vehicle: &'a str) -> trackride_report::charts::Labels<'a> {
+    trackride_report::charts::Labels { vehicle, model, terrain }
 }
 
 /// Runs `ride-limit`.
@@ -625,7 +403,9 @@ pub fn run_limit(args: &LimitArgs) -> CliResult {
         &speeds,
         &args.roughness_scales.0,
     )?;
-    let run = RunInfo::for_model("ride-limit", &args.target, &vehicle.name)
+    let run = args
+        .target
+        .run_info("ride-limit", &vehicle.name)
         .with("terrain", &args.terrain)
         .with("roughness scales", args.roughness_scales.0.iter().map(|s| sig(*s, 3)).collect::<Vec<_>>().join(", "))
         .with("speeds", format!("{} km/h", args.speeds.0.iter().map(|v| sig(*v, 4)).collect::<Vec<_>>().join(", ")))
@@ -641,7 +421,7 @@ pub fn run_limit(args: &LimitArgs) -> CliResult {
                     let mut v = serde_json::to_value(p).map_err(|e| CliError::Failure(e.to_string()))?;
                     let highest = p.limit.sweep.last().map(|s| s.0).filter(|_| p.limit.windows.is_empty());
                     v["not_reached_up_to_kmh"] = serde_json::json!(highest);
-                    v["note"] = serde_json::json!(limit_note(&p.limit, args.limit_w));
+                    v["note"] = serde_json::json!(p.limit.note(args.limit_w));
                     Ok(v)
                 })
                 .collect::<Result<_, CliError>>()?;
@@ -662,8 +442,8 @@ pub fn run_limit(args: &LimitArgs) -> CliResult {
                     sig(p.scale, 3),
                     sig(p.rms_elevation_m, 4),
                     p.limit.speed_kmh.map_or("-".into(), |v| format!("{v:.2}")),
-                    windows_text(&p.limit),
-                    limit_note(&p.limit, args.limit_w),
+                    p.limit.windows_text(),
+                    p.limit.note(args.limit_w),
                 ]);
             }
             print(&table_with_run(args.format, &run, &t))
@@ -672,93 +452,16 @@ pub fn run_limit(args: &LimitArgs) -> CliResult {
     printed?;
     // The plot after the table: a roughness range without any crossing still prints its table.
     match &args.plot {
-        Some(path) => limit_chart(&curve, args, &vehicle.name)?.with_footer(run.line()).write(path),
+        Some(path) => Ok(trackride_report::charts::limit_chart(
+            &curve,
+            &labels(args.target.model.as_str(), &args.terrain, &vehicle.name),
+            args.band,
+            args.limit_w,
+        )?
+        .with_footer(run.line())
+        .write(path)?),
         None => Ok(()),
     }
-}
-
-/// The `ride-limit` plot: for one roughness, the swept total absorbed power against speed, the
-/// limit (dashed), every speed window over it (a segment on the limit line) and the first
-/// crossing; for several, the ride-limited speed against rms elevation with the other window
-/// edges as markers (roughnesses without a crossing inside the sweep left out: over the limit
-/// already at its lowest speed, or below it at every speed).
-fn limit_chart(curve: &[RoughnessPoint], args: &LimitArgs, vehicle: &str) -> Result<Chart, CliError> {
-    let model = args.target.model.as_str();
-    let band = format!("{}-{} Hz", args.band.0, args.band.1);
-    let terrain = |p: &RoughnessPoint| {
-        if p.scale == 1.0 { args.terrain.clone() } else { format!("{} × {}", args.terrain, p.scale) }
-    };
-    if let [point] = curve {
-        let sweep = &point.limit.sweep;
-        let speeds = || sweep.iter().map(|p| p.0);
-        let (lo, hi) = (speeds().fold(f64::INFINITY, f64::min), speeds().fold(0.0_f64, f64::max));
-        let mut series = vec![
-            Series::line(format!("total absorbed power, {band}"), sweep.clone(), 0),
-            Series::line(format!("limit {} W", args.limit_w), vec![(lo, args.limit_w), (hi, args.limit_w)], 1)
-                .styled(Style::Dashed),
-        ];
-        // Each window over the limit as a segment on the limit line, its ends marked.
-        for (k, w) in point.limit.windows.iter().enumerate() {
-            let n = point.limit.windows.len();
-            let label = if k == 0 {
-                format!("at or above the limit ({n} speed window{})", if n == 1 { "" } else { "s" })
-            } else {
-                String::new()
-            };
-            let ends = vec![(w.from_kmh, args.limit_w), (w.to_kmh, args.limit_w)];
-            series.push(Series::line(label, ends.clone(), 3));
-            series.push(Series::line(String::new(), ends, 3).styled(Style::Markers));
-        }
-        if let Some(v) = point.limit.speed_kmh {
-            series.push(
-                Series::line(format!("ride-limited {v:.1} km/h"), vec![(v, args.limit_w)], 2).styled(Style::Markers),
-            );
-        }
-        return Ok(Chart::new(
-            format!("{vehicle}, Model {model}, {}: absorbed power against speed", terrain(point)),
-            Axis::linear_from_zero("speed (km/h)"),
-            Axis::linear_from_zero("total absorbed power (W)"),
-            series,
-        ));
-    }
-    let mut points: Vec<(f64, f64)> = curve
-        .iter()
-        .filter(|p| !p.limit.above_at_lowest)
-        .filter_map(|p| Some((100.0 * p.rms_elevation_m, p.limit.speed_kmh?)))
-        .collect();
-    if points.is_empty() {
-        return Err(bad(
-            "--plot: no roughness scale has a ride-limited speed inside the speed sweep (see the table); widen --speeds or change --roughness-scales",
-        ));
-    }
-    points.sort_by(|a, b| a.0.total_cmp(&b.0));
-    let line = Series::line("ride-limited speed", points.clone(), 0);
-    let mut series = vec![line, Series::line("computed points", points, 0).styled(Style::Markers)];
-    // The other edges of the windows over the limit: where the power falls back below it, and
-    // where it reaches it again.
-    let edges = |pick: fn(&[LimitWindow]) -> Vec<f64>| -> Vec<(f64, f64)> {
-        let mut e: Vec<(f64, f64)> = curve
-            .iter()
-            .filter(|p| !p.limit.above_at_lowest)
-            .flat_map(|p| pick(&p.limit.windows).into_iter().map(move |v| (100.0 * p.rms_elevation_m, v)))
-            .collect();
-        e.sort_by(|a, b| a.0.total_cmp(&b.0));
-        e
-    };
-    let below = edges(|ws| ws.iter().filter(|w| !w.to_highest).map(|w| w.to_kmh).collect());
-    let again = edges(|ws| ws.iter().skip(1).map(|w| w.from_kmh).collect());
-    if !below.is_empty() {
-        series.push(Series::line("back below the limit", below, 1).styled(Style::Markers));
-    }
-    if !again.is_empty() {
-        series.push(Series::line("over the limit again", again, 3).styled(Style::Markers));
-    }
-    Ok(Chart::new(
-        format!("{vehicle}, Model {model}, scaled {}: ride-limited speed ({} W, {band})", args.terrain, args.limit_w),
-        Axis::linear("rms elevation, 0.05-5 cycles/m (cm)"),
-        Axis::linear_from_zero("ride-limited speed (km/h)"),
-        series,
-    ))
 }
 
 /// Options of `trackride monte-carlo`.
@@ -817,11 +520,13 @@ pub fn run_monte_carlo(args: &MonteCarloArgs) -> CliResult {
     let base = random_options(LinearizationChoice::Statistical, None)?;
     super::ride::check_coverage(&args.terrain, &spectrum, &[args.speed_kmh], &base)?;
     // A bar on a terminal, periodic lines otherwise (see `RunProgress`).
-    let mut shown = super::RunProgress::new("monte-carlo");
+    let mut shown = trackride_report::progress::RunProgress::new("monte-carlo");
     let td = time_domain_power_monitored(&model, &spectrum, args.speed_kmh, &base, &options, &mut |p| shown.update(p));
     shown.finish();
     let td = td.map_err(failure)?;
-    let run = RunInfo::for_model("monte-carlo", &args.target, &vehicle.name)
+    let run = args
+        .target
+        .run_info("monte-carlo", &vehicle.name)
         .with("terrain", &args.terrain)
         .with("speed", format!("{} km/h", args.speed_kmh))
         .with("synthesized profile", format!("{} m, seed {}", args.length, args.seed))
@@ -831,7 +536,15 @@ pub fn run_monte_carlo(args: &MonteCarloArgs) -> CliResult {
         let o = random_options(choice, None)?;
         let fd = ride_quality(&model, &spectrum, args.speed_kmh, &o, &[(0.1, base.max_hz)]).map_err(failure)?;
         if let (Some(path), LinearizationChoice::Statistical) = (&args.plot, choice) {
-            density_chart(&fd, &td, args, &vehicle.name, o.step_hz).with_footer(run.line()).write(path)?;
+            trackride_report::charts::density_chart(
+                &fd,
+                &td,
+                &labels(args.target.model.as_str(), &args.terrain, &vehicle.name),
+                args.speed_kmh,
+                o.step_hz,
+            )
+            .with_footer(run.line())
+            .write(path)?;
         }
         let r = MonteCarlo::combine(&fd, &td);
         rows.push((format!("{choice:?}").to_lowercase(), r));
@@ -868,31 +581,6 @@ pub fn run_monte_carlo(args: &MonteCarloArgs) -> CliResult {
             print(&table_with_run(args.format, &run, &t))
         }
     }
-}
-
-/// The `monte-carlo` plot: absorbed-power density against frequency, vertical and fore-aft,
-/// from the time domain's Welch spectra (solid) and, drawn over them, the frequency domain's
-/// bins (dashed, in other colours).
-fn density_chart(fd: &RideQuality, td: &TimeDomainPower, args: &MonteCarloArgs, vehicle: &str, bin_hz: f64) -> Chart {
-    let d = &td.density;
-    let welch = |v: &[f64]| d.frequencies_hz.iter().copied().zip(v.iter().copied()).collect();
-    let bins = |v: &[f64]| fd.frequencies_hz.iter().zip(v).map(|(f, w)| (*f, w / bin_hz)).collect();
-    Chart::new(
-        format!(
-            "{vehicle}, Model {}, {} at {} km/h: where the power is",
-            args.target.model.as_str(),
-            args.terrain,
-            args.speed_kmh
-        ),
-        Axis::linear("frequency (Hz)"),
-        Axis::log("absorbed power density (W/Hz)"),
-        vec![
-            Series::line("vertical, time domain", welch(&d.vertical_w_per_hz), 0),
-            Series::line("fore-aft, time domain", welch(&d.horizontal_w_per_hz), 1),
-            Series::line("vertical, statistical", bins(&fd.vertical_contributions_w), 2).styled(Style::Dashed),
-            Series::line("fore-aft, statistical", bins(&fd.horizontal_contributions_w), 3).styled(Style::Dashed),
-        ],
-    )
 }
 
 /// Options of `trackride terrain synth`.
@@ -939,7 +627,7 @@ pub fn run_synth(args: &SynthArgs) -> CliResult {
             .map_err(|e| bad(e.to_string()))?;
     let mut text = format!(
         "# trackride {} terrain synth: from {} (seed {}), length {} m, spacing {} m, band {:.4}-{:.4} cycles/m, variance {:.6e} m^2\ndistance_m,height_m\n",
-        crate::run_info::VERSION,
+        trackride_report::run_info::VERSION,
         args.terrain,
         args.seed,
         args.length,

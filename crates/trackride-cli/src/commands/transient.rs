@@ -1,11 +1,9 @@
 //! `trackride transient`: nonlinear time-domain run over an obstacle or a profile.
 
 use super::laws::LawArgs;
-use crate::commands::{ModelArgs, Number, RunProgress, json};
+use crate::commands::{ModelArgs, Number, json};
 use crate::fail::{CliError, CliResult};
 use crate::output::{TextTable, print, sig, write_atomic};
-use crate::plot::{Axis, Chart, Series};
-use crate::run_info::RunInfo;
 use serde::Serialize;
 use std::path::PathBuf;
 use trackride::model::forces::Contact;
@@ -17,7 +15,9 @@ use trackride::transient::request::{
     DEFAULT_MAX_SAMPLES, DriverSeat, DurationSource, TransientReport, TransientRequest, TransientRequestError,
 };
 use trackride::transient::stiffness::{count, short};
-use trackride::transient::{ChannelSummary, MAX_SAMPLES, TransientOptions, TransientResult};
+use trackride::transient::{ChannelSummary, MAX_SAMPLES, TransientOptions};
+use trackride_report::progress::RunProgress;
+use trackride_report::run_info::RunInfo;
 
 /// `--obstacle`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -262,7 +262,7 @@ pub fn run(args: &Args) -> CliResult {
     out.commit()?;
     if let Some(path) = &args.plot {
         let title = format!("{} Model {}, {} km/h", vehicle.name, args.target.model, args.speed_kmh);
-        acceleration_chart(&title, &report.record).with_footer(run.line()).write(path)?;
+        trackride_report::charts::acceleration_chart(&title, &report.record).with_footer(run.line()).write(path)?;
     }
     print(&format!("{}\n{}{}", run.line(), key_table(&report.channels).to_text(), seat_text(&seat)))
 }
@@ -281,7 +281,8 @@ fn run_info(args: &Args, vehicle: &str, options: &TransientOptions) -> RunInfo {
         Method::Rk4 { dt } => format!("RK4, dt {dt} s"),
         Method::Adaptive { rtol, atol, .. } => format!("adaptive Dormand-Prince 5(4), rtol {rtol:e}, atol {atol:e}"),
     };
-    RunInfo::for_model("transient", &args.target, vehicle)
+    args.target
+        .run_info("transient", vehicle)
         .with("excitation", excitation)
         .with("speed", format!("{} km/h", args.speed_kmh))
         .with("treatment", options.laws)
@@ -314,20 +315,6 @@ fn seat_text(seat: &DriverSeat) -> String {
             )
         }
     }
-}
-
-/// The driver's vertical acceleration and the hull c.g. bounce acceleration against time.
-pub fn acceleration_chart(title: &str, result: &TransientResult) -> Chart {
-    let series = [("driver_vertical_acc_m_s2", "driver vertical"), ("y_h_acc_m_s2", "hull c.g. bounce")]
-        .iter()
-        .enumerate()
-        .filter_map(|(k, (name, label))| {
-            result
-                .channel(name)
-                .map(|c| Series::line(*label, result.time.iter().copied().zip(c.values.iter().copied()).collect(), k))
-        })
-        .collect();
-    Chart::new(title, Axis::linear("time (s)"), Axis::linear("acceleration (m/s², positive down)"), series)
 }
 
 /// The channels the run asked for as CSV: time, then one column per channel.

@@ -13,6 +13,10 @@ use serde::Serialize;
 /// The customary absorbed-power limit for ride-limited speed, W.
 pub const DEFAULT_LIMIT_W: f64 = 6.0;
 
+/// The speed sweep of a ride-limit study by default, km/h, as a [`crate::grid::Grid`]
+/// (start:stop:step).
+pub const DEFAULT_SPEEDS_KMH: &str = "2:60:2";
+
 /// The band of the ride-limit criterion by default, Hz: the thesis assesses ride quality by the
 /// total absorbed power over 0.1–10 Hz (§5.4).
 pub const DEFAULT_BAND_HZ: (f64, f64) = (0.1, 10.0);
@@ -80,6 +84,51 @@ pub struct RideLimit {
     pub windows: Vec<LimitWindow>,
     /// The sweep: (speed km/h, total absorbed power W).
     pub sweep: Vec<(f64, f64)>,
+}
+
+impl RideLimit {
+    /// The speed windows over the limit, km/h, as text: `from to to` each, `;` between
+    /// them; `<=` marks a window already open at the lowest speed of the sweep, `>=` one still open
+    /// at the highest; `-` for none.
+    pub fn windows_text(&self) -> String {
+        let one = |w: &LimitWindow| {
+            let from = if w.from_lowest { format!("<={:.2}", w.from_kmh) } else { format!("{:.2}", w.from_kmh) };
+            let to = if w.to_highest { format!(">={:.2}", w.to_kmh) } else { format!("{:.2}", w.to_kmh) };
+            format!("{from} to {to}")
+        };
+        if self.windows.is_empty() { "-".into() } else { self.windows.iter().map(one).collect::<Vec<_>>().join("; ") }
+    }
+
+    /// One sentence on this limit against `limit_w` (W): where the limit is first reached (or that it
+    /// is not reached up to the highest speed of the sweep, or already exceeded at its lowest), and
+    /// where the power falls back below it.
+    pub fn note(&self, limit_w: f64) -> String {
+        // Sweep speeds as given (2, 60), not padded.
+        let speed = |v: f64| format!("{v}");
+        let highest = speed(self.sweep.last().map_or(f64::NAN, |p| p.0));
+        let Some(first) = self.windows.first() else {
+            return format!("{limit_w} W not reached up to {highest} km/h");
+        };
+        let start = if self.above_at_lowest {
+            format!("above {limit_w} W already at {} km/h", speed(first.from_kmh))
+        } else {
+            format!("reaches {limit_w} W at {:.2} km/h", first.from_kmh)
+        };
+        let gaps: Vec<String> =
+            self.windows.windows(2).map(|w| format!("{:.2} to {:.2}", w[0].to_kmh, w[1].from_kmh)).collect();
+        let rest = if !gaps.is_empty() {
+            format!(
+                "above it in {} speed windows, back below it from {} km/h",
+                self.windows.len(),
+                gaps.join(" and from ")
+            )
+        } else if first.to_highest {
+            format!("above it up to {highest} km/h")
+        } else {
+            format!("back below it from {:.2} km/h up to {highest} km/h", first.to_kmh)
+        };
+        format!("{start}; {rest}")
+    }
 }
 
 /// The speed windows in which a power reaches `limit_w` (W), from `sweep`, sampled

@@ -16,7 +16,7 @@
 //! input of the run or holds one, the current directory (or one holding it), a symbolic link or
 //! a file.
 
-use crate::fail::CliError;
+use crate::Error;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -56,8 +56,8 @@ pub fn sha256_file(path: &Path) -> std::io::Result<String> {
     Ok(hasher.finalize().iter().map(|b| format!("{b:02x}")).collect())
 }
 
-fn bad(m: String) -> CliError {
-    CliError::BadInput(m)
+fn bad(m: String) -> Error {
+    Error::Refused(m)
 }
 
 /// The files under `dir` (not following links), as (`/`-separated relative path, path,
@@ -75,7 +75,7 @@ fn files_under(dir: &Path) -> Vec<(String, PathBuf, std::fs::Metadata)> {
 
 /// Checks that the existing `place` (shown as `shown`) may be replaced (see the module
 /// documentation); returns its permissions when it exists.
-fn check_replaceable(place: &Path, shown: &Path) -> Result<Option<std::fs::Permissions>, CliError> {
+fn check_replaceable(place: &Path, shown: &Path) -> Result<Option<std::fs::Permissions>, Error> {
     let Ok(meta) = std::fs::symlink_metadata(place) else { return Ok(None) };
     let shown = shown.display();
     if meta.file_type().is_symlink() {
@@ -154,10 +154,10 @@ pub struct OutputDir {
 impl OutputDir {
     /// Checks that `target` may be written (refusals exit with 2) and makes the temporary
     /// directory to write into (its parents are created).
-    pub fn begin(target: &Path) -> Result<OutputDir, CliError> {
+    pub fn begin(target: &Path) -> Result<OutputDir, Error> {
         let shown = target.to_path_buf();
         crate::inputs::check_dir(target)?;
-        let fail = |e: std::io::Error, what: &Path| CliError::Failure(format!("cannot create {}: {e}", what.display()));
+        let fail = |e: std::io::Error, what: &Path| Error::Failed(format!("cannot create {}: {e}", what.display()));
         let place = if std::fs::symlink_metadata(target).is_ok_and(|m| !m.file_type().is_symlink()) {
             target.canonicalize().map_err(|e| fail(e, target))?
         } else {
@@ -192,24 +192,24 @@ impl OutputDir {
     }
 
     /// Writes the manifest and swaps the directory in (see the module documentation).
-    pub fn commit(mut self) -> Result<(), CliError> {
+    pub fn commit(mut self) -> Result<(), Error> {
         let shown = self.shown.clone();
         let failure = move |e: std::io::Error, what: &str| {
-            CliError::Failure(format!("cannot write {} ({what}): {e}", shown.display()))
+            Error::Failed(format!("cannot write {} ({what}): {e}", shown.display()))
         };
         let files = files_under(&self.tmp)
             .into_iter()
             .map(|(path, full, meta)| {
                 Ok(ManifestFile { path, size: meta.len(), sha256: sha256_file(&full).map_err(|e| failure(e, "hash"))? })
             })
-            .collect::<Result<Vec<_>, CliError>>()?;
+            .collect::<Result<Vec<_>, Error>>()?;
         let manifest = Manifest {
             trackride_manifest: 1,
             trackride_version: env!("CARGO_PKG_VERSION").to_string(),
             command_line: std::env::args_os().map(|a| a.to_string_lossy().into_owned()).collect(),
             files,
         };
-        let text = crate::commands::json(&manifest)?;
+        let text = crate::json(&manifest)?;
         let written = std::fs::File::create(self.tmp.join(MANIFEST)).and_then(|mut f| {
             std::io::Write::write_all(&mut f, text.as_bytes())?;
             f.sync_all()
@@ -252,7 +252,7 @@ impl OutputDir {
 }
 
 /// Makes the renames in the parent of `place` durable.
-fn finish(place: &Path) -> Result<(), CliError> {
+fn finish(place: &Path) -> Result<(), Error> {
     if let Some(parent) = place.parent() {
         sync_dir(parent);
     }

@@ -3,7 +3,7 @@
 //! output file that is an input (the same path after resolving links, or the same device and
 //! inode: a hard link), or an output directory that is one or holds one, is refused (exit 2).
 
-use crate::fail::CliError;
+use crate::Error;
 use std::os::unix::fs::MetadataExt;
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
@@ -40,11 +40,11 @@ pub fn register_name(name: &str) {
 }
 
 /// Refuses to write the file `target` if it is an input of the run.
-pub fn check_file(target: &Path) -> Result<(), CliError> {
+pub fn check_file(target: &Path) -> Result<(), Error> {
     let (Ok(meta), Ok(canonical)) = (std::fs::metadata(target), target.canonicalize()) else { return Ok(()) };
     let id = (meta.dev(), meta.ino());
     match inputs().iter().find(|i| i.canonical == canonical || i.id == id) {
-        Some(input) => Err(CliError::BadInput(format!(
+        Some(input) => Err(Error::Refused(format!(
             "refusing to write {}: it is the input {}{}; choose another output path",
             target.display(),
             input.shown.display(),
@@ -56,7 +56,7 @@ pub fn check_file(target: &Path) -> Result<(), CliError> {
 
 /// Refuses to replace the directory `dir` if it is an input of the run or holds one (the
 /// replacement removes what it holds).
-pub fn check_dir(dir: &Path) -> Result<(), CliError> {
+pub fn check_dir(dir: &Path) -> Result<(), Error> {
     let Ok(meta) = std::fs::symlink_metadata(dir) else { return Ok(()) };
     if !meta.is_dir() {
         return check_file(dir);
@@ -76,7 +76,7 @@ pub fn check_dir(dir: &Path) -> Result<(), CliError> {
     };
     for input in inputs().iter() {
         if let Some(how) = held(input) {
-            return Err(CliError::BadInput(format!(
+            return Err(Error::Refused(format!(
                 "refusing to replace the directory {}: it holds the input {}{how}, which the run would remove; choose another output directory",
                 dir.display(),
                 input.shown.display()

@@ -7,7 +7,7 @@
 //! labelled series (lines, dashed lines, markers or bars); the legend sits to the right of the
 //! plotting area, so it never hides a curve.
 
-use crate::fail::CliError;
+use crate::Error;
 use crate::output::{write_atomic, write_atomic_bytes};
 use plotters::coord::Shift;
 use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
@@ -174,23 +174,23 @@ pub enum FileKind {
 }
 
 /// The format for a `--plot` path: `.png` or `.svg`, else bad input. Called before any work.
-pub fn file_kind(path: &Path) -> Result<FileKind, CliError> {
+pub fn file_kind(path: &Path) -> Result<FileKind, Error> {
     match path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase).as_deref() {
         Some("png") => Ok(FileKind::Png),
         Some("svg") => Ok(FileKind::Svg),
-        _ => Err(CliError::BadInput(format!("--plot {}: the file name must end in .png or .svg", path.display()))),
+        _ => Err(Error::Refused(format!("--plot {}: the file name must end in .png or .svg", path.display()))),
     }
 }
 
-fn register_font() -> Result<(), CliError> {
+fn register_font() -> Result<(), Error> {
     static REGISTERED: OnceLock<bool> = OnceLock::new();
     let ok =
         *REGISTERED.get_or_init(|| plotters::style::register_font("sans-serif", FontStyle::Normal, FONT_BYTES).is_ok());
-    if ok { Ok(()) } else { Err(CliError::Failure("the embedded font could not be loaded".into())) }
+    if ok { Ok(()) } else { Err(Error::Failed("the embedded font could not be loaded".into())) }
 }
 
-fn failure(e: impl std::fmt::Display) -> CliError {
-    CliError::Failure(format!("cannot draw the chart: {e}"))
+fn failure(e: impl std::fmt::Display) -> Error {
+    Error::Failed(format!("cannot draw the chart: {e}"))
 }
 
 impl Chart {
@@ -230,7 +230,7 @@ impl Chart {
     }
 
     /// The chart as an SVG document of 800×500.
-    pub fn to_svg(&self) -> Result<String, CliError> {
+    pub fn to_svg(&self) -> Result<String, Error> {
         register_font()?;
         let mut text = String::new();
         {
@@ -242,7 +242,7 @@ impl Chart {
     }
 
     /// The chart as PNG bytes, 800×500.
-    pub fn to_png(&self) -> Result<Vec<u8>, CliError> {
+    pub fn to_png(&self) -> Result<Vec<u8>, Error> {
         register_font()?;
         let mut pixels = vec![0u8; (WIDTH * HEIGHT * 3) as usize];
         {
@@ -257,7 +257,7 @@ impl Chart {
     }
 
     /// Writes the chart to `path`, PNG or SVG by its extension (atomically).
-    pub fn write(&self, path: &Path) -> Result<(), CliError> {
+    pub fn write(&self, path: &Path) -> Result<(), Error> {
         match file_kind(path)? {
             FileKind::Png => write_atomic_bytes(path, &self.to_png()?),
             FileKind::Svg => write_atomic(path, &self.to_svg()?),
@@ -265,7 +265,7 @@ impl Chart {
     }
 
     /// The footer line, shrunk to fit the width.
-    fn draw_footer<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>, text: &str) -> Result<(), CliError> {
+    fn draw_footer<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>, text: &str) -> Result<(), Error> {
         let mut size = 12.0;
         loop {
             let style = TextStyle::from(("sans-serif", size).into_font()).color(&RGBColor(90, 90, 90));
@@ -286,7 +286,7 @@ impl Chart {
             .collect()
     }
 
-    fn render<DB: DrawingBackend>(&self, whole: &DrawingArea<DB, Shift>) -> Result<(), CliError> {
+    fn render<DB: DrawingBackend>(&self, whole: &DrawingArea<DB, Shift>) -> Result<(), Error> {
         whole.fill(&WHITE).map_err(failure)?;
         let (root, footer_area) = match &self.footer {
             Some(_) => whole.split_vertically(HEIGHT - FOOTER_HEIGHT),
@@ -333,7 +333,7 @@ impl Chart {
         Ok(())
     }
 
-    fn draw<DB, X, Y>(&self, area: &DrawingArea<DB, Shift>, x: X, y: Y, y_bottom: f64) -> Result<(), CliError>
+    fn draw<DB, X, Y>(&self, area: &DrawingArea<DB, Shift>, x: X, y: Y, y_bottom: f64) -> Result<(), Error>
     where
         DB: DrawingBackend,
         X: AsRangedCoord<Value = f64>,
@@ -449,7 +449,7 @@ impl Chart {
         Ok(())
     }
 
-    fn legend<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>, style: &TextStyle) -> Result<(), CliError> {
+    fn legend<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>, style: &TextStyle) -> Result<(), Error> {
         let top = 50;
         let step = 22;
         for (k, s) in self.series.iter().filter(|s| !s.label.is_empty()).enumerate() {

@@ -11,7 +11,7 @@
 //! `trackride ride-limit`, so that they are what those commands print.
 
 use super::{ABSORBED_POWER_ID, Placed, Section, VEHICLES, failure, models_for, pct};
-use crate::fail::CliError;
+use crate::Error;
 use crate::html::Figure;
 use crate::output::{TextTable, sig};
 use crate::plot::{Axis, BarSeries, Chart, Series, Style};
@@ -38,8 +38,11 @@ const SPEEDS_KMH: [f64; 8] = [5.0, 10.0, 15.0, 20.0, 25.0, 30.0, 35.0, 40.0];
 
 /// The speed sweep of the ride-limited speed, km/h: that of `trackride ride-limit` by default,
 /// so that the report's speeds and windows are the command's.
-fn limit_speeds() -> Result<Vec<f64>, CliError> {
-    crate::commands::parse_grid(crate::commands::study::DEFAULT_LIMIT_SPEEDS).map(|g| g.0).map_err(CliError::Failure)
+fn limit_speeds() -> Result<Vec<f64>, Error> {
+    trackride::ride::limit::DEFAULT_SPEEDS_KMH
+        .parse::<trackride::grid::Grid>()
+        .map(|g| g.0)
+        .map_err(|e| Error::Failed(e.to_string()))
 }
 /// The terrain whose roughness is scaled for the ride-limited speed against roughness.
 const ROUGHNESS_TERRAIN: &str = "pasture";
@@ -113,8 +116,8 @@ pub(super) fn reading(o: &RandomOptions) -> String {
 }
 
 /// A built-in terrain spectrum by name.
-fn terrain(name: &str) -> Result<TerrainSpectrum, CliError> {
-    TerrainSpectrum::named(name).map_err(|e| CliError::Failure(e.to_string()))
+fn terrain(name: &str) -> Result<TerrainSpectrum, Error> {
+    TerrainSpectrum::named(name).map_err(|e| Error::Failed(e.to_string()))
 }
 
 /// The thesis's figure and tables of the absorbed power of `model` against speed, for the
@@ -133,7 +136,7 @@ type VerticalValues<'a> = HashMap<(&'a str, &'a str, &'a str, &'a str), (f64, f6
 /// Tables 5.2–5.5 as the library judged them ([`thesis::tables_5_2_to_5_5`]): absorbed power at
 /// the driver's seat at 15 km/h, and one bar chart per model of the vertical 0.1–10 Hz values,
 /// thesis against trackride.
-pub(super) fn absorbed_power_tables() -> Result<(Section, Vec<Placed>), CliError> {
+pub(super) fn absorbed_power_tables() -> Result<(Section, Vec<Placed>), Error> {
     let t = thesis::tables_5_2_to_5_5().map_err(failure)?;
     let mut table = TextTable::new(&[
         "table",
@@ -156,10 +159,10 @@ pub(super) fn absorbed_power_tables() -> Result<(Section, Vec<Placed>), CliError
         let c = &e.comparison;
         // `IV m113a2 pasture vertical 10`
         let [model, vehicle, terrain, axis, band] = c.entry.split_whitespace().collect::<Vec<_>>()[..] else {
-            return Err(CliError::Failure(format!("Tables 5.2-5.5: unexpected entry `{}`", c.entry)));
+            return Err(Error::Failed(format!("Tables 5.2-5.5: unexpected entry `{}`", c.entry)));
         };
         let (Some(published), Some(ours)) = (c.published, c.computed) else {
-            return Err(CliError::Failure(format!("Tables 5.2-5.5: `{}` has no value", c.entry)));
+            return Err(Error::Failed(format!("Tables 5.2-5.5: `{}` has no value", c.entry)));
         };
         if axis == "vertical" && band == "10" {
             vertical.insert((e.table.as_str(), model, vehicle, terrain), (published, ours));
@@ -285,7 +288,7 @@ struct SpeedCase {
 }
 
 /// Absorbed power 0.1–10 Hz of every model × preset × terrain × speed, in that order.
-fn speed_cases() -> Result<Vec<SpeedCase>, CliError> {
+fn speed_cases() -> Result<Vec<SpeedCase>, Error> {
     let options = band_options();
     let mut jobs = Vec::new();
     for model in ModelKind::ALL {
@@ -299,7 +302,7 @@ fn speed_cases() -> Result<Vec<SpeedCase>, CliError> {
         .map(|(model, vehicle, terrain_name, speed_kmh)| {
             let m = models_for(vehicle, model)?;
             let failed =
-                |e: String| CliError::Failure(format!("{vehicle} Model {model} {terrain_name} {speed_kmh} km/h: {e}"));
+                |e: String| Error::Failed(format!("{vehicle} Model {model} {terrain_name} {speed_kmh} km/h: {e}"));
             let q = ride_quality(&m, &terrain(terrain_name)?, speed_kmh, &options, &[BAND_HZ])
                 .map_err(|e| failed(e.to_string()))?;
             let power = q.bands.into_iter().next().ok_or_else(|| failed("no band".into()))?;
@@ -311,7 +314,7 @@ fn speed_cases() -> Result<Vec<SpeedCase>, CliError> {
 /// Absorbed power at the driver's seat against speed for all models, presets and terrains
 /// (the quantities of Tables 5.6–5.13, not transcribed here), with one figure of
 /// the total per model × preset.
-pub(super) fn absorbed_power_vs_speed() -> Result<(Section, Vec<Placed>), CliError> {
+pub(super) fn absorbed_power_vs_speed() -> Result<(Section, Vec<Placed>), Error> {
     let cases = speed_cases()?;
     let mut table =
         TextTable::new(&["model", "vehicle", "terrain", "speed_kmh", "vertical_w", "horizontal_w", "total_w"]);
@@ -404,7 +407,7 @@ fn roughness_scales() -> Vec<f64> {
 
 /// The ride-limited speed of every model × preset × terrain (roughness scale 1), then Model IV
 /// of each preset on the scaled [`ROUGHNESS_TERRAIN`].
-fn limit_cases() -> Result<Vec<LimitCase>, CliError> {
+fn limit_cases() -> Result<Vec<LimitCase>, Error> {
     let mut jobs = Vec::new();
     for model in ModelKind::ALL {
         for vehicle in VEHICLES {
@@ -419,7 +422,7 @@ fn limit_cases() -> Result<Vec<LimitCase>, CliError> {
     jobs.into_par_iter()
         .map(|(model, vehicle, terrain_name, scale)| {
             let m = models_for(vehicle, model)?;
-            let failed = |e: String| CliError::Failure(format!("{vehicle} Model {model} {terrain_name} x{scale}: {e}"));
+            let failed = |e: String| Error::Failed(format!("{vehicle} Model {model} {terrain_name} x{scale}: {e}"));
             let curve = ride_limit_curve(
                 &m,
                 &terrain(terrain_name)?,
@@ -443,7 +446,7 @@ fn limited_speed(point: &RoughnessPoint) -> Option<f64> {
 
 /// The ride-limited speed (6 W total, 0.1–10 Hz) of every model, preset and terrain, and its
 /// curve against roughness for Model IV on the scaled pasture.
-pub(super) fn ride_limited_speed() -> Result<(Section, Vec<Placed>), CliError> {
+pub(super) fn ride_limited_speed() -> Result<(Section, Vec<Placed>), Error> {
     let speeds = limit_speeds()?;
     let cases = limit_cases()?;
     let mut notes = limit_notes(&cases, &speeds);
@@ -467,7 +470,6 @@ pub(super) fn ride_limited_speed() -> Result<(Section, Vec<Placed>), CliError> {
 /// The table of the ride-limited speeds, as `trackride ride-limit` prints them (the speed, every
 /// window over the limit and the note), with the power at both ends of the sweep.
 fn limit_table(cases: &[LimitCase], speeds: &[f64]) -> TextTable {
-    use crate::commands::study::{limit_note, windows_text};
     let (lowest, highest) = (speeds[0], speeds[speeds.len() - 1]);
     let mut table = TextTable { header: Vec::new(), rows: Vec::new() };
     table.header = [
@@ -485,7 +487,7 @@ fn limit_table(cases: &[LimitCase], speeds: &[f64]) -> TextTable {
     for c in cases {
         let limit = &c.point.limit;
         let power_at = |v: f64| limit.sweep.iter().find(|(s, _)| *s == v).map_or("-".into(), |(_, p)| sig(*p, 4));
-        let result = limit_note(limit, DEFAULT_LIMIT_W);
+        let result = limit.note(DEFAULT_LIMIT_W);
         table.push(vec![
             c.model.to_string(),
             c.vehicle.into(),
@@ -493,7 +495,7 @@ fn limit_table(cases: &[LimitCase], speeds: &[f64]) -> TextTable {
             sig(c.point.scale, 3),
             sig(100.0 * c.point.rms_elevation_m, 3),
             limit.speed_kmh.map_or("-".into(), |v| format!("{v:.2}")),
-            windows_text(limit),
+            limit.windows_text(),
             power_at(lowest),
             power_at(highest),
             result,
@@ -574,7 +576,7 @@ fn roughness_figure(cases: &[LimitCase], speeds: &[f64]) -> Option<Figure> {
 
 /// The Chapter-5 sections with their figures, computed side by side: Tables 5.2–5.5,
 /// absorbed power against speed and the ride-limited speed.
-pub(super) fn sections() -> Result<Vec<(Section, Vec<Placed>)>, CliError> {
+pub(super) fn sections() -> Result<Vec<(Section, Vec<Placed>)>, Error> {
     let (tables, (speed, limit)) =
         rayon::join(absorbed_power_tables, || rayon::join(absorbed_power_vs_speed, ride_limited_speed));
     Ok(vec![tables?, speed?, limit?])

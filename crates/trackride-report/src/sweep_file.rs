@@ -2,7 +2,7 @@
 //! library's ([`trackride::study::results`]); here they are written completely or not at all,
 //! never over an input, and read as inputs of the run.
 
-use crate::fail::CliError;
+use crate::Error;
 use crate::output::write_atomic;
 use std::path::Path;
 pub use trackride::study::results::{
@@ -13,29 +13,29 @@ pub use trackride::study::results::{
 /// The command that builds a binary with Parquet support, for the error without it.
 pub const PARQUET_BUILD: &str = "cargo build --release -p trackride-cli --features parquet";
 
-impl From<ResultsError> for CliError {
+impl From<ResultsError> for Error {
     /// A file that is not a sweep result (or was changed) is bad input, exit 2, as is a
     /// Parquet file without the feature (with the command that builds it); a failure to
     /// encode, exit 1.
     fn from(e: ResultsError) -> Self {
         match e {
-            ResultsError::NoParquet { what } => CliError::BadInput(format!(
+            ResultsError::NoParquet { what } => Error::Refused(format!(
                 "{what}: Parquet files need the `parquet` feature and this trackride was built without it; \
                  rebuild it with `{PARQUET_BUILD}` (or use a .csv file)"
             )),
-            ResultsError::Encode { message } => CliError::Failure(message),
-            other => CliError::BadInput(other.to_string()),
+            ResultsError::Encode { message } => Error::Failed(message),
+            other => Error::Refused(other.to_string()),
         }
     }
 }
 
 /// Refuses (before any work) a plain-CSV output `out` whose sidecar name would be longer than a
 /// file name may be, or whose sidecar is an input or not a regular file.
-pub fn check_plain_output(out: &Path) -> Result<(), CliError> {
+pub fn check_plain_output(out: &Path) -> Result<(), Error> {
     let meta = meta_path(out);
     let len = meta.file_name().map_or(0, |n| n.len());
     if len > crate::temp::NAME_MAX {
-        return Err(CliError::BadInput(format!(
+        return Err(Error::Refused(format!(
             "--plain-csv: the sidecar of {} would be named with {len} bytes, more than the {} a file name may have; shorten the name",
             out.display(),
             crate::temp::NAME_MAX
@@ -47,10 +47,10 @@ pub fn check_plain_output(out: &Path) -> Result<(), CliError> {
 
 /// Writes `table` to `path` completely or not at all, in `format` (see
 /// [`FileFormat::for_output`]); a plain CSV's sidecar ([`meta_path`]) first, then the CSV.
-pub fn write(path: &Path, table: &SweepTable, format: FileFormat) -> Result<(), CliError> {
+pub fn write(path: &Path, table: &SweepTable, format: FileFormat) -> Result<(), Error> {
     match format {
         FileFormat::Csv => write_atomic(path, &table.to_csv()),
-        FileFormat::Parquet => crate::output::write_atomic_bytes(path, &table.to_bytes(format)?),
+        FileFormat::Parquet => Ok(crate::output::write_atomic_bytes(path, &table.to_bytes(format)?)?),
         FileFormat::PlainCsv => {
             let data = table.plain_csv();
             let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
@@ -70,7 +70,7 @@ pub fn write(path: &Path, table: &SweepTable, format: FileFormat) -> Result<(), 
 /// Reads a complete result file ([`trackride::study::results::read`]) as an input of the run
 /// (with its sidecar, if it has one); warns that a file of an earlier version cannot be
 /// checked.
-pub fn read(path: &Path) -> Result<SweepTable, CliError> {
+pub fn read(path: &Path) -> Result<SweepTable, Error> {
     crate::inputs::register(path);
     let table = trackride::study::results::read(path)?;
     if table.source == FileFormat::PlainCsv {

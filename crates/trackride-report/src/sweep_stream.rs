@@ -15,7 +15,7 @@
 //! cases; the result is byte for byte that of an uninterrupted run. A partial file that exists
 //! when a run starts without `--resume` is refused (exit 2) rather than overwritten.
 
-use crate::fail::CliError;
+use crate::Error;
 use crate::sweep_file::{Cell, END_PREFIX, Identity, Kind, Row, SweepTable};
 use sha2::Digest;
 use std::io::Write;
@@ -28,8 +28,8 @@ const FLUSH_EVERY: Duration = Duration::from_millis(500);
 /// Suffix of partial files.
 const PARTIAL: &str = ".partial";
 
-fn bad(m: String) -> CliError {
-    CliError::BadInput(m)
+fn bad(m: String) -> Error {
+    Error::Refused(m)
 }
 
 /// The partial file of `out`: `OUT.partial`, or for a name too long for the suffix its first
@@ -77,13 +77,13 @@ impl CsvForm {
     }
 
     /// The text of one row (with its line break).
-    pub fn row(&mut self, row: Row) -> Result<String, CliError> {
+    pub fn row(&mut self, row: Row) -> Result<String, Error> {
         self.table.rows = vec![row];
         let text = self.table.csv_body();
         self.table.rows.clear();
         text.strip_prefix(&self.head)
             .map(str::to_string)
-            .ok_or_else(|| CliError::Failure("the CSV head of a sweep depends on its rows".into()))
+            .ok_or_else(|| Error::Failed("the CSV head of a sweep depends on its rows".into()))
     }
 }
 
@@ -105,11 +105,7 @@ pub struct Resumed {
 /// Reads `file` for `--resume`: its identity line and columns must be those of `form`, its
 /// rows the first cases of `expected` (the shard's case numbers, in order) as this run writes
 /// them. A cut last row is dropped (it is run again).
-pub fn read_resume(
-    file: &Path,
-    form: &mut CsvForm,
-    expected: impl Iterator<Item = usize>,
-) -> Result<Resumed, CliError> {
+pub fn read_resume(file: &Path, form: &mut CsvForm, expected: impl Iterator<Item = usize>) -> Result<Resumed, Error> {
     let shown = file.display();
     let data = trackride::io::read_capped(file, trackride::io::SWEEP_RESULT_CAP_BYTES, "a sweep result file")
         .map_err(|e| bad(format!("cannot read --resume file {shown}: {e}")))?;
@@ -223,9 +219,9 @@ impl Stream {
     /// Starts the partial file of `out` with the head of `form` and the rows of `resumed`,
     /// appending in place when `resumed` was read from the partial file itself. Refuses a
     /// partial file that exists otherwise.
-    pub fn create(out: &Path, form: &CsvForm, resumed: &Resumed) -> Result<Stream, CliError> {
+    pub fn create(out: &Path, form: &CsvForm, resumed: &Resumed) -> Result<Stream, Error> {
         let partial = partial_path(out);
-        let fail = |e: std::io::Error| CliError::Failure(format!("cannot write {}: {e}", partial.display()));
+        let fail = |e: std::io::Error| Error::Failed(format!("cannot write {}: {e}", partial.display()));
         let dir = partial.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new("."));
         crate::temp::sweep_stale(dir);
         let in_place = resumed.file.as_deref().is_some_and(|f| same_file(f, &partial));
@@ -306,9 +302,9 @@ impl Stream {
     /// Completes the file with its end line and renames it to `out` (which keeps its permission
     /// bits); if `plain`, writes the sidecar [`crate::sweep_file::meta_path`] of `out`, copies
     /// the header and the rows to `out` and removes the partial file.
-    pub fn finish(self, out: &Path, plain: bool) -> Result<(), CliError> {
+    pub fn finish(self, out: &Path, plain: bool) -> Result<(), Error> {
         let Stream { mut writer, partial, note, all, data, rows, comments, identity, run, .. } = self;
-        let fail = |e: std::io::Error| CliError::Failure(format!("cannot write {}: {e}", partial.display()));
+        let fail = |e: std::io::Error| Error::Failed(format!("cannot write {}: {e}", partial.display()));
         let end = crate::sweep_file::end_line(rows, &crate::sweep_file::hex(&all.finalize()));
         writer.write_all(end.as_bytes()).map_err(fail)?;
         let file = writer.into_inner().map_err(|e| fail(e.into_error()))?;
@@ -326,9 +322,8 @@ impl Stream {
             copy_range(&partial, comments as u64, length, out, permissions)?;
             std::fs::remove_file(&partial).map_err(fail)?;
         } else {
-            std::fs::rename(&partial, out).map_err(|e| {
-                CliError::Failure(format!("cannot rename {} to {}: {e}", partial.display(), out.display()))
-            })?;
+            std::fs::rename(&partial, out)
+                .map_err(|e| Error::Failed(format!("cannot rename {} to {}: {e}", partial.display(), out.display())))?;
         }
         let dir = out.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new("."));
         if let Ok(d) = std::fs::File::open(dir) {
@@ -347,7 +342,7 @@ fn copy_range(
     length: u64,
     to: &Path,
     permissions: Option<std::fs::Permissions>,
-) -> Result<(), CliError> {
+) -> Result<(), Error> {
     use std::io::{Read, Seek};
     let tmp = crate::temp::sibling(to);
     crate::temp::register(&tmp);
@@ -368,7 +363,7 @@ fn copy_range(
         let _ = std::fs::remove_file(&tmp);
     }
     crate::temp::unregister(&tmp);
-    copied.map_err(|e| CliError::Failure(format!("cannot write {}: {e}", to.display())))
+    copied.map_err(|e| Error::Failed(format!("cannot write {}: {e}", to.display())))
 }
 
 /// Whether `a` and `b` are the same existing file.
