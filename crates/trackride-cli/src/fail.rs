@@ -99,6 +99,11 @@ impl From<ModalError> for CliError {
     }
 }
 
+/// Bad input (exit 2) with message `m`.
+pub fn bad(m: impl Into<String>) -> CliError {
+    CliError::BadInput(m.into())
+}
+
 /// Result of a command.
 pub type CliResult = Result<(), CliError>;
 

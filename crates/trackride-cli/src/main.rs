@@ -59,18 +59,18 @@ enum Command {
     /// Terrain roughness spectra.
     Terrain {
         #[command(subcommand)]
-        action: commands::ride::TerrainAction,
+        action: commands::terrain::TerrainAction,
     },
     /// Parallel, shardable parameter sweep.
-    Sweep(commands::study::SweepArgs),
+    Sweep(commands::sweep::SweepArgs),
     /// A sweep defined by a study file (studies/*.toml).
-    SweepStudy(commands::study::StudyArgs),
+    SweepStudy(commands::sweep_study::StudyArgs),
     /// Join the shard files of a sweep, checking that none is missing or duplicated.
-    SweepMerge(commands::study::MergeArgs),
+    SweepMerge(commands::sweep_merge::MergeArgs),
     /// Ride-limited speed (absorbed power reaching a limit) and its curve against roughness.
-    RideLimit(commands::study::LimitArgs),
+    RideLimit(commands::ride_limit::LimitArgs),
     /// Frequency-domain absorbed power against the nonlinear time domain over a synthesized terrain.
-    MonteCarlo(commands::study::MonteCarloArgs),
+    MonteCarlo(commands::monte_carlo::MonteCarloArgs),
     /// Recompute the thesis's results next to its published values.
     Reproduce(commands::reproduce::Args),
 }
@@ -87,13 +87,13 @@ fn main() {
         Command::Peaks(args) => commands::frf::run_peaks(&args),
         Command::ValidateLinearization(args) => commands::frf::run_validate(&args),
         Command::Ride(args) => commands::ride::run_ride(&args),
-        Command::Psd(args) => commands::ride::run_psd(&args),
-        Command::Terrain { action } => commands::ride::run_terrain(&action),
-        Command::Sweep(args) => commands::study::run_sweep(&args),
-        Command::SweepStudy(args) => commands::study::run_study(&args),
-        Command::SweepMerge(args) => commands::study::run_merge(&args),
-        Command::RideLimit(args) => commands::study::run_limit(&args),
-        Command::MonteCarlo(args) => commands::study::run_monte_carlo(&args),
+        Command::Psd(args) => commands::psd::run_psd(&args),
+        Command::Terrain { action } => commands::terrain::run_terrain(&action),
+        Command::Sweep(args) => commands::sweep::run_sweep(&args),
+        Command::SweepStudy(args) => commands::sweep_study::run_study(&args),
+        Command::SweepMerge(args) => commands::sweep_merge::run_merge(&args),
+        Command::RideLimit(args) => commands::ride_limit::run_limit(&args),
+        Command::MonteCarlo(args) => commands::monte_carlo::run_monte_carlo(&args),
         Command::Reproduce(args) => commands::reproduce::run(&args),
     };
     if let Err(err) = result {

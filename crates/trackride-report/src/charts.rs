@@ -7,7 +7,7 @@ use crate::plot::{Axis, Chart, Series, Style};
 use trackride::frequency::request::FrequencyResponse;
 use trackride::modal::Mode;
 use trackride::model::{ModelKind, OutputKind};
-use trackride::random_response::request::RideAtSpeed;
+use trackride::random_response::request::{ResponseSpectra, RideAtSpeed};
 use trackride::ride::limit::{LimitWindow, RoughnessPoint};
 use trackride::ride::monte_carlo::TimeDomainPower;
 use trackride::ride::quality::RideQuality;
@@ -293,6 +293,32 @@ pub fn harmonic_chart(
         format!("{vehicle} Model {model}: nonlinear steady state, input {amplitude_m} m"),
         Axis::linear("frequency (Hz)"),
         Axis::linear_from_zero("amplitude per input amplitude"),
+        series,
+    )
+}
+
+/// The acceleration spectra of the driver (vertical, fore-aft) and of the hull (bounce, pitch)
+/// over random terrain at `speed_kmh` (km/h), log PSD against frequency.
+pub fn psd_chart(labels: &Labels, speed_kmh: f64, spectra: &ResponseSpectra) -> Chart {
+    let names = [
+        "driver vertical (m/s²)²/Hz",
+        "driver fore-aft (m/s²)²/Hz",
+        "hull bounce (m/s²)²/Hz",
+        "hull pitch (rad/s²)²/Hz",
+    ];
+    let series = names
+        .iter()
+        .zip(&spectra.outputs)
+        .enumerate()
+        .map(|(k, (name, o))| {
+            let points = spectra.frequencies_hz.iter().copied().zip(o.acceleration_psd.iter().copied()).collect();
+            Series::line(*name, points, k)
+        })
+        .collect();
+    Chart::new(
+        format!("{} Model {}, {} at {speed_kmh} km/h", labels.vehicle, labels.model, labels.terrain),
+        Axis::linear("frequency (Hz)"),
+        Axis::log("acceleration PSD"),
         series,
     )
 }

@@ -14,6 +14,7 @@
 //!   files of the writers, removed on a signal;
 //! - [`sweep_writer`]: a sweep's shard run into its result file ([`sweep_file`]), streamed
 //!   and resumable ([`sweep_stream`]);
+//! - [`records`]: a transient run's record as CSV and its summary as text;
 //! - [`run_info`]: what a run was, written into every output;
 //! - [`progress`]: progress on stderr.
 //!
@@ -27,6 +28,7 @@ pub mod output;
 pub mod output_dir;
 pub mod plot;
 pub mod progress;
+pub mod records;
 pub mod reproduce;
 pub mod run_info;
 mod studies;

@@ -2,7 +2,7 @@
 //! of the linear(ized) models (thesis §4.2.2, §4.6).
 
 use crate::commands::{Grid, ModelArgs, Number, damping_label, json, parse_damping};
-use crate::fail::{CliError, CliResult};
+use crate::fail::{CliError, CliResult, bad};
 use crate::output::{Format, TextTable, print, sig, table_with_run};
 use serde::Serialize;
 use trackride::frequency;
@@ -18,6 +18,7 @@ use trackride::transient::request::{
     DEFAULT_MAX_CHECK_FREQUENCIES, HarmonicRequestError, LinearizationCheck, LinearizationComparison,
 };
 use trackride_report::progress::progress;
+use trackride_report::records;
 use trackride_report::run_info::RunInfo;
 
 /// `--bump-stops` of the linearization.
@@ -81,10 +82,6 @@ pub struct FrequencyArgs {
     /// up to 1,000,000.
     #[arg(long)]
     pub force: bool,
-}
-
-fn bad(m: impl Into<String>) -> CliError {
-    CliError::BadInput(m.into())
 }
 
 /// The message of a refused or failed frequency response; `log_grid` is the `--log-grid` given.
@@ -345,38 +342,13 @@ pub fn run_validate(args: &FrequencyArgs) -> CliResult {
         HarmonicRequestError::Frequency { .. } => bad(e.to_string()),
     })?;
     let run = lin_args.run_info("validate-linearization", &vehicle.name);
-    let mut header = vec!["frequency_hz".to_string()];
-    for o in &comparison.outputs {
-        let k = o.output;
-        header.extend([format!("{k}_linearized"), format!("{k}_direct"), format!("{k}_error_pct")]);
-    }
-    header.push("settled".into());
-    let mut t = TextTable { header, rows: Vec::new() };
-    for (i, f) in comparison.frequencies_hz.iter().enumerate() {
-        let mut row = vec![sig(*f, 4)];
-        for o in &comparison.outputs {
-            let error = o.relative_error[i].map_or_else(|| "-".to_string(), |e| format!("{:+.2}", 100.0 * e));
-            row.extend([sig(o.linearized[i], 5), sig(o.direct[i], 5), error]);
-        }
-        row.push(comparison.settled[i].to_string());
-        t.push(row);
-    }
+    let t = records::linearization_check_table(&comparison);
     if let Some(path) = &args.plot {
         let model = args.target.model.as_str();
         let chart = trackride_report::charts::linearization_check_chart(&vehicle.name, model, &comparison);
         chart.with_footer(run.line()).write(path)?;
     }
-    let mut summary = String::new();
-    for o in &comparison.outputs {
-        if let (Some(median), Some(max)) = (o.median_abs_error, o.max_abs_error) {
-            summary.push_str(&format!(
-                "{}: median |error| {:.2} %, max {:.2} %\n",
-                o.output,
-                100.0 * median,
-                100.0 * max
-            ));
-        }
-    }
+    let summary = records::linearization_check_summary(&comparison);
     match args.format {
         Format::Csv => print(&table_with_run(Format::Csv, &run, &t)),
         Format::Json => print(&json(&ValidateJson {

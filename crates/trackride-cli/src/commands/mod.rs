@@ -4,9 +4,17 @@ pub mod frf;
 pub mod harmonic;
 pub mod laws;
 pub mod modes;
+pub mod monte_carlo;
+pub mod psd;
+pub mod random_args;
 pub mod reproduce;
 pub mod ride;
-pub mod study;
+pub mod ride_limit;
+pub mod sweep;
+pub mod sweep_merge;
+pub mod sweep_study;
+pub mod synth;
+pub mod terrain;
 pub mod transient;
 pub mod vehicle;
 
@@ -250,4 +258,9 @@ impl ModelArgs {
             }
         }
     }
+}
+
+/// The names a figure's title gives.
+pub fn labels<'a>(model: &'a str, terrain: &'a str, vehicle: &'a str) -> trackride_report::charts::Labels<'a> {
+    trackride_report::charts::Labels { vehicle, model, terrain }
 }

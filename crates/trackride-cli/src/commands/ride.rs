@@ -1,52 +1,15 @@
-//! `trackride ride`, `trackride psd`, `trackride terrain list|show`: response to random terrain
-//! and ride quality at the driver's seat (thesis §4.7, Chapter 5).
+//! `trackride ride`: absorbed power and ISO 2631-1 weighted rms at the driver's seat over
+//! random terrain (thesis §4.7, Chapter 5); [`RandomArgs`] are also `psd`'s.
 
+use super::random_args::*;
 use crate::commands::{Grid, ModelArgs, Number, json};
 use crate::fail::{CliError, CliResult};
 use crate::output::{Format, TextTable, print, sig, table_with_run};
-use crate::plot::{Axis, Chart, Series};
 use serde::Serialize;
-use std::str::FromStr;
-use trackride::frequency::linearize::LinearizationError;
-use trackride::model::LinearDamping;
-use trackride::random_response::request::{
-    RandomRequestError, ResponseSpectra, RideAtSpeed, RideReport, RideRequest, SpectraRequest,
-};
-use trackride::random_response::{HARMONIC_AMPLITUDE_M, RandomError, RandomLinearization, RandomOptions};
+use trackride::random_response::HARMONIC_AMPLITUDE_M;
+use trackride::random_response::request::{RandomRequestError, RideAtSpeed, RideReport, RideRequest, SpectraRequest};
 use trackride::speed::Speed;
-use trackride::terrain::spectrum::{NAMES, TerrainSpectrum};
 use trackride_report::run_info::RunInfo;
-
-/// `--linearization`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-pub enum LinearizationChoice {
-    /// Gaussian equivalent linearization from the total rms response (agrees with direct
-    /// integration over a synthesized terrain to 2 %).
-    Statistical,
-    /// Local coefficients per 0.1 Hz bin for the moving vehicle's harmonic input of a fixed
-    /// amplitude (--amplitude-m, default 1 in): the reading closest to the thesis's Tables 5.2–5.5.
-    Harmonic,
-    /// Eq 4.59 as printed: local coefficients per 0.1 Hz bin for the band-rms amplitude.
-    Thesis,
-    /// The linear model with nominal damping (no friction, no bump stops).
-    Linear,
-}
-
-impl LinearizationChoice {
-    /// The library's reading; `amplitude_m` (m) is the harmonic reading's input amplitude
-    /// (checked by the library) and is refused with the others.
-    pub fn reading(self, amplitude_m: Option<f64>) -> Result<RandomLinearization, CliError> {
-        match (self, amplitude_m) {
-            (LinearizationChoice::Harmonic, a) => {
-                Ok(RandomLinearization::Harmonic { amplitude_m: a.unwrap_or(HARMONIC_AMPLITUDE_M) })
-            }
-            (_, Some(_)) => Err(bad("--amplitude-m applies to --linearization harmonic only")),
-            (LinearizationChoice::Statistical, None) => Ok(RandomLinearization::Statistical),
-            (LinearizationChoice::Thesis, None) => Ok(RandomLinearization::Thesis),
-            (LinearizationChoice::Linear, None) => Ok(RandomLinearization::Linear(LinearDamping::Nominal)),
-        }
-    }
-}
 
 /// Options shared by `ride` and `psd`.
 #[derive(Debug, Clone, clap::Args)]
@@ -92,117 +55,18 @@ pub struct RandomArgs {
     pub plot: Option<std::path::PathBuf>,
 }
 
-/// `--band LO:HI`: an absorbed-power band, bin centres in Hz, 0 < LO < HI.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Band {
-    /// Lowest bin centre, Hz.
-    pub low_hz: f64,
-    /// Highest bin centre, Hz.
-    pub high_hz: f64,
-}
-
-impl FromStr for Band {
-    type Err = String;
-
-    fn from_str(text: &str) -> Result<Self, String> {
-        let (lo, hi) = text.split_once(':').ok_or_else(|| format!("expected LO:HI in Hz, got `{text}`"))?;
-        let number = |s: &str| s.trim().parse::<f64>().map_err(|_| format!("`{s}` in `{text}` is not a number (Hz)"));
-        let (low_hz, high_hz) = (number(lo)?, number(hi)?);
-        if !(low_hz.is_finite() && high_hz.is_finite() && low_hz > 0.0 && high_hz > low_hz) {
-            let c = trackride::numbers::compact;
-            return Err(format!("the band needs 0 < LO < HI, got {}:{} Hz", c(low_hz), c(high_hz)));
-        }
-        Ok(Band { low_hz, high_hz })
-    }
-}
-
-/// Parses `LO:HI` (Hz) of `--band` (the value parser of the study commands' bands).
-pub fn parse_band(text: &str) -> Result<(f64, f64), String> {
-    text.parse::<Band>().map(|b| (b.low_hz, b.high_hz))
-}
-
-fn bad(m: impl Into<String>) -> CliError {
-    CliError::BadInput(m.into())
-}
-
-/// A terrain spectrum by name or CSV path ([`TerrainSpectrum::load`]), scaled, its warnings
-/// printed.
-pub fn terrain(name: &str, scale: f64) -> Result<TerrainSpectrum, CliError> {
-    crate::inputs::register_name(name);
-    let spectrum = TerrainSpectrum::load(name).map_err(|e| bad(e.to_string()))?;
-    let spectrum = if (scale - 1.0).abs() > 0.0 {
-        spectrum.scaled(scale).map_err(|e| bad(format!("--roughness-scale: {e}")))?
-    } else {
-        spectrum
-    };
-    crate::warn::spectrum(name, &spectrum);
-    Ok(spectrum)
-}
-
-/// The message of a refused or failed random-terrain workflow: `speeds` names the flag of the
-/// speeds, `terrain` the terrain given.
-pub fn random_error(e: RandomRequestError, speeds: &str, terrain: &str) -> CliError {
-    use RandomRequestError as E;
-    let c = trackride::numbers::compact;
-    match e {
-        E::Linearization(l @ LinearizationError::FrictionBand { .. }) => bad(format!("--friction-band {}", l.reason())),
-        E::MaxFrequency { .. } => bad(format!("--max-hz {}", e.reason())),
-        E::HarmonicAmplitude { .. } => bad(format!("--amplitude-m {}", e.reason())),
-        E::BandOutsideBins { low_hz, high_hz, .. } => {
-            bad(format!("--band {}:{} {} (raise --max-hz?)", c(low_hz), c(high_hz), e.reason()))
-        }
-        E::BandWithoutBin { low_hz, high_hz, .. } => bad(format!("--band {}:{} {}", c(low_hz), c(high_hz), e.reason())),
-        E::NoSpeed => bad(format!("{speeds}: give at least one speed")),
-        E::Speed(s) => super::speed_error(speeds, &s),
-        E::Random(r @ RandomError::OutsideSpectrum(_)) => bad(format!("terrain {terrain}: {r}")),
-        E::Random(r) => r.into(),
-        E::Quality(q) => q.into(),
-        E::Output { reason, .. } => CliError::Failure(reason.to_string()),
-        E::NonFiniteSpectrum { .. } => CliError::Failure(e.to_string()),
-        E::Linearization(_) => bad(e.to_string()),
-    }
-}
-
-/// Checks the tabulated spectrum `spectrum` (terrain `name`) against the bins of `options` at
-/// each of `speeds_kmh` (km/h): bad input if at some speed no bin gets terrain input, a warning
-/// on stderr if some bins fall outside it. Nothing for a power law.
-pub fn check_coverage(
-    name: &str,
-    spectrum: &TerrainSpectrum,
-    speeds_kmh: &[f64],
-    options: &RandomOptions,
-) -> Result<(), CliError> {
-    let speeds: Vec<Speed> = speeds_kmh.iter().map(|v| Speed::from_kmh(*v)).collect();
-    let warnings = trackride::random_response::request::check_coverage(spectrum, &speeds, options)
-        .map_err(|e| random_error(e, "--speeds", name))?;
-    crate::warn::print(&format!("terrain `{name}`: "), &warnings);
-    Ok(())
-}
-
-/// Checks `--max-hz` (Hz): 10..1000, so that the 0.1–10 Hz band lies within the bins.
-pub fn check_max_hz(max_hz: f64) -> Result<(), CliError> {
-    trackride::random_response::request::check_max_hz(max_hz).map_err(|e| random_error(e, "", ""))
-}
-
-/// Checks each `--band` LO:HI (Hz) against the 0.1 Hz bins up to `max_hz` (Hz): within them,
-/// and holding at least one bin centre.
-pub fn check_bands(bands: &[(f64, f64)], max_hz: f64) -> Result<(), CliError> {
-    let step = RandomOptions::default().step_hz;
-    trackride::random_response::request::check_bands(bands, step, max_hz).map_err(|e| random_error(e, "", ""))
-}
-
 impl RandomArgs {
     /// The flag of the speeds.
-    fn speeds_flag(&self) -> &'static str {
+    pub fn speeds_flag(&self) -> &'static str {
         if self.speeds.is_some() { "--speeds" } else { "--speed-kmh" }
     }
 
-    fn error(&self, e: RandomRequestError) -> CliError {
+    pub fn error(&self, e: RandomRequestError) -> CliError {
         random_error(e, self.speeds_flag(), &self.terrain)
     }
 
     /// The library's ride request of these arguments.
-    fn ride_request(&self) -> Result<RideRequest, CliError> {
+    pub fn ride_request(&self) -> Result<RideRequest, CliError> {
         let speeds = self.speeds.as_ref().map_or_else(|| vec![self.speed_kmh], |g| g.0.clone());
         Ok(RideRequest {
             speeds: speeds.into_iter().map(Speed::from_kmh).collect(),
@@ -214,7 +78,7 @@ impl RandomArgs {
     }
 
     /// The library's spectra request of these arguments (at `--speed-kmh`).
-    fn spectra_request(&self) -> Result<SpectraRequest, CliError> {
+    pub fn spectra_request(&self) -> Result<SpectraRequest, CliError> {
         Ok(SpectraRequest {
             speed: Speed::from_kmh(self.speed_kmh),
             max_hz: self.max_hz,
@@ -225,7 +89,7 @@ impl RandomArgs {
     }
 
     /// What `command` ran with these arguments, for the outputs' headers.
-    fn run_info(&self, command: &str, vehicle: &str) -> RunInfo {
+    pub fn run_info(&self, command: &str, vehicle: &str) -> RunInfo {
         let terrain = if self.roughness_scale == 1.0 {
             self.terrain.clone()
         } else {
@@ -349,146 +213,6 @@ fn ride_table(results: &[RideAtSpeed], bands: &[Band]) -> TextTable {
     t
 }
 
-/// The JSON document of `psd`: what was run and the library's spectra.
-#[derive(Serialize)]
-struct PsdJson<'a> {
-    run: serde_json::Value,
-    vehicle: &'a str,
-    model: &'a str,
-    terrain: &'a str,
-    speed_kmh: f64,
-    #[serde(flatten)]
-    spectra: &'a ResponseSpectra,
-}
-
-/// Runs `psd`: response spectra of the driver's accelerations and the hull coordinates.
-pub fn run_psd(args: &RandomArgs) -> CliResult {
-    check_plot(args)?;
-    if !args.bands.is_empty() {
-        return Err(bad("--band applies to `trackride ride` (absorbed power), not to `psd`"));
-    }
-    let vehicle = args.target.load_vehicle()?;
-    args.target.warn_frequency_domain(args.linearization != LinearizationChoice::Linear);
-    let model = args.target.build(&vehicle)?;
-    let spectrum = terrain(&args.terrain, args.roughness_scale)?;
-    let request = args.spectra_request()?;
-    let error = |e| random_error(e, "--speed-kmh", &args.terrain);
-    crate::warn::print(&format!("terrain `{}`: ", args.terrain), &request.check(&spectrum).map_err(error)?);
-    let spectra = request.run(&model, &spectrum).map_err(error)?;
-    let run = args.run_info("psd", &vehicle.name);
-    if let Some(path) = &args.plot {
-        let names = [
-            "driver vertical (m/s²)²/Hz",
-            "driver fore-aft (m/s²)²/Hz",
-            "hull bounce (m/s²)²/Hz",
-            "hull pitch (rad/s²)²/Hz",
-        ];
-        let series = names
-            .iter()
-            .zip(&spectra.outputs)
-            .enumerate()
-            .map(|(k, (name, o))| {
-                let points = spectra.frequencies_hz.iter().copied().zip(o.acceleration_psd.iter().copied()).collect();
-                Series::line(*name, points, k)
-            })
-            .collect();
-        Chart::new(
-            format!("{} Model {}, {} at {} km/h", vehicle.name, args.target.model, args.terrain, args.speed_kmh),
-            Axis::linear("frequency (Hz)"),
-            Axis::log("acceleration PSD"),
-            series,
-        )
-        .with_footer(run.line())
-        .write(path)?;
-    }
-    match args.format {
-        Format::Json => print(&json(&PsdJson {
-            run: run.json(),
-            vehicle: &vehicle.name,
-            model: args.target.model.as_str(),
-            terrain: &args.terrain,
-            speed_kmh: args.speed_kmh,
-            spectra: &spectra,
-        })?),
-        _ => {
-            let mut t = TextTable::new(&[
-                "frequency_hz",
-                "input_m2_hz",
-                "driver_vertical_acc",
-                "driver_longitudinal_acc",
-                "hull_bounce_acc",
-                "hull_pitch_acc",
-            ]);
-            for (j, f) in spectra.frequencies_hz.iter().enumerate() {
-                let mut row = vec![sig(*f, 3), sig(spectra.input_psd_m2_per_hz[j], 4)];
-                row.extend(spectra.outputs.iter().map(|o| sig(o.acceleration_psd[j], 4)));
-                t.push(row);
-            }
-            print(&table_with_run(args.format, &run, &t))
-        }
-    }
-}
-
-fn check_plot(args: &RandomArgs) -> Result<(), CliError> {
+pub fn check_plot(args: &RandomArgs) -> Result<(), CliError> {
     args.plot.as_deref().map_or(Ok(()), |p| Ok(crate::plot::file_kind(p).map(|_| ())?))
-}
-
-/// `terrain` actions.
-#[derive(clap::Subcommand)]
-pub enum TerrainAction {
-    /// The built-in terrain spectra.
-    List,
-    /// Synthesize a random profile with the spectrum (CSV for `transient --profile`).
-    Synth(crate::commands::study::SynthArgs),
-    /// A spectrum on a grid of spatial frequencies, with its rms elevation.
-    Show {
-        /// Name or CSV path.
-        terrain: String,
-        /// Spatial frequencies, cycles/m (start:stop:step or a list).
-        #[arg(long, default_value = "0.05,0.1,0.2,0.5,1,2,5", allow_hyphen_values = true)]
-        frequencies: Grid,
-        /// Also plot the spectrum, log-log over the range of the frequencies (FILE.png or
-        /// FILE.svg), with the listed frequencies marked.
-        #[arg(long)]
-        plot: Option<std::path::PathBuf>,
-    },
-}
-
-/// Runs a `terrain` action.
-pub fn run_terrain(action: &TerrainAction) -> CliResult {
-    match action {
-        TerrainAction::List => {
-            let mut t = TextTable::new(&["name", "rms_elevation_m_0.05_to_5_cycles_per_m"]);
-            for name in NAMES {
-                let s = TerrainSpectrum::named(name).map_err(|e| CliError::Failure(e.to_string()))?;
-                t.push(vec![name.to_string(), sig(s.rms_elevation(0.05, 5.0), 4)]);
-            }
-            print(&t.to_text())
-        }
-        TerrainAction::Synth(args) => crate::commands::study::run_synth(args),
-        TerrainAction::Show { terrain: name, frequencies, plot } => {
-            if let Some(path) = plot {
-                crate::plot::file_kind(path)?;
-            }
-            let s = terrain(name, 1.0)?;
-            if let Some(f) = frequencies.0.iter().find(|f| !(f.is_finite() && **f > 0.0)) {
-                return Err(bad(format!(
-                    "spatial frequencies must be positive, got {} cycles/m",
-                    trackride::numbers::compact(*f)
-                )));
-            }
-            if let Some(path) = plot {
-                trackride_report::charts::spectrum_chart(name, &s, &frequencies.0).write(path)?;
-            }
-            let mut t = TextTable::new(&["spatial_frequency_cycles_per_m", "psd_m3"]);
-            for f in &frequencies.0 {
-                t.push(vec![sig(*f, 4), sig(s.psd(*f), 4)]);
-            }
-            print(&format!(
-                "{}rms elevation over 0.05-5 cycles/m: {} m\n",
-                t.to_text(),
-                sig(s.rms_elevation(0.05, 5.0), 4)
-            ))
-        }
-    }
 }

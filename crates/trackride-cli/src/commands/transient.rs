@@ -2,21 +2,21 @@
 
 use super::laws::LawArgs;
 use crate::commands::{ModelArgs, Number, json};
-use crate::fail::{CliError, CliResult};
-use crate::output::{TextTable, print, sig, write_atomic};
+use crate::fail::{CliError, CliResult, bad};
+use crate::output::{print, sig, write_atomic};
 use serde::Serialize;
 use std::path::PathBuf;
 use trackride::model::forces::Contact;
-use trackride::ride::record::AxisEvaluation;
 use trackride::speed::Speed;
 use trackride::terrain::{Profile, Terrain};
 use trackride::transient::integrate::{Limits, Method, Stats};
 use trackride::transient::request::{
-    DEFAULT_MAX_SAMPLES, DriverSeat, DurationSource, TransientReport, TransientRequest, TransientRequestError,
+    DEFAULT_MAX_SAMPLES, DriverSeat, DurationSource, TransientRequest, TransientRequestError,
 };
 use trackride::transient::stiffness::{count, short};
 use trackride::transient::{ChannelSummary, MAX_SAMPLES, TransientOptions};
 use trackride_report::progress::RunProgress;
+use trackride_report::records;
 use trackride_report::run_info::RunInfo;
 
 /// `--obstacle`.
@@ -159,10 +159,6 @@ fn transient_error(e: TransientRequestError, args: &Args) -> CliError {
     }
 }
 
-fn bad(message: impl Into<String>) -> CliError {
-    CliError::BadInput(message.into())
-}
-
 fn terrain(args: &Args) -> Result<Terrain, CliError> {
     let positive = |name: &str, v: Option<f64>| match v {
         Some(x) if x.is_finite() && x > 0.0 => Ok(x),
@@ -243,7 +239,7 @@ pub fn run(args: &Args) -> CliResult {
     let report = report.map_err(|e| transient_error(e, args))?;
     let run = run_info(args, &vehicle.name, &report.options);
     if args.format != Some(RecordFiles::Json) {
-        write_atomic(&out.path().join("transient.csv"), &(run.csv_comment() + &channels_csv(&report)))?;
+        write_atomic(&out.path().join("transient.csv"), &(run.csv_comment() + &records::channels_csv(&report)))?;
     }
     let seat = seat_unavailable(&report.driver_seat);
     if args.format != Some(RecordFiles::Csv) {
@@ -264,7 +260,7 @@ pub fn run(args: &Args) -> CliResult {
         let title = format!("{} Model {}, {} km/h", vehicle.name, args.target.model, args.speed_kmh);
         trackride_report::charts::acceleration_chart(&title, &report.record).with_footer(run.line()).write(path)?;
     }
-    print(&format!("{}\n{}{}", run.line(), key_table(&report.channels).to_text(), seat_text(&seat)))
+    print(&format!("{}\n{}{}", run.line(), records::key_table(&report.channels).to_text(), records::seat_text(&seat)))
 }
 
 /// What the run was: the excitation (obstacle or profile), speed, force laws and integrator.
@@ -288,60 +284,4 @@ fn run_info(args: &Args, vehicle: &str, options: &TransientOptions) -> RunInfo {
         .with("treatment", options.laws)
         .with("integrator", integrator)
         .with("duration", format!("{} s, sampled every {} s", sig(options.duration_s, 4), options.output_interval_s))
-}
-
-/// The seat evaluation as lines under the key table.
-fn seat_text(seat: &DriverSeat) -> String {
-    match seat {
-        DriverSeat::Unavailable { unavailable } => {
-            format!("driver's seat (ISO 2631-1): not evaluated: {unavailable}\n")
-        }
-        DriverSeat::Evaluated(e) => {
-            let line = |name: &str, w: &str, a: &AxisEvaluation| {
-                format!(
-                    "driver's seat {name} ({w}): a_w {} m/s2, peak {} m/s2, crest factor {}, VDV {} m/s^1.75, absorbed power {} W\n",
-                    sig(a.weighted_rms_m_s2, 4),
-                    sig(a.weighted_peak_m_s2, 4),
-                    a.crest_factor.map_or("-".into(), |c| sig(c, 3)),
-                    sig(a.vdv_m_s1_75, 4),
-                    sig(a.absorbed_power_w, 4),
-                )
-            };
-            format!(
-                "{}{}(over the {} s record; above a crest factor of 9 ISO 2631-1 rates by the VDV)\n",
-                line("vertical", "Wk", &e.vertical),
-                line("fore-aft", "Wd", &e.fore_aft),
-                sig(e.duration_s, 4)
-            )
-        }
-    }
-}
-
-/// The channels the run asked for as CSV: time, then one column per channel.
-fn channels_csv(report: &TransientReport) -> String {
-    let chosen = report.selected();
-    let mut out = String::from("time_s");
-    for c in &chosen {
-        out.push(',');
-        out.push_str(&c.name);
-    }
-    out.push('\n');
-    for (k, t) in report.record.time.iter().enumerate() {
-        out.push_str(&format!("{t:.6}"));
-        for c in &chosen {
-            out.push_str(&format!(",{:.9e}", c.values[k]));
-        }
-        out.push('\n');
-    }
-    out
-}
-
-/// The peak, its time and the rms of the hull's and the driver's accelerations.
-fn key_table(channels: &[ChannelSummary]) -> TextTable {
-    let mut t = TextTable::new(&["channel", "unit", "peak", "time_of_peak_s", "rms"]);
-    let keys = ["y_h_acc_m_s2", "phi_h_acc_rad_s2", "driver_vertical_acc_m_s2", "driver_longitudinal_acc_m_s2"];
-    for s in channels.iter().filter(|s| keys.contains(&s.name.as_str())) {
-        t.push(vec![s.name.clone(), s.unit.into(), sig(s.peak, 5), sig(s.time_of_peak_s, 4), sig(s.rms, 4)]);
-    }
-    t
 }

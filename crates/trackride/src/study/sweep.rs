@@ -610,3 +610,39 @@ fn error_message<S: serde::Serializer>(
         Err(e) => serializer.serialize_newtype_variant("outcome", 1, "Err", &e.to_string()),
     }
 }
+
+/// One of `count` shards of a sweep's cases: those whose case number modulo `count` is `index`
+/// (a cluster job array runs one shard per task). Parsed from `i/N` with `i` from 1.
+///
+/// ```
+/// use trackride::study::sweep::Shard;
+/// let shard: Shard = "2/8".parse().unwrap();
+/// assert_eq!((shard.index, shard.count), (1, 8));
+/// assert!("0/8".parse::<Shard>().is_err());
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Shard {
+    /// The shard's index, from 0.
+    pub index: usize,
+    /// Number of shards, at least 1.
+    pub count: usize,
+}
+
+impl Shard {
+    /// The whole sweep as one shard.
+    pub const WHOLE: Shard = Shard { index: 0, count: 1 };
+}
+
+impl FromStr for Shard {
+    type Err = ParseError;
+
+    fn from_str(s: &str) -> Result<Self, ParseError> {
+        let parsed = s
+            .split_once('/')
+            .and_then(|(i, n)| Some((i.trim().parse::<usize>().ok()?, n.trim().parse::<usize>().ok()?)));
+        match parsed {
+            Some((i, n)) if n >= 1 && (1..=n).contains(&i) => Ok(Shard { index: i - 1, count: n }),
+            _ => Err(ParseError::new("shard", s, format!("`{s}`: expected i/N with 1 <= i <= N"))),
+        }
+    }
+}

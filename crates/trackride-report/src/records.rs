@@ -1,0 +1,101 @@
+//! The text and files of a transient run: its record as CSV, the key channels' peaks and rms,
+//! the driver's-seat evaluation (ISO 2631-1).
+
+use crate::output::{TextTable, sig};
+use trackride::ride::record::AxisEvaluation;
+use trackride::transient::ChannelSummary;
+use trackride::transient::request::{DriverSeat, LinearizationComparison, TransientReport};
+
+/// The seat evaluation as lines under the key table.
+pub fn seat_text(seat: &DriverSeat) -> String {
+    match seat {
+        DriverSeat::Unavailable { unavailable } => {
+            format!("driver's seat (ISO 2631-1): not evaluated: {unavailable}\n")
+        }
+        DriverSeat::Evaluated(e) => {
+            let line = |name: &str, w: &str, a: &AxisEvaluation| {
+                format!(
+                    "driver's seat {name} ({w}): a_w {} m/s2, peak {} m/s2, crest factor {}, VDV {} m/s^1.75, absorbed power {} W\n",
+                    sig(a.weighted_rms_m_s2, 4),
+                    sig(a.weighted_peak_m_s2, 4),
+                    a.crest_factor.map_or("-".into(), |c| sig(c, 3)),
+                    sig(a.vdv_m_s1_75, 4),
+                    sig(a.absorbed_power_w, 4),
+                )
+            };
+            format!(
+                "{}{}(over the {} s record; above a crest factor of 9 ISO 2631-1 rates by the VDV)\n",
+                line("vertical", "Wk", &e.vertical),
+                line("fore-aft", "Wd", &e.fore_aft),
+                sig(e.duration_s, 4)
+            )
+        }
+    }
+}
+
+/// The channels the run asked for as CSV: time, then one column per channel.
+pub fn channels_csv(report: &TransientReport) -> String {
+    let chosen = report.selected();
+    let mut out = String::from("time_s");
+    for c in &chosen {
+        out.push(',');
+        out.push_str(&c.name);
+    }
+    out.push('\n');
+    for (k, t) in report.record.time.iter().enumerate() {
+        out.push_str(&format!("{t:.6}"));
+        for c in &chosen {
+            out.push_str(&format!(",{:.9e}", c.values[k]));
+        }
+        out.push('\n');
+    }
+    out
+}
+
+/// The peak, its time and the rms of the hull's and the driver's accelerations.
+pub fn key_table(channels: &[ChannelSummary]) -> TextTable {
+    let mut t = TextTable::new(&["channel", "unit", "peak", "time_of_peak_s", "rms"]);
+    let keys = ["y_h_acc_m_s2", "phi_h_acc_rad_s2", "driver_vertical_acc_m_s2", "driver_longitudinal_acc_m_s2"];
+    for s in channels.iter().filter(|s| keys.contains(&s.name.as_str())) {
+        t.push(vec![s.name.clone(), s.unit.into(), sig(s.peak, 5), sig(s.time_of_peak_s, 4), sig(s.rms, 4)]);
+    }
+    t
+}
+
+/// A linearization check as a table: per frequency, each output's linearized and direct
+/// magnitudes and their error (%), and whether the direct run settled.
+pub fn linearization_check_table(comparison: &LinearizationComparison) -> TextTable {
+    let mut header = vec!["frequency_hz".to_string()];
+    for o in &comparison.outputs {
+        let k = o.output;
+        header.extend([format!("{k}_linearized"), format!("{k}_direct"), format!("{k}_error_pct")]);
+    }
+    header.push("settled".into());
+    let mut t = TextTable { header, rows: Vec::new() };
+    for (i, f) in comparison.frequencies_hz.iter().enumerate() {
+        let mut row = vec![sig(*f, 4)];
+        for o in &comparison.outputs {
+            let error = o.relative_error[i].map_or_else(|| "-".to_string(), |e| format!("{:+.2}", 100.0 * e));
+            row.extend([sig(o.linearized[i], 5), sig(o.direct[i], 5), error]);
+        }
+        row.push(comparison.settled[i].to_string());
+        t.push(row);
+    }
+    t
+}
+
+/// The median and largest error of each output of a linearization check, one line each.
+pub fn linearization_check_summary(comparison: &LinearizationComparison) -> String {
+    let mut summary = String::new();
+    for o in &comparison.outputs {
+        if let (Some(median), Some(max)) = (o.median_abs_error, o.max_abs_error) {
+            summary.push_str(&format!(
+                "{}: median |error| {:.2} %, max {:.2} %\n",
+                o.output,
+                100.0 * median,
+                100.0 * max
+            ));
+        }
+    }
+    summary
+}
