@@ -24,7 +24,7 @@ pub fn vehicle(vehicle: &Vehicle) {
 
 /// Prints the model-level warnings of `model` ([`RideModel::warnings`]).
 pub fn model(model: &RideModel) {
-    print(&format!("vehicle `{}`, ", model.vehicle.name), &model.warnings());
+    print(&format!("vehicle `{}`, ", model.vehicle().name), &model.warnings());
 }
 
 /// Prints the model-level warnings of `kind` for `vehicle` if the model can be built (a sweep's

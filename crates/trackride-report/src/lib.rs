@@ -31,7 +31,6 @@ pub mod progress;
 pub mod records;
 pub mod reproduce;
 pub mod run_info;
-mod studies;
 pub mod sweep_file;
 pub mod sweep_stream;
 pub mod sweep_writer;

@@ -84,7 +84,7 @@ pub fn write_report(options: &ReportOptions) -> Result<ReportSummary, Error> {
             let (transients, findings, history) = transient_sections()?;
             sections.push(transients);
             sections.push(findings);
-            for (file, text) in crate::studies::STUDIES {
+            for (file, text) in thesis::STUDIES {
                 sections.push(study_section(file, text)?);
             }
             figures.push((TRANSIENTS_ID, history));

@@ -26,6 +26,7 @@ pub mod model;
 pub mod numbers;
 pub mod numeric;
 pub mod plausibility;
+pub mod prelude;
 pub mod random_response;
 pub mod ride;
 pub mod signal;

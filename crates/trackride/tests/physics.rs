@@ -304,7 +304,7 @@ fn presets_matrices_symmetric_definite_and_statics_balanced() {
             assert!(c_max > 0.0, "{tag}: nominal damping matrix is zero");
             assert!(ec[0] > -1e-12 * c_max, "{tag}: C not PSD, min eig {}", ec[0]);
             // C has rank at most the number of damped stations.
-            let damped = model.stations.iter().filter(|s| s.shock_absorber.is_some()).count();
+            let damped = model.stations().iter().filter(|s| s.shock_absorber.is_some()).count();
             let rank = ec.iter().filter(|&&x| x > 1e-9 * c_max).count();
             assert_eq!(rank, damped, "{tag}: rank of C");
 
@@ -312,25 +312,25 @@ fn presets_matrices_symmetric_definite_and_statics_balanced() {
             worst_residual = worst_residual.max(residual);
             assert!(residual < 1e-9, "{tag}: static residual {residual:e}");
 
-            let loads: f64 = 2.0 * model.statics.wheel_load_n.iter().sum::<f64>();
+            let loads: f64 = 2.0 * model.statics().wheel_load_n.iter().sum::<f64>();
             let err = rel(loads, model.weight());
             worst_load = worst_load.max(err);
             assert!(err < 1e-9, "{tag}: 2 Σ wheel loads {loads} vs weight {}", model.weight());
             let expected_weight =
-                (model.hull_mass + 2.0 * model.stations.iter().map(|s| s.wheel_mass).sum::<f64>()) * 9.80665;
+                (model.hull_mass_kg() + 2.0 * model.stations().iter().map(|s| s.wheel_mass).sum::<f64>()) * 9.80665;
             assert!(rel(model.weight(), expected_weight) < 1e-14, "{tag}: weight");
 
-            for (i, d) in model.statics.suspension_deflection_m.iter().enumerate() {
+            for (i, d) in model.statics().suspension_deflection_m.iter().enumerate() {
                 assert!(*d > 0.0 && d.is_finite(), "{tag}: static suspension deflection {} = {d}", i + 1);
             }
-            for (i, d) in model.statics.ground_deflection_m.iter().enumerate() {
+            for (i, d) in model.statics().ground_deflection_m.iter().enumerate() {
                 assert!(*d > 0.0, "{tag}: static ground deflection {} = {d}", i + 1);
             }
             if kind.linkage() {
                 for (st, (th, d)) in model
-                    .stations
+                    .stations()
                     .iter()
-                    .zip(model.statics.arm_deflection_rad.iter().zip(&model.statics.suspension_deflection_m))
+                    .zip(model.statics().arm_deflection_rad.iter().zip(&model.statics().suspension_deflection_m))
                 {
                     let th = th.expect("arm deflection for a linkage model");
                     assert!(rel(th * st.suspension.arm_lever(), *d) < 1e-12, "{tag}: θ_s R cos θ0 ≠ y_hs");
@@ -355,7 +355,7 @@ fn trailing_arm_stiffness_equals_idealized_equivalent() {
         eprintln!("K(Model {linkage}, arm) vs K(Model {idealized}, idealized): rel diff {d:e}");
         assert!(d < 1e-9, "Model {linkage} vs {idealized}: stiffness differs by {d:e}");
         // Same statics then (same K, and same gravity for the same hull mass).
-        for (x, y) in a.statics.suspension_deflection_m.iter().zip(&i.statics.suspension_deflection_m) {
+        for (x, y) in a.statics().suspension_deflection_m.iter().zip(&i.statics().suspension_deflection_m) {
             assert!(rel(*x, *y) < 1e-9);
         }
     }
@@ -713,7 +713,7 @@ fn heavy_damping_overdamps_exactly_the_damped_wheels() {
         let z = m.damped.as_ref().unwrap().damping_ratio.unwrap();
         assert!(z > 0.0 && z < 1.0, "{label}: ζ {z}");
     }
-    let st = &model.stations[2];
+    let st = &model.stations()[2];
     let wheel_hz = ((st.suspension.vertical_rate() + st.ground_stiffness) / st.wheel_mass).sqrt() / TAU;
     let light: Vec<&Mode> =
         modes.iter().filter(|m| m.label.is_wheel() && !m.damped.as_ref().unwrap().overdamped).collect();
@@ -843,7 +843,7 @@ fn output_rows_have_the_defined_kinematics() {
             assert_eq!(model.output_row(OutputKind::HullBounce).unwrap(), unit(n, 0));
             assert_eq!(model.output_row(OutputKind::HullPitch).unwrap(), unit(n, 1));
             for k in 1..=model.station_count() {
-                let st = &model.stations[k - 1];
+                let st = &model.stations()[k - 1];
                 let arm = v.stations[k - 1].trailing_arm.as_ref().unwrap();
                 let lever = arm.arm_length_m * arm.theta0_rad.cos();
                 let a_i = arm.a_t_m - lever;

@@ -55,9 +55,9 @@ fn a_hull_too_heavy_for_its_bump_travel_is_named_in_both_forms() {
         assert_eq!(w.model, Some(kind));
         // The front station sinks most (the c.g. is ahead of the wheelbase centre).
         assert_eq!(w.station, Some(1), "{w:?}");
-        let deflection = m.statics.suspension_deflection_m[0];
+        let deflection = m.statics().suspension_deflection_m[0];
         if kind.linkage() {
-            let twist = m.statics.arm_deflection_rad[0].unwrap();
+            let twist = m.statics().arm_deflection_rad[0].unwrap();
             assert!(twist > 0.401, "{twist}");
             assert_eq!(w.field, "stations[1].trailing_arm.bump_stop.clearance_rad");
             assert!(

@@ -88,19 +88,19 @@ fn check(name: &str) -> CliResult {
             Ok(m) => {
                 built += 1;
                 crate::warn::model(&m);
-                let u = &m.statics.displacement;
+                let u = &m.statics().displacement;
                 let list = |v: &[f64]| v.iter().map(|d| sig(*d, 4)).collect::<Vec<_>>().join(" ");
                 let arms: Vec<String> =
-                    m.statics.arm_deflection_rad.iter().map(|a| a.map_or("-".into(), |a| sig(a, 4))).collect();
+                    m.statics().arm_deflection_rad.iter().map(|a| a.map_or("-".into(), |a| sig(a, 4))).collect();
                 t.push(vec![
                     kind.to_string(),
                     "ok".into(),
                     sig(m.weight(), 6),
                     sig(u[0], 4),
                     sig(u[1], 4),
-                    list(&m.statics.suspension_deflection_m),
+                    list(&m.statics().suspension_deflection_m),
                     arms.join(" "),
-                    list(&m.statics.wheel_load_n),
+                    list(&m.statics().wheel_load_n),
                 ]);
             }
             Err(e) => {

@@ -159,25 +159,69 @@ pub struct StationModel {
     pub shock_absorber: Option<usize>,
 }
 
-/// A vehicle assembled as one of the four models, about its static equilibrium.
+/// A vehicle assembled as one of the four models, about its static equilibrium. Its parts are
+/// read through accessors: built together, they cannot be changed one without the others (a
+/// changed vehicle is a new model, [`RideModel::new`]).
 #[derive(Debug, Clone)]
 pub struct RideModel {
     /// Which model.
-    pub kind: ModelKind,
+    pub(crate) kind: ModelKind,
     /// How the trailing arms' shock absorbers stroke (Models III/IV; see [`LinkageReading`]).
-    pub linkage_reading: LinkageReading,
+    pub(crate) linkage_reading: LinkageReading,
     /// The vehicle description it was built from.
-    pub vehicle: Vehicle,
+    pub(crate) vehicle: Vehicle,
     /// Hull mass used, kg (untracked for I/III, tracked for II/IV).
-    pub hull_mass: f64,
+    pub(crate) hull_mass: f64,
     /// Hull pitch inertia used, kg·m².
-    pub pitch_inertia: f64,
+    pub(crate) pitch_inertia: f64,
     /// Stations, front to rear.
-    pub stations: Vec<StationModel>,
+    pub(crate) stations: Vec<StationModel>,
     /// The elastic and dissipative elements (whole vehicle, both sides).
-    pub elements: Vec<Element>,
+    pub(crate) elements: Vec<Element>,
     /// Static equilibrium under gravity on flat ground.
-    pub statics: StaticEquilibrium,
+    pub(crate) statics: StaticEquilibrium,
+}
+
+impl RideModel {
+    /// Which model.
+    pub fn kind(&self) -> ModelKind {
+        self.kind
+    }
+
+    /// How the trailing arms' shock absorbers stroke (Models III/IV).
+    pub fn linkage_reading(&self) -> LinkageReading {
+        self.linkage_reading
+    }
+
+    /// The vehicle description it was built from.
+    pub fn vehicle(&self) -> &Vehicle {
+        &self.vehicle
+    }
+
+    /// Hull mass used, kg (untracked for I/III, tracked for II/IV).
+    pub fn hull_mass_kg(&self) -> f64 {
+        self.hull_mass
+    }
+
+    /// Hull pitch inertia used, kg·m².
+    pub fn pitch_inertia_kg_m2(&self) -> f64 {
+        self.pitch_inertia
+    }
+
+    /// Stations, front to rear.
+    pub fn stations(&self) -> &[StationModel] {
+        &self.stations
+    }
+
+    /// The elastic and dissipative elements (whole vehicle, both sides).
+    pub fn elements(&self) -> &[Element] {
+        &self.elements
+    }
+
+    /// Static equilibrium under gravity on flat ground.
+    pub fn statics(&self) -> &StaticEquilibrium {
+        &self.statics
+    }
 }
 
 /// Linear(ized) equations of motion M q̈ + C q̇ + K q = K_f y_0 (eq 4.6) about static equilibrium.

@@ -27,10 +27,12 @@ mod deviations;
 mod error;
 mod frequencies;
 mod linearization_check;
+mod studies;
 pub mod tables;
 mod transients;
 mod transmissibility;
 
+pub use studies::STUDIES;
 pub use absorbed_power::{
     ABSORBED_POWER_BANDS_HZ, ABSORBED_POWER_SPEED_KMH, ABSORBED_POWER_TOLERANCE, AbsorbedPowerComparison,
     AbsorbedPowerEntry, AbsorbedPowerValues, absorbed_power_options, absorbed_power_values, tables_5_2_to_5_5,

@@ -1,9 +1,9 @@
-//! The thesis's sensitivity studies (the workspace's `studies/*.toml`, embedded) run by
-//! `reproduce`.
+//! The thesis's sensitivity studies (§5.5 and the parametric studies of Chapter 4), as study
+//! files (`studies/*.toml` of this crate, embedded): `trackride reproduce` runs each as a sweep.
 
 macro_rules! study {
     ($file:literal) => {
-        ($file, include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/../trackride/studies/", $file)))
+        ($file, include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/studies/", $file)))
     };
 }
 
