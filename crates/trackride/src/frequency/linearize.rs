@@ -26,7 +26,7 @@ use crate::model::element::ElementKind;
 use crate::model::{LinearDamping, RideModel};
 use crate::numeric::anderson::{ANDERSON_DEPTH, Anderson};
 use crate::numeric::linalg::Matrix;
-use rayon::prelude::*;
+use crate::numeric::parallel::*;
 use serde::{Deserialize, Serialize};
 
 /// Equivalent linear damping of a symmetric piecewise damper, N·s/m (eqs 4.40, 4.47), at
@@ -577,7 +577,7 @@ impl Linearizer {
     ) -> Result<StatisticalLinearization, SolveError> {
         // One hand-over to the thread pool for the whole iteration, rather than one per
         // iteration's parallel loop (each costs a wake-up of the pool's threads).
-        rayon::scope(|_| self.statistical_in_pool(frequencies, step_hz, input_psd, pattern))
+        crate::numeric::parallel::scope(|_| self.statistical_in_pool(frequencies, step_hz, input_psd, pattern))
     }
 
     /// [`Linearizer::statistical`], run on a thread of the pool.

@@ -385,7 +385,7 @@ pub(crate) fn check_count(
     if count <= cap {
         return Ok(());
     }
-    let threads = rayon::current_num_threads().max(1);
+    let threads = crate::numeric::parallel::current_num_threads().max(1);
     Err(FrequencyRequestError::TooManyFrequencies {
         count,
         cap,

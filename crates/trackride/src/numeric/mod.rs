@@ -4,5 +4,6 @@
 
 pub(crate) mod anderson;
 pub mod linalg;
+pub(crate) mod parallel;
 pub mod rng;
 pub mod roots;

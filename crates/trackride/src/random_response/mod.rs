@@ -31,9 +31,9 @@ use crate::frequency::linearize::{LinearizationOptions, Linearizer};
 use crate::frequency::{self, C64, InputPattern};
 use crate::model::{LinearDamping, RideModel};
 use crate::numbers::compact;
+use crate::numeric::parallel::*;
 use crate::speed::Speed;
 use crate::terrain::spectrum::TerrainSpectrum;
-use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 /// Default amplitude of [`RandomLinearization::Harmonic`], m: 1 inch, the unit harmonic input of

@@ -13,11 +13,11 @@ use super::error::Computing;
 use super::tables::{Row, TABLES_5_2_TO_5_5};
 use super::{Comparison, ThesisError, Verdict, judge};
 use crate::model::{LinearDamping, ModelKind, RideModel};
+use crate::numeric::parallel::*;
 use crate::random_response::{HARMONIC_AMPLITUDE_M, RandomLinearization, RandomOptions};
 use crate::ride::quality::{BandPower, RideQuality, ride_quality};
 use crate::terrain::spectrum::TerrainSpectrum;
 use crate::vehicle::Vehicle;
-use rayon::prelude::*;
 use serde::Serialize;
 use std::collections::HashMap;
 

@@ -11,9 +11,9 @@ use crate::frequency::linearize::{LinearizationOptions, Linearizer};
 use crate::frequency::{self, InputPattern};
 use crate::model::forces::{Contact, DamperLaw, ForceLaws, FrictionLaw};
 use crate::model::{ModelKind, OutputKind, RideModel};
+use crate::numeric::parallel::*;
 use crate::transient::harmonic::{HarmonicOptions, HarmonicPoint, steady_state};
 use crate::vehicle::Vehicle;
-use rayon::prelude::*;
 use serde::Serialize;
 
 /// The outputs compared: hull bounce, pitch at the first station (a_1 φ_h), the first road

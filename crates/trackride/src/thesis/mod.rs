@@ -32,7 +32,6 @@ pub mod tables;
 mod transients;
 mod transmissibility;
 
-pub use studies::STUDIES;
 pub use absorbed_power::{
     ABSORBED_POWER_BANDS_HZ, ABSORBED_POWER_SPEED_KMH, ABSORBED_POWER_TOLERANCE, AbsorbedPowerComparison,
     AbsorbedPowerEntry, AbsorbedPowerValues, absorbed_power_options, absorbed_power_values, tables_5_2_to_5_5,
@@ -46,6 +45,7 @@ pub use linearization_check::{
     FIG_4_18_BOUNDS, FIG_4_18_OUTPUTS, LinearizationCheck, LinearizationCheckCurve, LinearizationCheckRow,
     linearization_check,
 };
+pub use studies::STUDIES;
 pub use transients::{
     Expectation, Finding, FindingPair, FindingVerdict, SAME_RESPONSE_TOLERANCE, TRANSIENT_SPEEDS_KMH, TransientCase,
     TransientCaseKey, TransientCases, transient_case_count, transient_cases, transient_findings,

@@ -7,6 +7,7 @@ use super::error::Computing;
 use super::{ThesisError, VEHICLES};
 use crate::model::forces::ForceLaws;
 use crate::model::{ModelKind, RideModel};
+use crate::numeric::parallel::*;
 use crate::ride::absorbed_power::Axis;
 use crate::ride::iso2631::Weighting;
 use crate::ride::record::{AxisEvaluation, evaluate_axis};
@@ -14,7 +15,6 @@ use crate::terrain::Terrain;
 use crate::transient::crossing::{ObstacleResponse, cross_obstacle, thesis_obstacles};
 use crate::transient::{TransientOptions, TransientResult};
 use crate::vehicle::Vehicle;
-use rayon::prelude::*;
 use serde::Serialize;
 
 /// The speeds of the thesis's obstacle crossings, km/h.

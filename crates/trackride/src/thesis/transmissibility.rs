@@ -12,9 +12,9 @@ use super::{
 use crate::frequency::linearize::{LinearizationOptions, Linearizer};
 use crate::frequency::{self, InputPattern};
 use crate::model::{LinearDamping, LinkageReading, ModelKind, OutputKind, RideModel};
+use crate::numeric::parallel::*;
 use crate::vehicle::Override;
 use crate::vehicle::Vehicle;
-use rayon::prelude::*;
 use serde::Serialize;
 use std::collections::HashMap;
 

@@ -15,7 +15,7 @@ use crate::frequency;
 use crate::model::forces::{ForceLaws, NonlinearModel};
 use crate::model::{LinearDamping, RideModel};
 use crate::numeric::linalg;
-use rayon::prelude::*;
+use crate::numeric::parallel::*;
 use serde::Serialize;
 
 /// Options of a harmonic steady-state run.
