@@ -18,7 +18,9 @@ fn bench_frequency(c: &mut Criterion) {
     c.bench_function("Model IV linearized, 200 frequencies, one thread", |b| {
         b.iter(|| grid.iter().map(|&f| lin.at(black_box(f), &u(f))).collect::<Vec<_>>())
     });
-    c.bench_function("Model IV linearized, 200 frequencies, rayon", |b| b.iter(|| lin.over(black_box(&grid), &u)));
+    c.bench_function("Model IV linearized, 200 frequencies, rayon", |b| {
+        b.iter(|| lin.over(black_box(&grid), InputPattern::InPhase))
+    });
     let linear = model.linear(LinearDamping::Nominal);
     c.bench_function("Model IV linear FRF, 200 frequencies", |b| {
         b.iter(|| {

@@ -15,9 +15,7 @@ type Result<T> = std::result::Result<T, Box<dyn std::error::Error>>;
 fn peaks(v: &Vehicle, reading: LinkageReading) -> Result<[f64; 3]> {
     let m = RideModel::with_linkage_reading(v, ModelKind::IV, reading)?;
     let grid = frequency::thesis_grid();
-    let n = m.station_count();
-    let points = Linearizer::new(&m, LinearizationOptions::default())
-        .over(&grid, &|f| frequency::input_vector(InputPattern::InPhase, &vec![0.0; n], f))?;
+    let points = Linearizer::new(&m, LinearizationOptions::default()).over(&grid, InputPattern::InPhase)?;
     let curve = |k| -> Result<Vec<f64>> {
         let row = m.output_row(k)?;
         Ok(points.iter().map(|p| amplitude(&row, p)).collect())

@@ -86,7 +86,7 @@ fn linearized_and_linear_responses_report_the_failed_frequency() {
     let n = m.station_count();
     let u = |f: f64| frequency::input_vector(InputPattern::InPhase, &vec![0.0; n], f);
     let lin = Linearizer::new(&m, LinearizationOptions::default());
-    let e = lin.over(&[0.5, 1.0, 2.0], &u).unwrap_err();
+    let e = lin.over(&[0.5, 1.0, 2.0], InputPattern::InPhase).unwrap_err();
     assert_eq!(e, SolveError { frequency_hz: 0.5, cause: SolveCause::Singular });
     assert!(lin.at(3.0, &u(3.0)).is_err());
     let linear = m.linear(LinearDamping::Nominal);

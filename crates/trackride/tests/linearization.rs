@@ -225,10 +225,7 @@ fn linearization_converges_everywhere_on_the_thesis_grid() {
         for kind in ModelKind::ALL {
             let m = model(vehicle, kind);
             let lin = Linearizer::new(&m, LinearizationOptions::default());
-            let n = m.station_count();
-            let points = lin
-                .over(&frequency::thesis_grid(), &|f| frequency::input_vector(InputPattern::InPhase, &vec![0.0; n], f))
-                .unwrap();
+            let points = lin.over(&frequency::thesis_grid(), InputPattern::InPhase).unwrap();
             let total: usize = points.iter().map(|p| p.iterations).sum();
             let worst = points.iter().map(|p| p.iterations).max().unwrap();
             eprintln!(

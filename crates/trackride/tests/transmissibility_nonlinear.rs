@@ -31,8 +31,7 @@ fn peaks(model: &str, vehicle: &str, c1: Option<f64>, c2: Option<f64>, options: 
     let m = RideModel::new(&v, kind).unwrap();
     let lin = Linearizer::new(&m, *options);
     let grid = frequency::thesis_grid();
-    let n = m.station_count();
-    let points = lin.over(&grid, &|f| frequency::input_vector(InputPattern::InPhase, &vec![0.0; n], f)).unwrap();
+    let points = lin.over(&grid, InputPattern::InPhase).unwrap();
     let mut out = HashMap::new();
     for (name, kind) in [("hull_bounce", OutputKind::HullBounce), ("hull_pitch", OutputKind::PitchAtFirstStation)] {
         let row = m.output_row(kind).unwrap();

@@ -19,7 +19,6 @@ pub mod transient;
 pub mod vehicle;
 
 use crate::fail::CliError;
-use trackride::model::read_fields::check_read_by;
 use trackride::model::{LinearDamping, LinkageReading, ModelKind};
 use trackride::speed::{Speed, SpeedError};
 use trackride::vehicle::{LoadError, Override, Vehicle};
@@ -234,8 +233,7 @@ impl ModelArgs {
     pub fn load_vehicle(&self) -> Result<Vehicle, CliError> {
         crate::inputs::register_name(&self.vehicle);
         let (model, reading) = (self.model, self.linkage_reading);
-        let read = |base: &Vehicle, sets: &[Override]| check_read_by(sets, base, model, reading);
-        let vehicle = Vehicle::load_checked(&self.vehicle, &self.sets, read)
+        let vehicle = Vehicle::load_for_model(&self.vehicle, &self.sets, model, reading)
             .map_err(|e: LoadError| CliError::BadInput(e.to_string()))?;
         crate::warn::vehicle(&vehicle);
         Ok(vehicle)

@@ -21,7 +21,7 @@
 //! iteration stops when every coefficient changes by less than `tolerance` (relative) or after
 //! `max_iterations`, which is then reported as not converged.
 
-use super::{C64, SMALL, SmallSystem, SolveError, coordinate_response, output};
+use super::{C64, InputPattern, SMALL, SmallSystem, SolveError, coordinate_response, input_vector, output};
 use crate::model::element::ElementKind;
 use crate::model::{LinearDamping, RideModel};
 use crate::numeric::anderson::{ANDERSON_DEPTH, Anderson};
@@ -279,6 +279,8 @@ pub struct LinearizedPoint {
 /// A model prepared for linearization: its fixed matrices and its nonlinear elements.
 #[derive(Debug, Clone)]
 pub struct Linearizer {
+    /// Positions of the road wheels' ground contacts, m (+ ahead), for the input patterns.
+    wheels: Vec<f64>,
     mass: Matrix,
     stiffness: Matrix,
     input: Matrix,
@@ -317,7 +319,8 @@ impl Linearizer {
                 elements.push(Nonlinear { row: e.row.clone(), pairs, law });
             }
         }
-        Linearizer { mass: lin.mass, stiffness: lin.stiffness, input: lin.input, elements, options }
+        let wheels = model.contact_points()[..model.station_count()].to_vec();
+        Linearizer { wheels, mass: lin.mass, stiffness: lin.stiffness, input: lin.input, elements, options }
     }
 
     /// Initial coefficient of each element (damping N·s/m or stiffness N/m): the low-velocity
@@ -505,14 +508,10 @@ impl Linearizer {
         }
     }
 
-    /// Linearizes at every frequency of `grid` (Hz, in parallel) for the pattern produced by
-    /// `pattern(f)`; the first failed frequency's error if any fails ([`SolveError`]).
-    pub fn over(
-        &self,
-        grid: &[f64],
-        pattern: &(dyn Fn(f64) -> Vec<C64> + Sync),
-    ) -> Result<Vec<LinearizedPoint>, SolveError> {
-        let points: Vec<_> = grid.par_iter().map(|&f| self.at(f, &pattern(f))).collect();
+    /// Linearizes at every frequency of `grid` (Hz, in parallel) for the road-wheel input
+    /// `pattern`; the first failed frequency's error if any fails ([`SolveError`]).
+    pub fn over(&self, grid: &[f64], pattern: InputPattern) -> Result<Vec<LinearizedPoint>, SolveError> {
+        let points: Vec<_> = grid.par_iter().map(|&f| self.at(f, &input_vector(pattern, &self.wheels, f))).collect();
         points.into_iter().collect()
     }
 }
@@ -566,14 +565,14 @@ impl Linearizer {
     /// coefficient is E\[F v\]/E\[v²\] for the Gaussian relative velocity (displacement for bump
     /// stops) whose variance is the integral of its response spectrum over `frequencies`
     /// (bins of width `step_hz`), for the input PSD `input_psd` (m²/Hz, at the first wheel) and
-    /// the input pattern `pattern(f)` (the wheelbase delays); iterated to a fixed point. An
+    /// the road-wheel input `pattern` (the wheelbase delays); iterated to a fixed point. An
     /// error as soon as the response at some frequency cannot be solved ([`SolveError`]).
     pub fn statistical(
         &self,
         frequencies: &[f64],
         step_hz: f64,
         input_psd: &[f64],
-        pattern: &(dyn Fn(f64) -> Vec<C64> + Sync),
+        pattern: InputPattern,
     ) -> Result<StatisticalLinearization, SolveError> {
         // One hand-over to the thread pool for the whole iteration, rather than one per
         // iteration's parallel loop (each costs a wake-up of the pool's threads).
@@ -586,10 +585,10 @@ impl Linearizer {
         frequencies: &[f64],
         step_hz: f64,
         input_psd: &[f64],
-        pattern: &(dyn Fn(f64) -> Vec<C64> + Sync),
+        pattern: InputPattern,
     ) -> Result<StatisticalLinearization, SolveError> {
         let o = &self.options;
-        let patterns: Vec<Vec<C64>> = frequencies.iter().map(|&f| pattern(f)).collect();
+        let patterns: Vec<Vec<C64>> = frequencies.iter().map(|&f| input_vector(pattern, &self.wheels, f)).collect();
         let start = self.coarse_start(frequencies, step_hz, input_psd, &patterns);
         let mut responses = Vec::new();
         let mut sigmas = (Vec::new(), Vec::new());

@@ -345,7 +345,7 @@ impl FrequencyRequest {
         let (responses, linearization): (Vec<Vec<C64>>, Option<Vec<LinearizationState>>) = match self.treatment {
             Treatment::Linearized(options) => {
                 options.validate()?;
-                let points = Linearizer::new(model, options).over(&grid, &u)?;
+                let points = Linearizer::new(model, options).over(&grid, pattern)?;
                 let (responses, states) = points.into_iter().map(LinearizationState::split).unzip();
                 (responses, Some(states))
             }

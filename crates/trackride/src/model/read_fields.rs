@@ -2,7 +2,7 @@
 //! reads is refused (a sweep over it would be silently flat).
 
 use super::{LinkageReading, ModelKind};
-use crate::vehicle::{Override, OverrideError, Vehicle};
+use crate::vehicle::{LoadError, Override, OverrideError, Vehicle};
 
 /// Refuses overrides of fields that `kind` (with the linkage `reading`) never reads for
 /// `vehicle` (a sweep over one would be silently flat): see [`unread_reason`].
@@ -122,5 +122,29 @@ pub fn unread_reason(o: &Override, vehicle: &Vehicle, kind: ModelKind, reading: 
             ))
         }
         _ => None,
+    }
+}
+
+impl Vehicle {
+    /// As [`Vehicle::load_with`], refusing first an override of a field that `kind` read with
+    /// `reading` never reads ([`check_read_by`], against the description as loaded): a value
+    /// that would change nothing is an error, not a silent no-op.
+    ///
+    /// ```
+    /// use trackride::model::{LinkageReading, ModelKind};
+    /// use trackride::vehicle::{Override, Vehicle};
+    /// let track: Override = "track.pad_stiffness_n_per_m=1e6".parse().unwrap();
+    /// let err = Vehicle::load_for_model("m113a1", &[track], ModelKind::I, LinkageReading::Physical).unwrap_err();
+    /// assert!(err.to_string().contains("Model I does not read this field"));
+    /// ```
+    pub fn load_for_model(
+        name_or_path: &str,
+        overrides: &[Override],
+        kind: ModelKind,
+        reading: LinkageReading,
+    ) -> Result<Vehicle, LoadError> {
+        let vehicle = Vehicle::load(name_or_path)?;
+        check_read_by(overrides, &vehicle, kind, reading)?;
+        if overrides.is_empty() { Ok(vehicle) } else { Ok(vehicle.with_overrides(overrides)?) }
     }
 }

@@ -357,7 +357,8 @@ pub fn random_response(
         }
         RandomLinearization::Statistical => {
             let lin = Linearizer::new(model, options.elements);
-            let result = lin.statistical(&frequencies, options.step_hz, &input_psd, &pattern)?;
+            let result =
+                lin.statistical(&frequencies, options.step_hz, &input_psd, InputPattern::Moving { speed_m_per_s })?;
             out.converged = vec![result.converged; frequencies.len()];
             out.beyond_break = result.beyond_break;
             out.bump_contact = result.bump_contact;

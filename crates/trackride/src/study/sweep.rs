@@ -586,9 +586,7 @@ fn transmissibility_peaks(model: &RideModel) -> crate::Result<[Option<f64>; 3]> 
     use crate::frequency::{self, InputPattern};
     use crate::model::OutputKind;
     let grid = frequency::thesis_grid();
-    let n = model.station_count();
-    let points = Linearizer::new(model, LinearizationOptions::default())
-        .over(&grid, &|f| frequency::input_vector(InputPattern::InPhase, &vec![0.0; n], f))?;
+    let points = Linearizer::new(model, LinearizationOptions::default()).over(&grid, InputPattern::InPhase)?;
     let curve = |kind: OutputKind| -> crate::Result<Vec<f64>> {
         let row = model.output_row(kind)?;
         Ok(points.iter().map(|p| frequency::output(&row, &p.response).norm()).collect())

@@ -32,28 +32,4 @@ impl Vehicle {
         let vehicle = Vehicle::load(name_or_path)?;
         if overrides.is_empty() { Ok(vehicle) } else { Ok(vehicle.with_overrides(overrides)?) }
     }
-
-    /// As [`Vehicle::load_with`], after `check` has accepted the overrides against the
-    /// description as loaded (e.g. [`crate::model::read_fields::check_read_by`], which refuses
-    /// a field the chosen model never reads).
-    ///
-    /// ```
-    /// use trackride::model::{LinkageReading, ModelKind, read_fields::check_read_by};
-    /// use trackride::vehicle::{Override, Vehicle};
-    /// let track: Override = "track.pad_stiffness_n_per_m=1e6".parse().unwrap();
-    /// let read_by_model_i = |base: &Vehicle, sets: &[Override]| {
-    ///     check_read_by(sets, base, ModelKind::I, LinkageReading::Physical)
-    /// };
-    /// let err = Vehicle::load_checked("m113a1", &[track], read_by_model_i).unwrap_err();
-    /// assert!(err.to_string().contains("Model I does not read this field"));
-    /// ```
-    pub fn load_checked(
-        name_or_path: &str,
-        overrides: &[Override],
-        check: impl FnOnce(&Vehicle, &[Override]) -> Result<(), OverrideError>,
-    ) -> Result<Vehicle, LoadError> {
-        let vehicle = Vehicle::load(name_or_path)?;
-        check(&vehicle, overrides)?;
-        if overrides.is_empty() { Ok(vehicle) } else { Ok(vehicle.with_overrides(overrides)?) }
-    }
 }
