@@ -7,6 +7,7 @@ use std::hint::black_box;
 use trackride::model::{LinearDamping, ModelKind, RideModel};
 use trackride::random_response::{RandomLinearization, RandomOptions};
 use trackride::ride::quality::ride_quality;
+use trackride::speed::Speed;
 use trackride::terrain::spectrum::TerrainSpectrum;
 use trackride::vehicle::Vehicle;
 
@@ -25,14 +26,16 @@ fn bench_ride(c: &mut Criterion) {
     ] {
         let o = RandomOptions { linearization: lin, ..RandomOptions::default() };
         c.bench_function(&format!("absorbed power, A1 Model IV pasture 15 km/h, {name}"), |b| {
-            b.iter(|| ride_quality(black_box(&model), &pasture, 15.0, &o, &bands).expect("ride"))
+            b.iter(|| ride_quality(black_box(&model), &pasture, Speed::from_kmh(15.0), &o, &bands).expect("ride"))
         });
     }
     let o = RandomOptions { linearization: RandomLinearization::Statistical, ..RandomOptions::default() };
     c.bench_function("16-speed sweep 2.5-40 km/h, statistical", |b| {
         b.iter(|| {
             (1..=16)
-                .map(|k| ride_quality(&model, &pasture, 2.5 * k as f64, &o, &bands).expect("ride").total_w)
+                .map(|k| {
+                    ride_quality(&model, &pasture, Speed::from_kmh(2.5 * k as f64), &o, &bands).expect("ride").total_w
+                })
                 .sum::<f64>()
         })
     });

@@ -3,6 +3,7 @@
 use trackride::model::{LinkageReading, ModelKind, RideModel};
 use trackride::random_response::{RandomLinearization, RandomOptions};
 use trackride::ride::quality::ride_quality;
+use trackride::speed::Speed;
 use trackride::terrain::spectrum::TerrainSpectrum;
 use trackride::thesis::tables::TABLES_5_2_TO_5_5;
 use trackride::vehicle::Vehicle;
@@ -23,7 +24,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 )?;
                 let t = TerrainSpectrum::named(&r["terrain"])?;
                 let hi = if r["band_upper_hz"] == "10" { 10.0 } else { 20.0 };
-                let q = ride_quality(&m, &t, 15.0, &o, &[(0.1, hi)])?;
+                let q = ride_quality(&m, &t, Speed::from_kmh(15.0), &o, &[(0.1, hi)])?;
                 let ours = if r["axis"] == "vertical" { q.bands[0].vertical_w } else { q.bands[0].horizontal_w };
                 let e = ours / TABLES_5_2_TO_5_5.number(r, "absorbed_power_w")? - 1.0;
                 if std::env::args().any(|a| a == "-v") {

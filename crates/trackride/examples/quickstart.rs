@@ -7,6 +7,7 @@ use trackride::modal;
 use trackride::model::{LinearDamping, ModelKind, OutputKind, RideModel};
 use trackride::random_response::{RandomLinearization, RandomOptions};
 use trackride::ride::quality::ride_quality;
+use trackride::speed::Speed;
 use trackride::terrain::spectrum::TerrainSpectrum;
 use trackride::vehicle::Vehicle;
 
@@ -38,7 +39,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     // frictions linearized statistically (the default of `trackride ride`).
     let pasture = TerrainSpectrum::named("pasture")?;
     let options = RandomOptions { linearization: RandomLinearization::Statistical, ..RandomOptions::default() };
-    let quality = ride_quality(&model, &pasture, 15.0, &options, &[(0.1, 10.0)])?;
+    let quality = ride_quality(&model, &pasture, Speed::from_kmh(15.0), &options, &[(0.1, 10.0)])?;
     let band = &quality.bands[0];
     println!(
         "pasture, 15 km/h, 0.1-10 Hz: {:.2} W vertical + {:.2} W fore-aft = {:.2} W absorbed power",

@@ -724,7 +724,7 @@ impl TerrainSpectrum {
                 "the spectrum is tabulated over {}–{} cycles/m; at {} km/h the analysed {}–{} Hz need {}–{} cycles/m (n = f/V), so only {}–{} Hz ({:.0} % of the bins) get terrain input, zero outside the table{others}",
                 num(worst.table_cpm.0),
                 num(worst.table_cpm.1),
-                num(worst.speed_m_per_s * 3.6),
+                num(crate::speed::Speed::from_m_per_s(worst.speed_m_per_s).kmh()),
                 num(worst.band_hz.0),
                 num(worst.band_hz.1),
                 num(worst.needed_cpm.0),

@@ -11,6 +11,7 @@ use trackride::modal::{self, ModalError};
 use trackride::model::{LinearDamping, ModelError, ModelKind, RideModel};
 use trackride::random_response::{self, RandomError, RandomLinearization, RandomOptions};
 use trackride::ride::quality::{QualityError, ride_quality};
+use trackride::speed::Speed;
 use trackride::study::sweep::{Design, Metric, Sweep, Variation};
 use trackride::terrain::spectrum::TerrainSpectrum;
 use trackride::vehicle::Vehicle;
@@ -53,13 +54,14 @@ fn an_unsolvable_frequency_response_is_an_error_not_zero_watts() {
     let bands = [(0.1, 10.0), (0.1, 20.0)];
     let stiff = model(&["shock_absorbers[1].c1_ns_per_m=1e20"], ModelKind::IV);
     for reading in READINGS {
-        let e = ride_quality(&stiff, &pasture, 15.0, &options(reading), &bands).unwrap_err();
+        let e = ride_quality(&stiff, &pasture, Speed::from_kmh(15.0), &options(reading), &bands).unwrap_err();
         assert_eq!(solve_error(&e), SolveError { frequency_hz: 0.1, cause: SolveCause::Singular }, "{reading:?}");
         let text = e.to_string();
         assert!(text.contains("at 0.1 Hz") && text.contains("singular to working precision"), "{text}");
     }
     let heavy = model(&["shock_absorbers[1].c1_ns_per_m=1e15"], ModelKind::IV);
-    let q = ride_quality(&heavy, &pasture, 15.0, &options(RandomLinearization::Statistical), &bands).unwrap();
+    let q = ride_quality(&heavy, &pasture, Speed::from_kmh(15.0), &options(RandomLinearization::Statistical), &bands)
+        .unwrap();
     assert!(q.total_w > 100.0 && q.total_w.is_finite(), "{}", q.total_w);
 }
 
@@ -71,7 +73,7 @@ fn extreme_friction_and_arm_geometry_fail_the_solve() {
     for sets in [["shock_absorbers[1].friction_n=1e20"], ["stations[1].trailing_arm.b_t_m=1e9"]] {
         let m = model(&sets, ModelKind::IV);
         for reading in [READINGS[0], READINGS[1], READINGS[2]] {
-            let e = ride_quality(&m, &pasture, 15.0, &options(reading), &[(0.1, 10.0)]).unwrap_err();
+            let e = ride_quality(&m, &pasture, Speed::from_kmh(15.0), &options(reading), &[(0.1, 10.0)]).unwrap_err();
             assert_eq!(solve_error(&e).cause, SolveCause::Singular, "{sets:?} {reading:?}");
         }
     }
@@ -200,12 +202,12 @@ fn impossible_speeds_are_refused_with_the_range() {
         (f64::NAN, "must be a finite number, got NaN km/h"),
         (f64::INFINITY, "must be a finite number, got inf km/h"),
     ] {
-        let e = random_response::random_response(&m, &pasture, kmh / 3.6, &o).unwrap_err();
+        let e = random_response::random_response(&m, &pasture, Speed::from_kmh(kmh), &o).unwrap_err();
         assert!(matches!(e, RandomError::Invalid { option: "speed", .. }), "{kmh}: {e:?}");
         assert!(e.to_string().contains(expected), "{kmh}: {e}");
     }
-    assert!(random_response::check_speed_kmh(1000.0).is_ok() && random_response::check_speed_kmh(0.01).is_ok());
-    let q = ride_quality(&m, &pasture, 1000.0, &o, &[(0.1, 10.0)]).unwrap();
+    assert!(Speed::from_kmh(1000.0).checked().is_ok() && Speed::from_kmh(0.01).checked().is_ok());
+    let q = ride_quality(&m, &pasture, Speed::from_kmh(1000.0), &o, &[(0.1, 10.0)]).unwrap();
     assert!(q.total_w.is_finite());
 }
 
@@ -264,8 +266,8 @@ fn the_per_bin_linearization_solves_at_every_bin() {
     let o = options(RandomLinearization::Thesis);
     for c in ["1e4", "2e4", "22520", "1e5", "1e6"] {
         let m = model(&[&format!("shock_absorbers[1].c1_ns_per_m={c}")], ModelKind::IV);
-        let r =
-            random_response::random_response(&m, &pasture, 15.0 / 3.6, &o).unwrap_or_else(|e| panic!("c1 = {c}: {e}"));
+        let r = random_response::random_response(&m, &pasture, Speed::from_kmh(15.0), &o)
+            .unwrap_or_else(|e| panic!("c1 = {c}: {e}"));
         assert!(r.responses.iter().all(|q| q.iter().any(|z| z.norm() > 0.0)), "c1 = {c}: a zero response");
     }
 }

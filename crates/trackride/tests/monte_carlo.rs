@@ -7,6 +7,7 @@ use trackride::model::{ModelKind, RideModel};
 use trackride::random_response::{RandomLinearization, RandomOptions};
 use trackride::ride::monte_carlo::{MonteCarloOptions, PowerDensity, time_domain_power};
 use trackride::ride::quality::{RideQuality, ride_quality};
+use trackride::speed::Speed;
 use trackride::terrain::spectrum::TerrainSpectrum;
 use trackride::vehicle::Vehicle;
 
@@ -54,7 +55,7 @@ fn frequency_domain_against_direct_integration() {
     let m = RideModel::new(&Vehicle::load("m113a1").unwrap(), ModelKind::IV).unwrap();
     let pasture = TerrainSpectrum::named("pasture").unwrap();
     let base = RandomOptions::default();
-    let td = time_domain_power(&m, &pasture, 15.0, &base, &MonteCarloOptions::default()).unwrap();
+    let td = time_domain_power(&m, &pasture, Speed::from_kmh(15.0), &base, &MonteCarloOptions::default()).unwrap();
     let total = td.vertical_w + td.horizontal_w;
     eprintln!(
         "time domain over {:.0} s: vertical {:.3} W, fore-aft {:.3} W, total {total:.3} W (Welch {:.3} W), relative standard error {:.2} %",
@@ -69,8 +70,14 @@ fn frequency_domain_against_direct_integration() {
     let mut best = f64::INFINITY;
     let harmonic = RandomLinearization::Harmonic { amplitude_m: trackride::random_response::HARMONIC_AMPLITUDE_M };
     for lin in [RandomLinearization::Thesis, harmonic, RandomLinearization::Statistical] {
-        let fd =
-            ride_quality(&m, &pasture, 15.0, &RandomOptions { linearization: lin, ..base }, &[(0.1, 20.0)]).unwrap();
+        let fd = ride_quality(
+            &m,
+            &pasture,
+            Speed::from_kmh(15.0),
+            &RandomOptions { linearization: lin, ..base },
+            &[(0.1, 20.0)],
+        )
+        .unwrap();
         let err = (fd.total_w - total) / total;
         eprintln!(
             "{lin:?}: frequency domain {:.3} W (vertical {:.3}, fore-aft {:.3}): {:+.1} % against the time domain",

@@ -6,6 +6,7 @@
 use trackride::model::{LinearDamping, ModelKind, RideModel};
 use trackride::random_response::{RandomLinearization, RandomOptions};
 use trackride::ride::limit::{PowerLimit, ride_limited_speed, total_power};
+use trackride::speed::Speed;
 use trackride::terrain::spectrum::TerrainSpectrum;
 use trackride::vehicle::Vehicle;
 
@@ -67,7 +68,8 @@ fn over_the_limit_at_the_lowest_speed_is_limited_there() {
 fn criterion_sums_its_band() {
     let (model, pave, options) = setup();
     let part = total_power(&model, &pave, 20.0, &options, BAND).unwrap();
-    let q = trackride::ride::quality::ride_quality(&model, &pave, 20.0, &options, &[(0.1, 20.0)]).unwrap();
+    let q =
+        trackride::ride::quality::ride_quality(&model, &pave, Speed::from_kmh(20.0), &options, &[(0.1, 20.0)]).unwrap();
     let in_band = |f: &f64| *f >= BAND.0 - 1e-9 && *f <= BAND.1 + 1e-9;
     let sum: f64 = q
         .frequencies_hz

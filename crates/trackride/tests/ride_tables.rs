@@ -6,6 +6,7 @@
 use trackride::model::{LinearDamping, ModelKind, RideModel};
 use trackride::random_response::{RandomLinearization, RandomOptions};
 use trackride::ride::quality::ride_quality;
+use trackride::speed::Speed;
 use trackride::terrain::spectrum::TerrainSpectrum;
 use trackride::thesis::{self, AbsorbedPowerValues, Verdict};
 use trackride::vehicle::Vehicle;
@@ -128,9 +129,10 @@ fn linear_absorbed_power_scales_with_roughness() {
         let m = RideModel::new(&Vehicle::load("m113a2").unwrap(), kind).unwrap();
         let pasture = TerrainSpectrum::named("pasture").unwrap();
         let plowed = TerrainSpectrum::named("plowed-field").unwrap();
-        let p = ride_quality(&m, &pasture, 15.0, &linear, &[(0.1, 20.0)]).unwrap();
-        let q = ride_quality(&m, &plowed, 15.0, &linear, &[(0.1, 20.0)]).unwrap();
-        let s = ride_quality(&m, &pasture.scaled(2.5).unwrap(), 15.0, &linear, &[(0.1, 20.0)]).unwrap();
+        let p = ride_quality(&m, &pasture, Speed::from_kmh(15.0), &linear, &[(0.1, 20.0)]).unwrap();
+        let q = ride_quality(&m, &plowed, Speed::from_kmh(15.0), &linear, &[(0.1, 20.0)]).unwrap();
+        let s =
+            ride_quality(&m, &pasture.scaled(2.5).unwrap(), Speed::from_kmh(15.0), &linear, &[(0.1, 20.0)]).unwrap();
         assert!((q.total_w / p.total_w - 6.5 / 3.0).abs() < 1e-9, "Model {kind}: {}", q.total_w / p.total_w);
         assert!((s.total_w / p.total_w - 2.5).abs() < 1e-9, "Model {kind}: {}", s.total_w / p.total_w);
         assert!(
@@ -183,7 +185,7 @@ vp2_m_per_s = -1.0
         linearization: RandomLinearization::Linear(LinearDamping::Nominal),
         ..RandomOptions::default()
     };
-    let q = ride_quality(&m, &terrain, 20.0, &o, &[(0.1, 20.0)]).unwrap();
+    let q = ride_quality(&m, &terrain, Speed::from_kmh(20.0), &o, &[(0.1, 20.0)]).unwrap();
     // Closed form, whole vehicle: k = 4 × 50 kN/m (two stations, two sides), c = 4 × 2 kN s/m.
     let (mass, k, c, tau) = (2000.0_f64, 4.0 * 50000.0, 4.0 * 2000.0, 3.0 / speed);
     let mut power = 0.0;

@@ -11,6 +11,7 @@ use trackride::model::{ModelKind, OutputKind, RideModel};
 use trackride::random_response::RandomOptions;
 use trackride::ride::monte_carlo::{MonteCarloOptions, time_domain_power};
 use trackride::ride::quality::QualityError;
+use trackride::speed::Speed;
 use trackride::study::sweep::{Design, Metric, Sweep, Variation};
 use trackride::terrain::Terrain;
 use trackride::terrain::spectrum::TerrainSpectrum;
@@ -148,9 +149,15 @@ fn normal_runs_are_unchanged() {
     let pasture = TerrainSpectrum::named("pasture").unwrap();
     let options = MonteCarloOptions { length_m: 300.0, ..MonteCarloOptions::default() };
     let random = RandomOptions::default();
-    let limited = time_domain_power(&m, &pasture, 15.0, &random, &options).unwrap();
-    let free = time_domain_power(&m, &pasture, 15.0, &random, &MonteCarloOptions { limits: Limits::none(), ..options })
-        .unwrap();
+    let limited = time_domain_power(&m, &pasture, Speed::from_kmh(15.0), &random, &options).unwrap();
+    let free = time_domain_power(
+        &m,
+        &pasture,
+        Speed::from_kmh(15.0),
+        &random,
+        &MonteCarloOptions { limits: Limits::none(), ..options },
+    )
+    .unwrap();
     assert_eq!(limited, free);
 }
 
@@ -194,7 +201,7 @@ fn the_monte_carlo_check_stops_with_the_typed_error() {
     let pasture = TerrainSpectrum::named("pasture").unwrap();
     let options = MonteCarloOptions { length_m: 200.0, ..MonteCarloOptions::default() };
     let started = Instant::now();
-    let err = time_domain_power(&m, &pasture, 15.0, &RandomOptions::default(), &options).unwrap_err();
+    let err = time_domain_power(&m, &pasture, Speed::from_kmh(15.0), &RandomOptions::default(), &options).unwrap_err();
     assert!(started.elapsed() < PROMPT, "took {:?}", started.elapsed());
     let QualityError::Simulation(TransientError::TooManySteps { diagnosis, .. }) = &err else { panic!("{err}") };
     assert!(diagnosis.stiffest.as_ref().unwrap().part_of.as_ref().unwrap().contains("shock_absorbers[1]"), "{err}");

@@ -6,6 +6,7 @@
 mod common;
 
 use common::{data_path, num, read_table};
+use trackride::speed::Speed;
 use trackride::terrain::spectrum::{
     IsoClass, NAMES, PaveReading, PowerLawBand, PowerLawSpectrum, SpectrumError, TerrainSpectrum,
 };
@@ -390,7 +391,7 @@ fn a_spectrum_outside_the_analysed_band_is_refused() {
     };
     let v = 15.0 / 3.6;
     let outside = TerrainSpectrum::from_csv_str("100,1e-8\n1000,1e-10\n", "far.csv").unwrap();
-    match random_response(&model, &outside, v, &options) {
+    match random_response(&model, &outside, Speed::from_m_per_s(v), &options) {
         Err(RandomError::OutsideSpectrum(c)) => {
             assert_eq!(c.table_cpm, (100.0, 1000.0));
             assert!(rel(c.needed_cpm.0, 0.1 / v) < 1e-12 && rel(c.needed_cpm.1, 20.0 / v) < 1e-12, "{c:?}");
@@ -402,7 +403,7 @@ fn a_spectrum_outside_the_analysed_band_is_refused() {
         other => panic!("unexpected {:?}", other.map(|r| r.input_psd.iter().sum::<f64>())),
     }
     assert!(matches!(
-        ride_quality(&model, &outside, 15.0, &options, &[(0.1, 10.0)]),
+        ride_quality(&model, &outside, Speed::from_kmh(15.0), &options, &[(0.1, 10.0)]),
         Err(QualityError::Random(RandomError::OutsideSpectrum(_)))
     ));
     assert!(outside.coverage_warnings(&[v], &options).is_empty(), "refused, not warned");
@@ -413,7 +414,7 @@ fn a_spectrum_outside_the_analysed_band_is_refused() {
     let (from, to) = c.covered_hz.unwrap();
     assert!(rel(from, 0.3) < 1e-9 && rel(to, 4.5) < 1e-9, "{c:?}");
     assert!(!c.is_complete() && c.covered_share > 0.2 && c.covered_share < 0.25, "{c:?}");
-    assert!(ride_quality(&model, &part, 15.0, &options, &[(0.1, 10.0)]).unwrap().total_w > 0.0);
+    assert!(ride_quality(&model, &part, Speed::from_kmh(15.0), &options, &[(0.1, 10.0)]).unwrap().total_w > 0.0);
     let found = part.coverage_warnings(&[v, 2.0 * v], &options);
     assert_eq!(found.len(), 1, "{found:?}");
     assert_eq!((found[0].kind, found[0].field.as_str()), (WarningKind::SpectrumCoverage, "spatial_frequency_cpm"));

@@ -5,6 +5,7 @@
 use trackride::frequency;
 use trackride::model::forces::{Contact, DamperLaw, ForceLaws, FrictionLaw, NonlinearModel};
 use trackride::model::{LinearDamping, ModelKind, OutputKind, RideModel};
+use trackride::speed::Speed;
 use trackride::terrain::Terrain;
 use trackride::transient::excitation::Excitation;
 use trackride::transient::harmonic::{HarmonicOptions, steady_state};
@@ -175,7 +176,7 @@ fn driver_peak(vehicle: &str, kind: ModelKind, terrain: Terrain, speed_kmh: f64)
     use trackride::transient::crossing::cross_obstacle;
     let m = model(vehicle, kind);
     let options = TransientOptions { laws: ForceLaws::thesis(), ..TransientOptions::default() };
-    let (_, r) = cross_obstacle(&m, &terrain, speed_kmh / 3.6, &options).unwrap();
+    let (_, r) = cross_obstacle(&m, &terrain, Speed::from_kmh(speed_kmh), &options).unwrap();
     (r.driver_vertical.peak, r.hull_bounce.peak, r.hull_pitch.peak)
 }
 

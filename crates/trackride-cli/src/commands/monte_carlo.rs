@@ -9,6 +9,7 @@ use crate::output::{Format, TextTable, print, sig, table_with_run};
 use std::path::PathBuf;
 use trackride::ride::monte_carlo::{MonteCarlo, MonteCarloOptions, time_domain_power_monitored};
 use trackride::ride::quality::ride_quality;
+use trackride::speed::Speed;
 
 /// Options of `trackride monte-carlo`.
 #[derive(Debug, Clone, clap::Args)]
@@ -67,7 +68,10 @@ pub fn run_monte_carlo(args: &MonteCarloArgs) -> CliResult {
     super::random_args::check_coverage(&args.terrain, &spectrum, &[args.speed_kmh], &base)?;
     // A bar on a terminal, periodic lines otherwise (see `RunProgress`).
     let mut shown = trackride_report::progress::RunProgress::new("monte-carlo");
-    let td = time_domain_power_monitored(&model, &spectrum, args.speed_kmh, &base, &options, &mut |p| shown.update(p));
+    let td =
+        time_domain_power_monitored(&model, &spectrum, Speed::from_kmh(args.speed_kmh), &base, &options, &mut |p| {
+            shown.update(p)
+        });
     shown.finish();
     let td = td.map_err(failure)?;
     let run = args
@@ -80,7 +84,8 @@ pub fn run_monte_carlo(args: &MonteCarloArgs) -> CliResult {
     let mut rows = Vec::new();
     for choice in [LinearizationChoice::Statistical, LinearizationChoice::Harmonic, LinearizationChoice::Thesis] {
         let o = random_options(choice, None)?;
-        let fd = ride_quality(&model, &spectrum, args.speed_kmh, &o, &[(0.1, base.max_hz)]).map_err(failure)?;
+        let fd = ride_quality(&model, &spectrum, Speed::from_kmh(args.speed_kmh), &o, &[(0.1, base.max_hz)])
+            .map_err(failure)?;
         if let (Some(path), LinearizationChoice::Statistical) = (&args.plot, choice) {
             trackride_report::charts::density_chart(
                 &fd,

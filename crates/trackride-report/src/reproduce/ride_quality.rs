@@ -21,6 +21,7 @@ use trackride::model::ModelKind;
 use trackride::random_response::{RandomLinearization, RandomOptions};
 use trackride::ride::limit::{DEFAULT_LIMIT_W, PowerLimit, RoughnessPoint, ride_limit_curve};
 use trackride::ride::quality::{BandPower, ride_quality};
+use trackride::speed::Speed;
 use trackride::terrain::spectrum::TerrainSpectrum;
 use trackride::thesis::{self, ABSORBED_POWER_TOLERANCE, AbsorbedPowerComparison, Verdict};
 
@@ -303,7 +304,7 @@ fn speed_cases() -> Result<Vec<SpeedCase>, Error> {
             let m = models_for(vehicle, model)?;
             let failed =
                 |e: String| Error::Failed(format!("{vehicle} Model {model} {terrain_name} {speed_kmh} km/h: {e}"));
-            let q = ride_quality(&m, &terrain(terrain_name)?, speed_kmh, &options, &[BAND_HZ])
+            let q = ride_quality(&m, &terrain(terrain_name)?, Speed::from_kmh(speed_kmh), &options, &[BAND_HZ])
                 .map_err(|e| failed(e.to_string()))?;
             let power = q.bands.into_iter().next().ok_or_else(|| failed("no band".into()))?;
             Ok(SpeedCase { model, vehicle, terrain: terrain_name, speed_kmh, power })

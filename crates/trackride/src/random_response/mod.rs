@@ -163,7 +163,7 @@ pub const MIN_SPEED_KMH: f64 = 0.01;
 
 /// Checks a speed in km/h: finite, at least [`MIN_SPEED_KMH`] and at most [`MAX_SPEED_KMH`];
 /// the reason otherwise (e.g. "must be positive, got -5 km/h").
-pub fn check_speed_kmh(speed_kmh: f64) -> Result<(), String> {
+pub(crate) fn check_speed_kmh(speed_kmh: f64) -> Result<(), String> {
     if !speed_kmh.is_finite() {
         Err(format!("must be a finite number, got {} km/h", compact(speed_kmh)))
     } else if speed_kmh <= 0.0 {
@@ -256,7 +256,7 @@ pub fn spectrum_coverage(
     })
 }
 
-/// The response of `model` driving over `spectrum` at `speed_m_per_s` (m/s). A tabulated
+/// The response of `model` driving over `spectrum` at `speed`. A tabulated
 /// spectrum that gives no input in any bin at this speed is refused
 /// ([`RandomError::OutsideSpectrum`]); one that covers only some bins is computed as given (zero
 /// outside the table), and [`TerrainSpectrum::coverage_warnings`] says so.
@@ -264,12 +264,12 @@ pub fn spectrum_coverage(
 /// ```
 /// use trackride::model::{LinearDamping, ModelKind, OutputKind, RideModel};
 /// use trackride::random_response::{self, RandomLinearization, RandomOptions};
-/// use trackride::{terrain::spectrum::TerrainSpectrum, vehicle::Vehicle};
+/// use trackride::{speed::Speed, terrain::spectrum::TerrainSpectrum, vehicle::Vehicle};
 /// let model = RideModel::new(&Vehicle::load("m113a1")?, ModelKind::I)?;
 /// let linear = RandomLinearization::Linear(LinearDamping::Nominal);
 /// let options = RandomOptions { linearization: linear, ..RandomOptions::default() };
 /// let pasture = TerrainSpectrum::named("pasture")?;
-/// let response = random_response::random_response(&model, &pasture, 15.0 / 3.6, &options)?;
+/// let response = random_response::random_response(&model, &pasture, Speed::from_kmh(15.0), &options)?;
 /// assert_eq!(response.frequencies.len(), 200); // 0.1 Hz bins up to 20 Hz
 /// // The driver's vertical acceleration PSD, (m/s²)²/Hz, one value per bin.
 /// let psd = response.acceleration_psd(&model.output_row(OutputKind::DriverVertical)?);
@@ -279,12 +279,13 @@ pub fn spectrum_coverage(
 pub fn random_response(
     model: &RideModel,
     spectrum: &TerrainSpectrum,
-    speed_m_per_s: f64,
+    speed: Speed,
     options: &RandomOptions,
 ) -> Result<RandomResponse, RandomError> {
-    if let Err(e) = Speed::from_m_per_s(speed_m_per_s).checked() {
+    if let Err(e) = speed.checked() {
         return Err(RandomError::Invalid { option: "speed", reason: e.reason() });
     }
+    let speed_m_per_s = speed.m_per_s();
     if let RandomLinearization::Harmonic { amplitude_m } = options.linearization
         && !(amplitude_m.is_finite() && amplitude_m > 0.0)
     {

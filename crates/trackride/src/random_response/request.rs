@@ -337,7 +337,7 @@ impl RideRequest {
             .speeds
             .iter()
             .map(|v| {
-                let quality = ride_quality(model, spectrum, v.kmh(), &options, &bands)?;
+                let quality = ride_quality(model, spectrum, *v, &options, &bands)?;
                 let ten = &quality.bands[0];
                 let (vertical_10hz_w, horizontal_10hz_w, total_10hz_w) =
                     (ten.vertical_w, ten.horizontal_w, ten.total_w);
@@ -443,7 +443,7 @@ impl SpectraRequest {
     /// a spectrum that is not finite is refused.
     pub fn run(&self, model: &RideModel, spectrum: &TerrainSpectrum) -> Result<ResponseSpectra, RandomRequestError> {
         self.check(spectrum)?;
-        let response = random_response(model, spectrum, self.speed.m_per_s(), &self.options()?)?;
+        let response = random_response(model, spectrum, self.speed, &self.options()?)?;
         let mut outputs = Vec::new();
         for &output in &self.outputs {
             let row = model.output_row(output).map_err(|reason| RandomRequestError::Output { output, reason })?;

@@ -7,6 +7,7 @@ use super::quality::{QualityError, ride_quality};
 use crate::model::RideModel;
 use crate::numbers::compact;
 use crate::random_response::{RandomError, RandomOptions};
+use crate::speed::Speed;
 use crate::terrain::spectrum::TerrainSpectrum;
 use serde::Serialize;
 
@@ -45,7 +46,7 @@ pub fn total_power(
     options: &RandomOptions,
     band_hz: (f64, f64),
 ) -> Result<f64, QualityError> {
-    Ok(ride_quality(model, spectrum, speed_kmh, options, &[band_hz])?.total_w)
+    Ok(ride_quality(model, spectrum, Speed::from_kmh(speed_kmh), options, &[band_hz])?.total_w)
 }
 
 /// Speed resolution of the crossings of the limit, km/h: the bisection between two sweep

@@ -19,6 +19,7 @@ use crate::model::element::ElementKind;
 use crate::model::forces::{Contact, DamperLaw, ForceLaws, FrictionLaw};
 use crate::random_response::RandomOptions;
 use crate::signal::welch_psd;
+use crate::speed::Speed;
 use crate::terrain::Terrain;
 use crate::terrain::spectrum::TerrainSpectrum;
 use crate::terrain::synthesis::{SynthesisOptions, synthesize_profile};
@@ -116,17 +117,17 @@ pub struct PowerDensity {
     pub horizontal_w_per_hz: Vec<f64>,
 }
 
-/// Runs the Monte Carlo check at `speed_kmh`: the frequency-domain result with `random` and
+/// Runs the Monte Carlo check at `speed`: the frequency-domain result with `random` and
 /// the time-domain estimate of [`time_domain_power`].
 pub fn monte_carlo(
     model: &RideModel,
     spectrum: &TerrainSpectrum,
-    speed_kmh: f64,
+    speed: Speed,
     random: &RandomOptions,
     options: &MonteCarloOptions,
 ) -> Result<MonteCarlo, QualityError> {
-    let fd = ride_quality(model, spectrum, speed_kmh, random, &[(0.1, random.max_hz)])?;
-    let td = time_domain_power(model, spectrum, speed_kmh, random, options)?;
+    let fd = ride_quality(model, spectrum, speed, random, &[(0.1, random.max_hz)])?;
+    let td = time_domain_power(model, spectrum, speed, random, options)?;
     Ok(MonteCarlo::combine(&fd, &td))
 }
 
@@ -178,11 +179,11 @@ fn with_frictions<'a>(model: &'a RideModel, elements: &LinearizationOptions) -> 
 pub fn time_domain_power(
     model: &RideModel,
     spectrum: &TerrainSpectrum,
-    speed_kmh: f64,
+    speed: Speed,
     random: &RandomOptions,
     options: &MonteCarloOptions,
 ) -> Result<TimeDomainPower, QualityError> {
-    time_domain_power_monitored(model, spectrum, speed_kmh, random, options, &mut |_| {})
+    time_domain_power_monitored(model, spectrum, speed, random, options, &mut |_| {})
 }
 
 /// As [`time_domain_power`], calling `monitor` with the progress of the integration (see
@@ -190,12 +191,13 @@ pub fn time_domain_power(
 pub fn time_domain_power_monitored(
     model: &RideModel,
     spectrum: &TerrainSpectrum,
-    speed_kmh: f64,
+    speed: Speed,
     random: &RandomOptions,
     options: &MonteCarloOptions,
     monitor: &mut dyn FnMut(&Progress),
 ) -> Result<TimeDomainPower, QualityError> {
-    let speed = speed_kmh / 3.6;
+    let speed_kmh = speed.kmh();
+    let speed = speed.m_per_s();
     // Refused before the profile is synthesized (its points would fill the memory first).
     let samples = options.length_m / speed / 1e-3;
     if speed > 0.0 && samples > crate::transient::MAX_SAMPLES {

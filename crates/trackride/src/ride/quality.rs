@@ -6,6 +6,7 @@ use super::iso2631::{Weighting, weighted_rms_from_psd};
 use super::{RideError, UniformPsd};
 use crate::model::{OutputKind, RideModel};
 use crate::random_response::{RandomError, RandomOptions, RandomResponse, random_response};
+use crate::speed::Speed;
 use crate::terrain::spectrum::TerrainSpectrum;
 use serde::Serialize;
 
@@ -102,12 +103,12 @@ pub fn driver_acceleration_psds(model: &RideModel, response: &RandomResponse) ->
 /// use trackride::model::{ModelKind, RideModel};
 /// use trackride::random_response::{RandomLinearization, RandomOptions};
 /// use trackride::ride::quality::ride_quality;
-/// use trackride::{terrain::spectrum::TerrainSpectrum, vehicle::Vehicle};
+/// use trackride::{speed::Speed, terrain::spectrum::TerrainSpectrum, vehicle::Vehicle};
 /// let model = RideModel::new(&Vehicle::load("m113a1")?, ModelKind::IV)?;
 /// let statistical = RandomLinearization::Statistical;
 /// let options = RandomOptions { linearization: statistical, ..RandomOptions::default() };
 /// let pasture = TerrainSpectrum::named("pasture")?;
-/// let q = ride_quality(&model, &pasture, 15.0, &options, &[(0.1, 10.0)])?;
+/// let q = ride_quality(&model, &pasture, Speed::from_kmh(15.0), &options, &[(0.1, 10.0)])?;
 /// let band = &q.bands[0];
 /// assert!((band.total_w - (band.vertical_w + band.horizontal_w)).abs() < 1e-12); // eq 5.7
 /// assert!((band.total_w - 8.76).abs() < 0.01); // W, at the 6 W criterion's band
@@ -116,11 +117,11 @@ pub fn driver_acceleration_psds(model: &RideModel, response: &RandomResponse) ->
 pub fn ride_quality(
     model: &RideModel,
     spectrum: &TerrainSpectrum,
-    speed_kmh: f64,
+    speed: Speed,
     options: &RandomOptions,
     bands: &[(f64, f64)],
 ) -> Result<RideQuality, QualityError> {
-    let response = random_response(model, spectrum, speed_kmh / 3.6, options)?;
+    let response = random_response(model, spectrum, speed, options)?;
     let (sv, sh) = driver_acceleration_psds(model, &response);
     let step = response.step_hz;
     let start = response.frequencies[0];
@@ -139,7 +140,7 @@ pub fn ride_quality(
     let all_h = average_power(Axis::Horizontal, &ph, wl, wh)?;
     let rms = |s: &[f64]| (s.iter().sum::<f64>() * step).sqrt();
     let quality = RideQuality {
-        speed_kmh,
+        speed_kmh: speed.kmh(),
         vertical_w: all_v.total_w,
         horizontal_w: all_h.total_w,
         total_w: all_v.total_w + all_h.total_w,

@@ -18,6 +18,7 @@ use crate::numeric::rng::SplitMix64;
 use crate::random_response::RandomOptions;
 use crate::ride::iso2631::{Weighting, WeightingFilter, vibration_dose_value};
 use crate::ride::quality::ride_quality;
+use crate::speed::Speed;
 use crate::terrain::Terrain;
 use crate::terrain::spectrum::TerrainSpectrum;
 use crate::transient::TransientOptions;
@@ -255,7 +256,7 @@ fn parse_band_metric(s: &str) -> Option<Metric> {
 fn semicircle_crossing(model: &RideModel, speed_kmh: f64, with_vdv: bool) -> crate::Result<(f64, f64)> {
     let options = TransientOptions { laws: ForceLaws::thesis(), ..TransientOptions::default() };
     let terrain = Terrain::Semicircle { height_m: 0.2032 };
-    let (run, r) = cross_obstacle(model, &terrain, speed_kmh / 3.6, &options)?;
+    let (run, r) = cross_obstacle(model, &terrain, Speed::from_kmh(speed_kmh), &options)?;
     if !with_vdv {
         return Ok((r.driver_vertical.peak, f64::NAN));
     }
@@ -486,7 +487,7 @@ impl Sweep {
     }
 
     fn evaluate(&self, case: &Case) -> crate::Result<Vec<Option<f64>>> {
-        crate::random_response::check_speed_kmh(case.speed_kmh).map_err(|reason| StudyError::Speed { reason })?;
+        Speed::from_kmh(case.speed_kmh).checked().map_err(|e| StudyError::Speed { reason: e.reason() })?;
         let fixed: Vec<Override> = self
             .configurations
             .iter()
@@ -524,7 +525,7 @@ impl Sweep {
         }
         let quality = if needs_ride {
             let spectrum = TerrainSpectrum::named(&case.terrain)?;
-            Some(ride_quality(&model, &spectrum, case.speed_kmh, &self.random, &bands)?)
+            Some(ride_quality(&model, &spectrum, Speed::from_kmh(case.speed_kmh), &self.random, &bands)?)
         } else {
             None
         };

@@ -16,6 +16,7 @@ use crate::model::{LinearDamping, ModelKind, RideModel};
 use crate::numeric::parallel::*;
 use crate::random_response::{HARMONIC_AMPLITUDE_M, RandomLinearization, RandomOptions};
 use crate::ride::quality::{BandPower, RideQuality, ride_quality};
+use crate::speed::Speed;
 use crate::terrain::spectrum::TerrainSpectrum;
 use crate::vehicle::Vehicle;
 use serde::Serialize;
@@ -129,7 +130,10 @@ fn case_quality((model, vehicle, terrain): &Case, readings: &[RandomOptions]) ->
     let spectrum = TerrainSpectrum::named(terrain).computing(&name)?;
     readings
         .iter()
-        .map(|o| ride_quality(&m, &spectrum, ABSORBED_POWER_SPEED_KMH, o, &ABSORBED_POWER_BANDS_HZ).computing(&name))
+        .map(|o| {
+            ride_quality(&m, &spectrum, Speed::from_kmh(ABSORBED_POWER_SPEED_KMH), o, &ABSORBED_POWER_BANDS_HZ)
+                .computing(&name)
+        })
         .collect()
 }
 

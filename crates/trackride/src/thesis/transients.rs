@@ -11,6 +11,7 @@ use crate::numeric::parallel::*;
 use crate::ride::absorbed_power::Axis;
 use crate::ride::iso2631::Weighting;
 use crate::ride::record::{AxisEvaluation, evaluate_axis};
+use crate::speed::Speed;
 use crate::terrain::Terrain;
 use crate::transient::crossing::{ObstacleResponse, cross_obstacle, thesis_obstacles};
 use crate::transient::{TransientOptions, TransientResult};
@@ -110,7 +111,8 @@ pub fn transient_cases(
         .map(|(vehicle, model, obstacle, terrain, speed_kmh)| {
             let case = format!("{vehicle} Model {model} {obstacle}");
             let m = RideModel::new(&Vehicle::load(vehicle).computing(&case)?, model).computing(&case)?;
-            let (result, response) = cross_obstacle(&m, &terrain, speed_kmh / 3.6, &options).computing(&case)?;
+            let (result, response) =
+                cross_obstacle(&m, &terrain, Speed::from_kmh(speed_kmh), &options).computing(&case)?;
             let driver = result
                 .channel("driver_vertical_acc_m_s2")
                 .ok_or_else(|| ThesisError::Missing { case: case.clone(), what: "no driver channel" })?;

@@ -4,6 +4,7 @@
 use super::excitation::Excitation;
 use super::{TransientError, TransientOptions, TransientResult, simulate};
 use crate::model::RideModel;
+use crate::speed::Speed;
 use crate::terrain::Terrain;
 use serde::Serialize;
 
@@ -59,14 +60,15 @@ pub struct ObstacleResponse {
     pub duration_s: f64,
 }
 
-/// Drives `model` over `terrain` at `speed_m_per_s` (duration from [`crossing_duration`] with
+/// Drives `model` over `terrain` at `speed` (duration from [`crossing_duration`] with
 /// 3 s to settle; `options.duration_s` is ignored).
 pub fn cross_obstacle(
     model: &RideModel,
     terrain: &Terrain,
-    speed_m_per_s: f64,
+    speed: Speed,
     options: &TransientOptions,
 ) -> Result<(TransientResult, ObstacleResponse), TransientError> {
+    let speed_m_per_s = speed.m_per_s();
     let duration_s = crossing_duration(model, terrain, speed_m_per_s, 3.0);
     let excitation = Excitation::drive(terrain.clone(), speed_m_per_s, &model.contact_points(), LEAD_IN_M);
     let result = simulate(model, &excitation, &TransientOptions { duration_s, ..*options })?;

@@ -17,6 +17,7 @@ use crate::model::RideModel;
 use crate::model::element::ElementKind;
 use crate::model::forces::{ElementForces, ForceLaws, NonlinearModel};
 use crate::numeric::linalg;
+use crate::speed::Speed;
 use excitation::Excitation;
 use integrate::{Halt, Limits, Method, Monitor, OdeSystem, Progress, Schedule, Stats};
 use serde::Serialize;
@@ -531,10 +532,9 @@ fn check_options(excitation: &Excitation, o: &TransientOptions) -> Result<(), Tr
         _ => {}
     }
     match excitation {
-        Excitation::Path { speed_m_per_s, .. } if !(speed_m_per_s.is_finite() && *speed_m_per_s > 0.0) => bad(
-            "speed",
-            format!("must be positive, got {} km/h", crate::speed::Speed::from_m_per_s(*speed_m_per_s).kmh()),
-        ),
+        Excitation::Path { speed_m_per_s, .. } if !(speed_m_per_s.is_finite() && *speed_m_per_s > 0.0) => {
+            bad("speed", format!("must be positive, got {} km/h", Speed::from_m_per_s(*speed_m_per_s).kmh()))
+        }
         Excitation::Harmonic { amplitude_m, frequency_hz }
             if !(amplitude_m.is_finite() && frequency_hz.is_finite() && *frequency_hz > 0.0) =>
         {
