@@ -48,8 +48,8 @@ fn a_too_stiff_damper_stops_the_run_naming_the_shock_absorber() {
     let err = simulate(&m, &semicircle(&m), &short_run()).unwrap_err();
     let elapsed = started.elapsed();
     assert!(elapsed < PROMPT, "took {elapsed:?}");
-    let TransientError::TooManySteps { ref diagnosis, steps, window_steps, .. } = err else { panic!("{err}") };
-    assert!(steps > 0 && window_steps == Limits::default().window_steps, "{err}");
+    let TransientError::TooManySteps { ref diagnosis, stall } = err else { panic!("{err}") };
+    assert!(stall.steps > 0 && stall.window_steps == Limits::default().window_steps, "{err}");
     let stiffest = diagnosis.stiffest.as_ref().unwrap();
     // Shock absorber 1 sits at stations 1 and 5; the lighter effective mass is at station 5.
     assert!(stiffest.element.starts_with("the shock absorber at station"), "{err}");

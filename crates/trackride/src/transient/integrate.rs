@@ -128,6 +128,27 @@ pub const PROGRESS_EVERY: usize = 1024;
 /// Receives the progress of a run every [`PROGRESS_EVERY`] steps.
 pub type Monitor<'a> = dyn FnMut(&Progress) + 'a;
 
+/// Where and how the adaptive method stalled ([`Halt::TooManySteps`]): more of its own steps
+/// per simulated second than [`Limits::max_steps_per_second`] over a window of
+/// [`Limits::window_steps`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Stall {
+    /// Time, s.
+    pub time: f64,
+    /// Accepted steps until then.
+    pub steps: usize,
+    /// Own steps in the window (accepted and rejected).
+    pub window_steps: usize,
+    /// Simulated time the window advanced, s.
+    pub window_s: f64,
+    /// Own steps in the last sixteenth of the window.
+    pub recent_steps: usize,
+    /// Simulated time they advanced, s.
+    pub recent_s: f64,
+    /// The limit, 1/s.
+    pub max_steps_per_second: f64,
+}
+
 /// Why an integration stopped early. (The time-domain analyses report it as a
 /// [`super::TransientError`], with a diagnosis of the model's stiffest element.)
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -155,24 +176,10 @@ pub enum Halt {
     /// The adaptive method took more of its own steps per simulated second than
     /// [`Limits::max_steps_per_second`] over a window of [`Limits::window_steps`].
     #[error(
-        "the adaptive method took {window_steps} steps for {window_s} s of simulated time, more than {max_steps_per_second} per second, at t = {time} s"
+        "the adaptive method took {} steps for {} s of simulated time, more than {} per second, at t = {} s",
+        .0.window_steps, .0.window_s, .0.max_steps_per_second, .0.time
     )]
-    TooManySteps {
-        /// Time, s.
-        time: f64,
-        /// Accepted steps until then.
-        steps: usize,
-        /// Own steps in the window (accepted and rejected).
-        window_steps: usize,
-        /// Simulated time the window advanced, s.
-        window_s: f64,
-        /// Own steps in the last sixteenth of the window.
-        recent_steps: usize,
-        /// Simulated time they advanced, s.
-        recent_s: f64,
-        /// The limit, 1/s.
-        max_steps_per_second: f64,
-    },
+    TooManySteps(Stall),
     /// The wall-clock limit [`Limits::max_wall_s`] was reached.
     #[error("the wall-clock limit of {limit_s} s was reached at t = {time} s after {steps} steps")]
     WallClock {
@@ -292,7 +299,7 @@ impl Guard {
                 let (first_own, first_t) = self.marks.front().copied().unwrap_or((0, 0.0));
                 let (window_steps, window_s) = (self.own - first_own, t - first_t);
                 if window_steps >= 16 * sub && window_s * self.limits.max_steps_per_second < window_steps as f64 {
-                    return Err(Halt::TooManySteps {
+                    return Err(Halt::TooManySteps(Stall {
                         time: t,
                         steps,
                         window_steps,
@@ -300,7 +307,7 @@ impl Guard {
                         recent_steps: self.own - recent_own,
                         recent_s: t - recent_t,
                         max_steps_per_second: self.limits.max_steps_per_second,
-                    });
+                    }));
                 }
             }
         }
@@ -660,7 +667,7 @@ mod tests {
             reports += 1
         });
         match halt {
-            Err(Halt::TooManySteps { window_steps, window_s, recent_steps, .. }) => {
+            Err(Halt::TooManySteps(Stall { window_steps, window_s, recent_steps, .. })) => {
                 assert_eq!(window_steps, limits.window_steps);
                 assert!(window_s < 1e-4 && recent_steps == limits.window_steps / 16, "{window_s}");
             }

@@ -118,25 +118,13 @@ pub enum TransientError {
     /// [`Limits::max_steps_per_second`]: it crawls, and would take hours.
     #[error(
         "the adaptive integrator stalled at t = {} s of {} s after {} steps: its last {} steps advanced the time by only {} s, more than the {} steps per simulated second allowed (the last {} by {} s, a mean step of {} s){diagnosis}",
-        time_text(*time), short(diagnosis.duration_s), count(*steps), count(*window_steps), short(*window_s),
-        count(*max_steps_per_second as usize), count(*recent_steps), short(*recent_s),
-        short(recent_s / *recent_steps as f64)
+        time_text(stall.time), short(diagnosis.duration_s), count(stall.steps), count(stall.window_steps),
+        short(stall.window_s), count(stall.max_steps_per_second as usize), count(stall.recent_steps),
+        short(stall.recent_s), short(stall.recent_s / stall.recent_steps as f64)
     )]
     TooManySteps {
-        /// Time, s.
-        time: f64,
-        /// Accepted steps until then.
-        steps: usize,
-        /// Steps of the window checked.
-        window_steps: usize,
-        /// Simulated time the window advanced, s.
-        window_s: f64,
-        /// Steps of the last sixteenth of the window.
-        recent_steps: usize,
-        /// Simulated time they advanced, s.
-        recent_s: f64,
-        /// The limit, steps per simulated second.
-        max_steps_per_second: f64,
+        /// Where and how the integrator stalled (the integrator's [`Halt::TooManySteps`]).
+        stall: integrate::Stall,
         /// The stiffest element and what it needs.
         diagnosis: Box<Diagnosis>,
     },
@@ -209,18 +197,7 @@ pub(crate) fn halt_error(halt: Halt, model: &RideModel, laws: &ForceLaws, durati
         Halt::StepTooSmall { time, step_s, min_step_s, steps } => {
             TransientError::StepTooSmall { time, step_s, min_step_s, steps, diagnosis: diagnosis() }
         }
-        Halt::TooManySteps { time, steps, window_steps, window_s, recent_steps, recent_s, max_steps_per_second } => {
-            TransientError::TooManySteps {
-                time,
-                steps,
-                window_steps,
-                window_s,
-                recent_steps,
-                recent_s,
-                max_steps_per_second,
-                diagnosis: diagnosis(),
-            }
-        }
+        Halt::TooManySteps(stall) => TransientError::TooManySteps { stall, diagnosis: diagnosis() },
         Halt::WallClock { time, steps, limit_s, .. } => {
             TransientError::WallClock { time, steps, limit_s, diagnosis: diagnosis() }
         }
