@@ -89,7 +89,7 @@ fn frequency_error(e: E, log_grid: Option<&str>) -> CliError {
     use trackride::frequency::linearize::LinearizationError as L;
     use trackride::transient::stiffness::count;
     match e {
-        E::Output { reason, .. } => reason.into(),
+        E::Output(reason) => reason.into(),
         E::LogGrid { .. } => log_grid_error(log_grid.unwrap_or_default()),
         E::TooManyFrequencies { count: points, cap, estimated_s, estimated_mb, threads } => bad(format!(
             "the grid has {} frequencies, more than the {} computed without --force: estimated {estimated_s:.0} s on {threads} threads and {estimated_mb:.0} MB; use a coarser grid, or give --force",
@@ -336,7 +336,7 @@ pub fn run_validate(args: &FrequencyArgs) -> CliResult {
     let comparison = check.run(&model, &|| bar.inc(1));
     bar.finish_and_clear();
     let comparison = comparison.map_err(|e| match e {
-        HarmonicRequestError::Output { reason, .. } => reason.into(),
+        HarmonicRequestError::Output(reason) => reason.into(),
         HarmonicRequestError::Frequencies(e) => frequency_error(e, None),
         HarmonicRequestError::Transient(e) => e.into(),
         HarmonicRequestError::Frequency { .. } => bad(e.to_string()),

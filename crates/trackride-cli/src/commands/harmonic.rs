@@ -94,7 +94,7 @@ pub fn run(args: &Args) -> CliResult {
     bar.finish_and_clear();
     // A failed solve (too stiff to finish, diverged) exits with 1, a refused option with 2.
     let response = response.map_err(|e| match e {
-        HarmonicRequestError::Output { reason, .. } => reason.into(),
+        HarmonicRequestError::Output(reason) => reason.into(),
         HarmonicRequestError::Transient(TransientError::Invalid { option: "frequency", reason }) => {
             CliError::BadInput(format!("--freqs: {reason}"))
         }

@@ -102,7 +102,7 @@ pub fn random_error(e: RandomRequestError, speeds: &str, terrain: &str) -> CliEr
         E::Random(r @ RandomError::OutsideSpectrum(_)) => bad(format!("terrain {terrain}: {r}")),
         E::Random(r) => r.into(),
         E::Quality(q) => q.into(),
-        E::Output { reason, .. } => CliError::Failure(reason.to_string()),
+        E::Output(reason) => CliError::Failure(reason.to_string()),
         E::NonFiniteSpectrum { .. } => CliError::Failure(e.to_string()),
         E::Linearization(_) => bad(e.to_string()),
     }

@@ -184,13 +184,8 @@ impl Default for FrequencyRequest {
 pub enum FrequencyRequestError {
     /// The model has no such output (a station that does not exist, an arm output of an
     /// idealized model).
-    #[error("{reason}")]
-    Output {
-        /// The output asked for.
-        output: OutputKind,
-        /// Why the model has none.
-        reason: crate::model::OutputError,
-    },
+    #[error(transparent)]
+    Output(#[from] crate::model::OutputError),
     /// A frequency that is not positive and finite.
     #[error("frequencies must be positive, got {} Hz", compact(*.frequency_hz))]
     Frequency {
@@ -305,10 +300,7 @@ pub fn frequency_domain_reading(field: &str, linearized: bool) -> Option<&'stati
 impl FrequencyRequest {
     /// The output rows of `model` ([`RideModel::output_row`]).
     fn rows(&self, model: &RideModel) -> Result<Vec<Vec<f64>>, FrequencyRequestError> {
-        self.outputs
-            .iter()
-            .map(|&k| model.output_row(k).map_err(|reason| FrequencyRequestError::Output { output: k, reason }))
-            .collect()
+        self.outputs.iter().map(|&k| model.output_row(k).map_err(FrequencyRequestError::from)).collect()
     }
 
     /// The grid's frequencies, Hz, within [`FrequencyRequest::max_frequencies`].
@@ -578,7 +570,15 @@ mod tests {
         let many = run(FrequencyRequest { max_frequencies: 10, ..base.clone() });
         assert!(matches!(many, FrequencyRequestError::TooManyFrequencies { count: 200, cap: 10, .. }), "{many:?}");
         let arm = run(FrequencyRequest { outputs: vec![OutputKind::ArmRotation(1)], ..base.clone() });
-        assert!(matches!(arm, FrequencyRequestError::Output { output: OutputKind::ArmRotation(1), .. }), "{arm:?}");
+        assert!(
+            matches!(
+                arm,
+                FrequencyRequestError::Output(crate::model::OutputError::LinkageOnly {
+                    output: OutputKind::ArmRotation(1)
+                })
+            ),
+            "{arm:?}"
+        );
         let narrow = LinearizationOptions { friction_band_m_per_s: 1e-12, ..LinearizationOptions::default() };
         let band = run(FrequencyRequest { treatment: Treatment::Linearized(narrow), ..base.clone() });
         assert_eq!(

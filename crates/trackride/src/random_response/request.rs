@@ -93,13 +93,8 @@ pub enum RandomRequestError {
     #[error(transparent)]
     Quality(#[from] QualityError),
     /// The model has no such output.
-    #[error("{reason}")]
-    Output {
-        /// The output asked for.
-        output: OutputKind,
-        /// Why the model has none.
-        reason: crate::model::OutputError,
-    },
+    #[error(transparent)]
+    Output(#[from] crate::model::OutputError),
     /// A response spectrum that is not finite: a failed solve, never reported as a number.
     #[error("the acceleration PSD of {output} at {} Hz is not a finite number: the response overflowed (an extreme parameter?)", compact(*.frequency_hz))]
     NonFiniteSpectrum {
@@ -446,7 +441,7 @@ impl SpectraRequest {
         let response = random_response(model, spectrum, self.speed, &self.options()?)?;
         let mut outputs = Vec::new();
         for &output in &self.outputs {
-            let row = model.output_row(output).map_err(|reason| RandomRequestError::Output { output, reason })?;
+            let row = model.output_row(output)?;
             let unit = if output.unit() == "rad" { "(rad/s^2)^2/Hz" } else { "(m/s^2)^2/Hz" };
             outputs.push(OutputSpectrum { output, unit, acceleration_psd: response.acceleration_psd(&row) });
         }

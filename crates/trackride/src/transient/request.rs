@@ -294,13 +294,8 @@ fn seat_evaluation(result: &TransientResult, interval_s: f64) -> Result<SeatEval
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum HarmonicRequestError {
     /// The model has no such output.
-    #[error("{reason}")]
-    Output {
-        /// The output asked for.
-        output: OutputKind,
-        /// Why the model has none.
-        reason: crate::model::OutputError,
-    },
+    #[error(transparent)]
+    Output(#[from] crate::model::OutputError),
     /// A frequency that is not positive and finite.
     #[error("frequencies must be positive, got {} Hz", compact(*.frequency_hz))]
     Frequency {
@@ -317,10 +312,7 @@ pub enum HarmonicRequestError {
 
 /// The rows of `outputs` in `model`.
 fn rows(model: &RideModel, outputs: &[OutputKind]) -> Result<Vec<Vec<f64>>, HarmonicRequestError> {
-    outputs
-        .iter()
-        .map(|&output| model.output_row(output).map_err(|reason| HarmonicRequestError::Output { output, reason }))
-        .collect()
+    outputs.iter().map(|&output| model.output_row(output).map_err(HarmonicRequestError::from)).collect()
 }
 
 /// Steady-state amplitudes of the nonlinear model under h = A sin(2π f t) at every wheel, in
