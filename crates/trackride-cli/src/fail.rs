@@ -1,9 +1,6 @@
 //! Errors of the command-line interface and their exit codes.
 
 use std::fmt;
-use trackride::modal::ModalError;
-use trackride::model::ModelError;
-use trackride::vehicle::VehicleError;
 
 /// A failure to report: `BadInput` exits with 2, `Failure` with 1.
 #[derive(Debug)]
@@ -32,71 +29,49 @@ impl fmt::Display for CliError {
     }
 }
 
-impl From<VehicleError> for CliError {
-    fn from(e: VehicleError) -> Self {
-        CliError::BadInput(e.to_string())
-    }
+/// A library error of a module: bad input (exit 2) or a failed computation (exit 1) as
+/// [`trackride::Error::is_bad_input`] classifies it.
+macro_rules! through_library_error {
+    ($($module_error:ty),* $(,)?) => {
+        $(impl From<$module_error> for CliError {
+            fn from(e: $module_error) -> Self {
+                trackride::Error::from(e).into()
+            }
+        })*
+    };
 }
 
-impl From<ModelError> for CliError {
-    fn from(e: ModelError) -> Self {
-        CliError::BadInput(e.to_string())
-    }
-}
+through_library_error!(
+    trackride::vehicle::VehicleError,
+    trackride::model::ModelError,
+    trackride::transient::TransientError,
+    trackride::frequency::SolveError,
+    trackride::random_response::RandomError,
+    trackride::ride::quality::QualityError,
+    trackride::modal::ModalError,
+    trackride::ParseError,
+    trackride::model::OutputError,
+    trackride::study::StudyError,
+);
 
-impl From<trackride::transient::TransientError> for CliError {
-    /// A failed solve (diverged, or stopped by the run limits: a stiff element, a collapsed
-    /// step, the wall clock) exits with 1; a refused option with 2.
-    fn from(e: trackride::transient::TransientError) -> Self {
-        if e.is_failed_solve() { CliError::Failure(e.to_string()) } else { CliError::BadInput(e.to_string()) }
-    }
-}
-
-impl From<trackride::frequency::SolveError> for CliError {
-    /// A frequency response that cannot be solved is a failed solve (exit 1); one whose matrix
-    /// is not finite comes from a value beyond the floating-point range: bad input (exit 2).
-    fn from(e: trackride::frequency::SolveError) -> Self {
-        match e.cause {
-            trackride::frequency::SolveCause::NonFinite => CliError::BadInput(e.to_string()),
-            trackride::frequency::SolveCause::Singular => CliError::Failure(e.to_string()),
-        }
-    }
-}
-
-impl From<trackride::random_response::RandomError> for CliError {
-    /// A frequency response that cannot be solved is a failed solve (exit 1); an impossible
-    /// option, speed or spectrum bad input (exit 2).
-    fn from(e: trackride::random_response::RandomError) -> Self {
+impl From<trackride::Error> for CliError {
+    /// Bad input exits with 2, a failed computation with 1 ([`trackride::Error::is_bad_input`]);
+    /// a modal analysis says whether it was refused or failed; a sweep result file is mapped as
+    /// the report crate maps it (naming the build with Parquet support).
+    fn from(e: trackride::Error) -> Self {
         match e {
-            trackride::random_response::RandomError::Solve(s) => s.into(),
-            _ => CliError::BadInput(e.to_string()),
+            trackride::Error::Modal(m) if is_refused(&m) => CliError::BadInput(format!("modal analysis refused: {m}")),
+            trackride::Error::Modal(m) => CliError::Failure(format!("modal analysis failed: {m}")),
+            trackride::Error::Results(r) => trackride_report::Error::from(r).into(),
+            e if e.is_bad_input() => CliError::BadInput(e.to_string()),
+            e => CliError::Failure(e.to_string()),
         }
     }
 }
 
-impl From<trackride::ride::quality::QualityError> for CliError {
-    /// As the random response's errors; a non-finite result or a failed time-domain run is a
-    /// failed solve (exit 1), an impossible terrain or band bad input (exit 2).
-    fn from(e: trackride::ride::quality::QualityError) -> Self {
-        use trackride::ride::quality::QualityError as Q;
-        match e {
-            Q::Random(r) => r.into(),
-            Q::Simulation(t) => t.into(),
-            Q::Ride(_) | Q::Terrain(_) => CliError::BadInput(e.to_string()),
-            Q::Transient(_) | Q::NonFinite { .. } => CliError::Failure(e.to_string()),
-        }
-    }
-}
-
-impl From<ModalError> for CliError {
-    /// A non-finite matrix (a value beyond the floating-point range) is bad input, exit 2; any
-    /// other failure of the analysis (ill-conditioned, not converged) a failed solve, exit 1.
-    fn from(e: ModalError) -> Self {
-        match e {
-            ModalError::NonFinite { .. } => CliError::BadInput(format!("modal analysis refused: {e}")),
-            _ => CliError::Failure(format!("modal analysis failed: {e}")),
-        }
-    }
+/// Whether a modal analysis was refused (a non-finite matrix) rather than failed.
+fn is_refused(e: &trackride::modal::ModalError) -> bool {
+    matches!(e, trackride::modal::ModalError::NonFinite { .. })
 }
 
 /// Bad input (exit 2) with message `m`.
@@ -106,51 +81,6 @@ pub fn bad(m: impl Into<String>) -> CliError {
 
 /// Result of a command.
 pub type CliResult = Result<(), CliError>;
-
-impl From<trackride::ParseError> for CliError {
-    /// An unknown name or malformed value: bad input, exit 2.
-    fn from(e: trackride::ParseError) -> Self {
-        CliError::BadInput(e.to_string())
-    }
-}
-
-impl From<trackride::model::OutputError> for CliError {
-    /// An output the model does not have: bad input, exit 2.
-    fn from(e: trackride::model::OutputError) -> Self {
-        CliError::BadInput(e.to_string())
-    }
-}
-
-impl From<trackride::study::StudyError> for CliError {
-    /// An impossible study is bad input (exit 2); a case whose metric came out non-finite or
-    /// whose run lacks a record, a failure (exit 1).
-    fn from(e: trackride::study::StudyError) -> Self {
-        use trackride::study::StudyError as S;
-        match e {
-            S::NotFinite { .. } | S::MissingRecord { .. } | S::Describe { .. } => CliError::Failure(e.to_string()),
-            _ => CliError::BadInput(e.to_string()),
-        }
-    }
-}
-
-impl From<trackride::Error> for CliError {
-    /// Each module's error keeps its own mapping to an exit code; descriptions, names, files,
-    /// terrains and options a user gave are bad input (exit 2).
-    fn from(e: trackride::Error) -> Self {
-        use trackride::Error as E;
-        match e {
-            E::Model(e) => e.into(),
-            E::Modal(e) => e.into(),
-            E::Solve(e) => e.into(),
-            E::Transient(e) => e.into(),
-            E::Random(e) => e.into(),
-            E::Quality(e) => e.into(),
-            E::Study(e) => e.into(),
-            E::Results(e) => e.into(),
-            other => CliError::BadInput(other.to_string()),
-        }
-    }
-}
 
 impl From<trackride_report::Error> for CliError {
     /// An output that may not be written is bad input (exit 2); a failed write or rendering a

@@ -114,5 +114,92 @@ pub enum Error {
     Study(#[from] crate::study::StudyError),
 }
 
+impl Error {
+    /// Whether the error is the caller's input: a description, name, file, option or value the
+    /// analysis refuses (the CLI exits with 2, the Python package raises a `ValueError`), not a
+    /// computation that failed: a frequency that cannot be solved, an integration that diverged
+    /// or stalled, a non-finite result, a result that cannot be encoded (exit 1). A value so
+    /// large that a matrix or a response leaves the floating-point range is bad input.
+    pub fn is_bad_input(&self) -> bool {
+        use crate::frequency::request::FrequencyRequestError as F;
+        use crate::random_response::request::RandomRequestError as R;
+        use crate::study::StudyError as S;
+        use crate::transient::request::{HarmonicRequestError as H, TransientRequestError as T};
+        match self {
+            Error::Solve(e) => solve_is_bad_input(e),
+            Error::Modal(e) => matches!(e, crate::modal::ModalError::NonFinite { .. }),
+            Error::Transient(e) => !e.is_failed_solve(),
+            Error::Random(e) => random_is_bad_input(e),
+            Error::Quality(e) => quality_is_bad_input(e),
+            Error::Study(e) => !matches!(e, S::NotFinite { .. } | S::MissingRecord { .. } | S::Describe { .. }),
+            Error::Results(e) => !matches!(e, crate::study::results::ResultsError::Encode { .. }),
+            Error::FrequencyRequest(e) => match e {
+                F::Solve(s) => solve_is_bad_input(s),
+                F::NonFiniteResponse { .. } => false,
+                _ => true,
+            },
+            Error::RandomRequest(e) => match e {
+                R::Random(r) => random_is_bad_input(r),
+                R::Quality(q) => quality_is_bad_input(q),
+                R::Output(_) | R::NonFiniteSpectrum { .. } => false,
+                _ => true,
+            },
+            Error::TransientRequest(T::Transient(t)) | Error::HarmonicRequest(H::Transient(t)) => !t.is_failed_solve(),
+            _ => true,
+        }
+    }
+}
+
+/// A singular frequency response is a failed solve; a non-finite matrix comes from a value
+/// beyond the floating-point range: bad input.
+fn solve_is_bad_input(e: &crate::frequency::SolveError) -> bool {
+    e.cause == crate::frequency::SolveCause::NonFinite
+}
+
+fn random_is_bad_input(e: &crate::random_response::RandomError) -> bool {
+    match e {
+        crate::random_response::RandomError::Solve(s) => solve_is_bad_input(s),
+        _ => true,
+    }
+}
+
+/// A non-finite result or a failed time-domain run is a failed solve; an impossible terrain or
+/// band bad input.
+fn quality_is_bad_input(e: &crate::ride::quality::QualityError) -> bool {
+    use crate::ride::quality::QualityError as Q;
+    match e {
+        Q::Random(r) => random_is_bad_input(r),
+        Q::Simulation(t) => !t.is_failed_solve(),
+        Q::Ride(_) | Q::Terrain(_) => true,
+        Q::Transient(_) | Q::NonFinite { .. } => false,
+    }
+}
+
 /// `Result` with the crate's [`Error`](enum@Error).
 pub type Result<T, E = Error> = std::result::Result<T, E>;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::frequency::request::FrequencyRequestError;
+    use crate::frequency::{SolveCause, SolveError};
+    use crate::transient::TransientError;
+
+    /// Refused values are bad input; failed computations are not, however deeply wrapped.
+    #[test]
+    fn bad_input_and_failed_computations_are_told_apart() {
+        let singular = SolveError { frequency_hz: 2.0, cause: SolveCause::Singular };
+        let overflow = SolveError { frequency_hz: 2.0, cause: SolveCause::NonFinite };
+        assert!(!Error::from(singular).is_bad_input());
+        assert!(Error::from(overflow).is_bad_input());
+        assert!(!Error::from(FrequencyRequestError::Solve(singular)).is_bad_input());
+        assert!(!Error::from(TransientError::Diverged { time: 1.0 }).is_bad_input());
+        let stalled =
+            crate::transient::request::HarmonicRequestError::Transient(TransientError::Diverged { time: 1.0 });
+        assert!(!Error::from(stalled).is_bad_input());
+        let nan = crate::study::StudyError::NotFinite { metric: "total_w".into(), value: f64::NAN };
+        assert!(!Error::from(nan).is_bad_input());
+        assert!(Error::from(ParseError::new("grid", "1:x", "not a grid")).is_bad_input());
+        assert!(Error::from(crate::vehicle::Vehicle::load("no-such-vehicle").unwrap_err()).is_bad_input());
+    }
+}
