@@ -174,7 +174,7 @@ pub fn refuse_non_finite(text: &str) -> Result<(), Error> {
 }
 
 /// Formats a number with `digits` significant digits; a non-finite `x` gives `NaN`, `inf` or
-/// `-inf`, which [`print()`] and the CSV writers refuse.
+/// `-inf`, which the printers and the CSV writers refuse ([`refuse_non_finite`]).
 pub fn sig(x: f64, digits: usize) -> String {
     if x == 0.0 || !x.is_finite() {
         return format!("{x}");

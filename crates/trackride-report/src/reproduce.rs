@@ -3,7 +3,7 @@
 //! `DIR/report.md`, one CSV per table, and `DIR/index.html`: the same tables colour-coded by
 //! verdict with the thesis's figures recomputed (inline SVG, also in `DIR/figures/`, which
 //! `report.md` links with the same numbers and captions). Chapter 5 (random terrain) is in
-//! [`ride_quality`].
+//! its private module `ride_quality`.
 
 use crate::Error;
 use crate::html::{self, Figure};

@@ -286,7 +286,7 @@ impl Stream {
         &self.note
     }
 
-    /// Appends one row's text, writing the rows held in memory every [`FLUSH_EVERY`].
+    /// Appends one row's text, writing the rows held in memory every half second.
     pub fn push(&mut self, text: &str) -> std::io::Result<()> {
         self.writer.write_all(text.as_bytes())?;
         self.all.update(text);

@@ -3,10 +3,18 @@
 //! Ride dynamics of tracked and multi-wheeled vehicles: the in-plane models I–IV of the thesis
 //! *Ride Dynamic Analysis of Tracked Vehicles* (M113 APC) for any vehicle a user describes.
 //!
-//! The flow: a [`vehicle::Vehicle`] description (TOML) is built into a [`model::RideModel`] of
-//! one of the four [`model::ModelKind`]s about its static equilibrium; the same model yields
-//! the linear matrices for [`modal`] analysis (and, in later modules, the nonlinear forces for
-//! the time domain). SI units throughout.
+//! The flow: a [`vehicle::Vehicle`] description (TOML; [`Vehicle::load_with`] by preset name
+//! or path, with overrides) is built into a [`model::RideModel`] of one of the four
+//! [`model::ModelKind`]s about its static equilibrium. The same model yields the linear
+//! matrices for [`modal`] analysis and the frequency response
+//! ([`frequency::request::FrequencyRequest`]), the response to random terrain and the ride
+//! quality at the driver's seat ([`random_response::request::RideRequest`]), and the nonlinear
+//! forces for the time domain ([`transient::request::TransientRequest`]); [`study`] sweeps
+//! parameters over all of them, and [`thesis`] compares them with the thesis's published
+//! tables. SI units throughout, speeds as [`Speed`]. Each request checks its options and
+//! returns a typed error; every error is an [`Error`], which tells bad input from a failed
+//! computation ([`Error::is_bad_input`]). The usual types are re-exported at the root and,
+//! with the requests of each analysis, in [`prelude`].
 //!
 //! ```
 //! use trackride::{model::{LinearDamping, ModelKind, RideModel}, vehicle::Vehicle, modal};
@@ -38,3 +46,7 @@ pub mod transient;
 pub mod vehicle;
 
 pub use error::{Error, ParseError, Result};
+pub use grid::Grid;
+pub use model::{ModelKind, RideModel};
+pub use speed::Speed;
+pub use vehicle::Vehicle;
