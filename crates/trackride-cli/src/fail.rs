@@ -48,6 +48,7 @@ through_library_error!(
     trackride::frequency::SolveError,
     trackride::random_response::RandomError,
     trackride::ride::quality::QualityError,
+    trackride::monte_carlo::MonteCarloError,
     trackride::modal::ModalError,
     trackride::ParseError,
     trackride::model::OutputError,

@@ -4,27 +4,8 @@
 //! reason); [`Error`] holds any of them, so a program that calls several analyses can use one
 //! `Result<_, trackride::Error>` and `?`. Its messages are the module errors' own.
 
+pub use crate::parse::ParseError;
 use thiserror::Error;
-
-/// A name or a textual value that could not be read: an unknown output, metric or linkage
-/// reading, a malformed variation `FIELD=FROM:TO:COUNT`.
-#[derive(Debug, Clone, PartialEq, Eq, Error)]
-#[error("{message}")]
-pub struct ParseError {
-    /// What was being read, e.g. `output`, `metric`, `variation`.
-    pub what: &'static str,
-    /// The text as given.
-    pub input: String,
-    /// The message: what is wrong and what is accepted.
-    message: String,
-}
-
-impl ParseError {
-    /// A parse error of `input` read as `what`, with its full message.
-    pub fn new(what: &'static str, input: &str, message: impl Into<String>) -> Self {
-        ParseError { what, input: input.to_string(), message: message.into() }
-    }
-}
 
 /// Any error of trackride. Each variant wraps the error of one module, whose message it shows
 /// unchanged; match on the variant (and then on the module error's own variants) for its data.
@@ -57,7 +38,7 @@ pub enum Error {
     FrequencyRequest(#[from] crate::frequency::request::FrequencyRequestError),
     /// A random-terrain (ride-quality) request is impossible or failed.
     #[error(transparent)]
-    RandomRequest(#[from] crate::random_response::request::RandomRequestError),
+    RandomRequest(#[from] crate::ride::request::RandomRequestError),
     /// A transient request is impossible or failed.
     #[error(transparent)]
     TransientRequest(#[from] crate::transient::request::TransientRequestError),
@@ -85,6 +66,9 @@ pub enum Error {
     /// A ride-quality evaluation failed.
     #[error(transparent)]
     Quality(#[from] crate::ride::quality::QualityError),
+    /// A Monte Carlo check of the random-terrain chain could not be completed.
+    #[error(transparent)]
+    MonteCarlo(#[from] crate::monte_carlo::MonteCarloError),
     /// A ride-quality quantity (spectrum, band, filter) is invalid.
     #[error(transparent)]
     Ride(#[from] crate::ride::RideError),
@@ -122,7 +106,7 @@ impl Error {
     /// large that a matrix or a response leaves the floating-point range is bad input.
     pub fn is_bad_input(&self) -> bool {
         use crate::frequency::request::FrequencyRequestError as F;
-        use crate::random_response::request::RandomRequestError as R;
+        use crate::ride::request::RandomRequestError as R;
         use crate::study::StudyError as S;
         use crate::transient::request::{HarmonicRequestError as H, TransientRequestError as T};
         match self {
@@ -131,6 +115,11 @@ impl Error {
             Error::Transient(e) => !e.is_failed_solve(),
             Error::Random(e) => random_is_bad_input(e),
             Error::Quality(e) => quality_is_bad_input(e),
+            Error::MonteCarlo(e) => match e {
+                crate::monte_carlo::MonteCarloError::Quality(q) => quality_is_bad_input(q),
+                crate::monte_carlo::MonteCarloError::Simulation(t) => !t.is_failed_solve(),
+                crate::monte_carlo::MonteCarloError::Record(_) => false,
+            },
             Error::Study(e) => !matches!(e, S::NotFinite { .. } | S::MissingRecord { .. } | S::Describe { .. }),
             Error::Results(e) => !matches!(e, crate::study::results::ResultsError::Encode { .. }),
             Error::FrequencyRequest(e) => match e {
@@ -169,9 +158,8 @@ fn quality_is_bad_input(e: &crate::ride::quality::QualityError) -> bool {
     use crate::ride::quality::QualityError as Q;
     match e {
         Q::Random(r) => random_is_bad_input(r),
-        Q::Simulation(t) => !t.is_failed_solve(),
         Q::Ride(_) | Q::Terrain(_) => true,
-        Q::Transient(_) | Q::NonFinite { .. } => false,
+        Q::NonFinite { .. } => false,
     }
 }
 

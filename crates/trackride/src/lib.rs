@@ -8,7 +8,7 @@
 //! [`model::ModelKind`]s about its static equilibrium. The same model yields the linear
 //! matrices for [`modal`] analysis and the frequency response
 //! ([`frequency::request::FrequencyRequest`]), the response to random terrain and the ride
-//! quality at the driver's seat ([`random_response::request::RideRequest`]), and the nonlinear
+//! quality at the driver's seat ([`ride::request::RideRequest`]), and the nonlinear
 //! forces for the time domain ([`transient::request::TransientRequest`]); [`study`] sweeps
 //! parameters over all of them, and [`thesis`] compares them with the thesis's published
 //! tables. SI units throughout, speeds as [`Speed`]. Each request checks its options and
@@ -31,8 +31,10 @@ pub mod grid;
 pub mod io;
 pub mod modal;
 pub mod model;
+pub mod monte_carlo;
 pub mod numbers;
 pub mod numeric;
+mod parse;
 pub mod plausibility;
 pub mod prelude;
 pub mod random_response;

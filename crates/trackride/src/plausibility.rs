@@ -151,26 +151,7 @@ impl fmt::Display for Warning {
     }
 }
 
-/// `x` with 4 significant digits (plain or scientific).
-pub(crate) fn num(x: f64) -> String {
-    if x == 0.0 || !x.is_finite() {
-        return format!("{x}");
-    }
-    let magnitude = x.abs().log10().floor() as i32;
-    let text = if (-3..6).contains(&magnitude) {
-        let decimals = (3 - magnitude).max(0) as usize;
-        format!("{x:.decimals$}")
-    } else {
-        format!("{x:.3e}")
-    };
-    // Trailing zeros of the mantissa carry nothing: 0.5000 → 0.5, 1.000e-5 → 1e-5.
-    let (mantissa, exponent) = text.split_once('e').map_or((text.as_str(), None), |(m, e)| (m, Some(e)));
-    let mantissa = if mantissa.contains('.') { mantissa.trim_end_matches('0').trim_end_matches('.') } else { mantissa };
-    match exponent {
-        Some(e) => format!("{mantissa}e{e}"),
-        None => mantissa.to_string(),
-    }
-}
+pub(crate) use crate::numbers::four_digits as num;
 
 fn range(r: (f64, f64)) -> String {
     format!("{}–{}", num(r.0), num(r.1))

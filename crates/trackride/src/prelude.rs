@@ -15,8 +15,8 @@ pub use crate::frequency::request::{FrequencyGrid, FrequencyRequest, FrequencyRe
 pub use crate::grid::Grid;
 pub use crate::modal::{self, Mode};
 pub use crate::model::{LinearDamping, LinkageReading, ModelKind, OutputKind, RideModel};
-pub use crate::random_response::request::{RideReport, RideRequest, SpectraRequest};
 pub use crate::random_response::{RandomLinearization, RandomOptions};
+pub use crate::ride::request::{RideReport, RideRequest, SpectraRequest};
 pub use crate::speed::Speed;
 pub use crate::study::sweep::{Shard, Sweep};
 pub use crate::terrain::spectrum::TerrainSpectrum;

@@ -16,11 +16,42 @@
 //! assert!(Speed::from_kmh(-5.0).checked().is_err());
 //! ```
 
-use crate::random_response::check_speed_kmh;
+use crate::numbers::compact;
 use serde::{Deserialize, Serialize};
 
 /// Kilometres per hour in one metre per second.
 pub const KMH_PER_M_PER_S: f64 = 3.6;
+
+/// Highest speed any analysis takes, km/h: every speed V must satisfy V ≤ this (a ground
+/// vehicle's speed; far beyond, the terrain's temporal spectrum Φ(f/V)/V leaves the
+/// floating-point range).
+pub const MAX_SPEED_KMH: f64 = 1000.0;
+
+/// Lowest speed any analysis takes, km/h (far below, Φ(f/V)/V leaves the floating-point range
+/// and a terrain's wavelengths stretch beyond any tabulated spectrum).
+pub const MIN_SPEED_KMH: f64 = 0.01;
+
+/// Checks a speed in km/h: finite, at least [`MIN_SPEED_KMH`] and at most [`MAX_SPEED_KMH`];
+/// the reason otherwise (e.g. "must be positive, got -5 km/h").
+pub(crate) fn check_speed_kmh(speed_kmh: f64) -> Result<(), String> {
+    if !speed_kmh.is_finite() {
+        Err(format!("must be a finite number, got {} km/h", compact(speed_kmh)))
+    } else if speed_kmh <= 0.0 {
+        Err(format!("must be positive, got {} km/h", compact(speed_kmh)))
+    } else if speed_kmh < MIN_SPEED_KMH {
+        Err(format!("must be at least {} km/h, got {} km/h", compact(MIN_SPEED_KMH), compact(speed_kmh)))
+    } else if speed_kmh > MAX_SPEED_KMH {
+        Err(format!(
+            "must be at most {} km/h ({} <= V <= {} km/h), got {} km/h",
+            compact(MAX_SPEED_KMH),
+            compact(MIN_SPEED_KMH),
+            compact(MAX_SPEED_KMH),
+            compact(speed_kmh)
+        ))
+    } else {
+        Ok(())
+    }
+}
 
 /// A forward speed, held in the unit it was given in.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -60,7 +91,7 @@ impl Speed {
     }
 
     /// The speed, if it is one every analysis takes: finite and within
-    /// [`crate::random_response::MIN_SPEED_KMH`]..=[`crate::random_response::MAX_SPEED_KMH`] km/h ([`SpeedError`] otherwise).
+    /// [`MIN_SPEED_KMH`]..=[`MAX_SPEED_KMH`] km/h ([`SpeedError`] otherwise).
     pub fn checked(self) -> Result<Self, SpeedError> {
         match check_speed_kmh(self.kmh()) {
             Ok(()) => Ok(self),
@@ -80,7 +111,7 @@ impl std::fmt::Display for Speed {
 }
 
 /// A speed no analysis takes: not finite, not positive, or outside
-/// [`crate::random_response::MIN_SPEED_KMH`]..=[`crate::random_response::MAX_SPEED_KMH`] km/h.
+/// [`MIN_SPEED_KMH`]..=[`MAX_SPEED_KMH`] km/h.
 #[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
 #[error("the speed {}", self.reason())]
 pub struct SpeedError {

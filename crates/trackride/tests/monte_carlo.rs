@@ -4,8 +4,8 @@
 #![allow(missing_docs)]
 
 use trackride::model::{ModelKind, RideModel};
+use trackride::monte_carlo::{MonteCarloOptions, PowerDensity, time_domain_power};
 use trackride::random_response::{RandomLinearization, RandomOptions};
-use trackride::ride::monte_carlo::{MonteCarloOptions, PowerDensity, time_domain_power};
 use trackride::ride::quality::{RideQuality, ride_quality};
 use trackride::speed::Speed;
 use trackride::terrain::spectrum::TerrainSpectrum;

@@ -8,9 +8,8 @@
 use std::time::{Duration, Instant};
 use trackride::model::forces::{ForceLaws, FrictionLaw};
 use trackride::model::{ModelKind, OutputKind, RideModel};
+use trackride::monte_carlo::{MonteCarloError, MonteCarloOptions, time_domain_power};
 use trackride::random_response::RandomOptions;
-use trackride::ride::monte_carlo::{MonteCarloOptions, time_domain_power};
-use trackride::ride::quality::QualityError;
 use trackride::speed::Speed;
 use trackride::study::sweep::{Design, Metric, Sweep, Variation};
 use trackride::terrain::Terrain;
@@ -203,7 +202,7 @@ fn the_monte_carlo_check_stops_with_the_typed_error() {
     let started = Instant::now();
     let err = time_domain_power(&m, &pasture, Speed::from_kmh(15.0), &RandomOptions::default(), &options).unwrap_err();
     assert!(started.elapsed() < PROMPT, "took {:?}", started.elapsed());
-    let QualityError::Simulation(TransientError::TooManySteps { diagnosis, .. }) = &err else { panic!("{err}") };
+    let MonteCarloError::Simulation(TransientError::TooManySteps { diagnosis, .. }) = &err else { panic!("{err}") };
     assert!(diagnosis.stiffest.as_ref().unwrap().part_of.as_ref().unwrap().contains("shock_absorbers[1]"), "{err}");
 }
 

@@ -4,10 +4,10 @@
 use super::labels;
 use super::random_args::*;
 use crate::commands::{ModelArgs, Number, json};
-use crate::fail::{CliError, CliResult, bad};
+use crate::fail::{CliResult, bad};
 use crate::output::{Format, TextTable, print, sig, table_with_run};
 use std::path::PathBuf;
-use trackride::ride::monte_carlo::{MonteCarlo, MonteCarloOptions, time_domain_power_monitored};
+use trackride::monte_carlo::{MonteCarlo, MonteCarloOptions, time_domain_power_monitored};
 use trackride::ride::quality::ride_quality;
 use trackride::speed::Speed;
 
@@ -62,7 +62,6 @@ pub fn run_monte_carlo(args: &MonteCarloArgs) -> CliResult {
         ..trackride::transient::integrate::Limits::default()
     };
     let options = MonteCarloOptions { length_m: args.length, seed: args.seed, limits, ..MonteCarloOptions::default() };
-    let failure = CliError::from;
     // One time-domain run serves both readings (its element set does not depend on them).
     let base = random_options(LinearizationChoice::Statistical, None)?;
     super::random_args::check_coverage(&args.terrain, &spectrum, &[args.speed_kmh], &base)?;
@@ -73,7 +72,7 @@ pub fn run_monte_carlo(args: &MonteCarloArgs) -> CliResult {
             shown.update(p)
         });
     shown.finish();
-    let td = td.map_err(failure)?;
+    let td = td?;
     let run = args
         .target
         .run_info("monte-carlo", &vehicle.name)
@@ -84,8 +83,7 @@ pub fn run_monte_carlo(args: &MonteCarloArgs) -> CliResult {
     let mut rows = Vec::new();
     for choice in [LinearizationChoice::Statistical, LinearizationChoice::Harmonic, LinearizationChoice::Thesis] {
         let o = random_options(choice, None)?;
-        let fd = ride_quality(&model, &spectrum, Speed::from_kmh(args.speed_kmh), &o, &[(0.1, base.max_hz)])
-            .map_err(failure)?;
+        let fd = ride_quality(&model, &spectrum, Speed::from_kmh(args.speed_kmh), &o, &[(0.1, base.max_hz)])?;
         if let (Some(path), LinearizationChoice::Statistical) = (&args.plot, choice) {
             trackride_report::charts::density_chart(
                 &fd,

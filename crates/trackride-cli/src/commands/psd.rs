@@ -7,7 +7,7 @@ use crate::commands::json;
 use crate::fail::{CliResult, bad};
 use crate::output::{Format, TextTable, print, sig, table_with_run};
 use serde::Serialize;
-use trackride::random_response::request::ResponseSpectra;
+use trackride::ride::request::ResponseSpectra;
 
 /// The JSON document of `psd`: what was run and the library's spectra.
 #[derive(Serialize)]

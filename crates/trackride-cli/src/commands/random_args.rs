@@ -5,8 +5,8 @@ use crate::fail::{CliError, bad};
 use std::str::FromStr;
 use trackride::frequency::linearize::{LinearizationError, LinearizationOptions};
 use trackride::model::LinearDamping;
-use trackride::random_response::request::RandomRequestError;
 use trackride::random_response::{HARMONIC_AMPLITUDE_M, RandomError, RandomLinearization, RandomOptions};
+use trackride::ride::request::RandomRequestError;
 use trackride::speed::Speed;
 use trackride::terrain::spectrum::TerrainSpectrum;
 
@@ -118,7 +118,7 @@ pub fn check_coverage(
     options: &RandomOptions,
 ) -> Result<(), CliError> {
     let speeds: Vec<Speed> = speeds_kmh.iter().map(|v| Speed::from_kmh(*v)).collect();
-    let warnings = trackride::random_response::request::check_coverage(spectrum, &speeds, options)
+    let warnings = trackride::ride::request::check_coverage(spectrum, &speeds, options)
         .map_err(|e| random_error(e, "--speeds", name))?;
     crate::warn::print(&format!("terrain `{name}`: "), &warnings);
     Ok(())
@@ -126,14 +126,14 @@ pub fn check_coverage(
 
 /// Checks `--max-hz` (Hz): 10..1000, so that the 0.1–10 Hz band lies within the bins.
 pub fn check_max_hz(max_hz: f64) -> Result<(), CliError> {
-    trackride::random_response::request::check_max_hz(max_hz).map_err(|e| random_error(e, "", ""))
+    trackride::ride::request::check_max_hz(max_hz).map_err(|e| random_error(e, "", ""))
 }
 
 /// Checks each `--band` LO:HI (Hz) against the 0.1 Hz bins up to `max_hz` (Hz): within them,
 /// and holding at least one bin centre.
 pub fn check_bands(bands: &[(f64, f64)], max_hz: f64) -> Result<(), CliError> {
     let step = RandomOptions::default().step_hz;
-    trackride::random_response::request::check_bands(bands, step, max_hz).map_err(|e| random_error(e, "", ""))
+    trackride::ride::request::check_bands(bands, step, max_hz).map_err(|e| random_error(e, "", ""))
 }
 
 /// The random options of `--linearization` (and `--amplitude-m`).

@@ -7,7 +7,7 @@ use crate::fail::{CliError, CliResult};
 use crate::output::{Format, TextTable, print, sig, table_with_run};
 use serde::Serialize;
 use trackride::random_response::HARMONIC_AMPLITUDE_M;
-use trackride::random_response::request::{RandomRequestError, RideAtSpeed, RideReport, RideRequest, SpectraRequest};
+use trackride::ride::request::{RandomRequestError, RideAtSpeed, RideReport, RideRequest, SpectraRequest};
 use trackride::speed::Speed;
 use trackride_report::run_info::RunInfo;
 

@@ -42,13 +42,13 @@ impl std::fmt::Display for LinkageReading {
 }
 
 impl std::str::FromStr for LinkageReading {
-    type Err = crate::error::ParseError;
+    type Err = crate::parse::ParseError;
     /// `physical` or `thesis`.
     fn from_str(s: &str) -> Result<Self, Self::Err> {
         match s {
             "physical" => Ok(LinkageReading::Physical),
             "thesis" => Ok(LinkageReading::Thesis),
-            _ => Err(crate::error::ParseError::new(
+            _ => Err(crate::parse::ParseError::new(
                 "linkage reading",
                 s,
                 format!("unknown linkage reading `{s}`: use `physical` (the default) or `thesis`"),

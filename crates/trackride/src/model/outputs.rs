@@ -2,7 +2,7 @@
 //! (eqs 2.19–2.21, 4.9–4.10, 4.33–4.34, 4.49, 4.52, 4.54).
 
 use super::RideModel;
-use crate::error::ParseError;
+use crate::parse::ParseError;
 use serde::{Deserialize, Serialize};
 use std::fmt;
 use std::str::FromStr;

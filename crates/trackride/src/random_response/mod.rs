@@ -25,8 +25,6 @@
 //!   whole band, iterated to convergence. The physically consistent reading: it agrees with
 //!   direct integration over a synthesized terrain (Monte Carlo) to 2 %.
 
-pub mod request;
-
 use crate::frequency::linearize::{LinearizationOptions, Linearizer};
 use crate::frequency::{self, C64, InputPattern};
 use crate::model::{LinearDamping, RideModel};
@@ -152,36 +150,7 @@ pub enum RandomError {
     },
 }
 
-/// Highest speed any analysis takes, km/h: every speed V must satisfy V ≤ this (a ground
-/// vehicle's speed; far beyond, the terrain's temporal spectrum Φ(f/V)/V leaves the
-/// floating-point range).
-pub const MAX_SPEED_KMH: f64 = 1000.0;
-
-/// Lowest speed any analysis takes, km/h (far below, Φ(f/V)/V leaves the floating-point range
-/// and a terrain's wavelengths stretch beyond any tabulated spectrum).
-pub const MIN_SPEED_KMH: f64 = 0.01;
-
-/// Checks a speed in km/h: finite, at least [`MIN_SPEED_KMH`] and at most [`MAX_SPEED_KMH`];
-/// the reason otherwise (e.g. "must be positive, got -5 km/h").
-pub(crate) fn check_speed_kmh(speed_kmh: f64) -> Result<(), String> {
-    if !speed_kmh.is_finite() {
-        Err(format!("must be a finite number, got {} km/h", compact(speed_kmh)))
-    } else if speed_kmh <= 0.0 {
-        Err(format!("must be positive, got {} km/h", compact(speed_kmh)))
-    } else if speed_kmh < MIN_SPEED_KMH {
-        Err(format!("must be at least {} km/h, got {} km/h", compact(MIN_SPEED_KMH), compact(speed_kmh)))
-    } else if speed_kmh > MAX_SPEED_KMH {
-        Err(format!(
-            "must be at most {} km/h ({} <= V <= {} km/h), got {} km/h",
-            compact(MAX_SPEED_KMH),
-            compact(MIN_SPEED_KMH),
-            compact(MAX_SPEED_KMH),
-            compact(speed_kmh)
-        ))
-    } else {
-        Ok(())
-    }
-}
+pub use crate::speed::{MAX_SPEED_KMH, MIN_SPEED_KMH};
 
 /// Which of an analysis's frequency bins a tabulated spectrum gives terrain input to at one
 /// speed V: the bin centre f (Hz) meets the spatial frequency n = f/V (cycles/m, eq 3.3), and a
@@ -210,7 +179,7 @@ impl SpectrumCoverage {
 
     /// The message of [`RandomError::OutsideSpectrum`].
     fn outside_message(&self) -> String {
-        use crate::plausibility::num;
+        use crate::numbers::four_digits as num;
         format!(
             "the spectrum is tabulated over {}–{} cycles/m (spatial_frequency_cpm), entirely outside the {}–{} cycles/m \
              that the analysed {}–{} Hz need at {} km/h (n = f/V): it gives no terrain input (0 W). Extend the table \

@@ -33,9 +33,9 @@ pub mod criteria;
 pub mod filter;
 pub mod iso2631;
 pub mod limit;
-pub mod monte_carlo;
 pub mod quality;
 pub mod record;
+pub mod request;
 
 use std::ops::RangeInclusive;
 use thiserror::Error;

@@ -72,13 +72,6 @@ pub enum QualityError {
     /// The terrain could not be scaled or synthesized.
     #[error("terrain: {0}")]
     Terrain(String),
-    /// The time-domain run of a Monte Carlo check failed.
-    #[error("time domain: {0}")]
-    Transient(String),
-    /// The time-domain simulation of a Monte Carlo check failed (diverged, could not finish,
-    /// or refused its options).
-    #[error("time domain: {0}")]
-    Simulation(#[from] crate::transient::TransientError),
     /// A result is not a finite number: refused rather than reported.
     #[error("the {what} is not a finite number ({}): the response or the terrain input overflowed", crate::numbers::compact(*.value))]
     NonFinite {

@@ -9,12 +9,12 @@
 //! goes on.
 
 use super::StudyError;
-use crate::error::ParseError;
 use crate::modal::{self, ModeLabel};
 use crate::model::forces::ForceLaws;
 use crate::model::{LinearDamping, ModelKind, RideModel};
 use crate::numeric::parallel::*;
 use crate::numeric::rng::SplitMix64;
+use crate::parse::ParseError;
 use crate::random_response::RandomOptions;
 use crate::ride::iso2631::{Weighting, WeightingFilter, vibration_dose_value};
 use crate::ride::quality::ride_quality;

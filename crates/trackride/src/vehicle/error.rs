@@ -154,32 +154,7 @@ fn compact_floats(message: &str) -> String {
     out
 }
 
-/// A number for a message, with at most 6 significant digits and no trailing zeros, like C's
-/// `%g`: `1e308`, `0.401`, `8351`, `-400000`, `1.23457e6`, `-1.23457e-5`, `NaN`, `inf`.
-pub(crate) fn compact(x: f64) -> String {
-    if !x.is_finite() || x == 0.0 {
-        return format!("{x}");
-    }
-    let sci = format!("{x:.5e}");
-    let (mantissa, exponent) = sci.split_once('e').unwrap_or((&sci, "0"));
-    let exponent: i32 = exponent.parse().unwrap_or(0);
-    if (-4..6).contains(&exponent) {
-        let decimals = (5 - exponent) as usize;
-        trim_zeros(&format!("{x:.decimals$}")).to_string()
-    } else {
-        format!("{}e{exponent}", trim_zeros(mantissa))
-    }
-}
-
-/// `x` with `decimals` decimals (`0.7237`) while that shows at most 6 significant digits, else
-/// [`compact`] (so a huge value does not print hundreds of digits).
-pub(crate) fn fixed(x: f64, decimals: usize) -> String {
-    if !x.is_finite() || x.abs() < 10f64.powi(6 - decimals as i32) { format!("{x:.decimals$}") } else { compact(x) }
-}
-
-fn trim_zeros(s: &str) -> &str {
-    if s.contains('.') { s.trim_end_matches('0').trim_end_matches('.') } else { s }
-}
+pub(crate) use crate::numbers::{compact, fixed};
 
 #[cfg(test)]
 mod tests {

@@ -6,7 +6,7 @@
 //! ```
 //! use trackride::model::{LinearDamping, ModelKind, RideModel};
 //! use trackride::random_response::RandomLinearization;
-//! use trackride::random_response::request::RideRequest;
+//! use trackride::ride::request::RideRequest;
 //! use trackride::speed::Speed;
 //! use trackride::terrain::spectrum::TerrainSpectrum;
 //! use trackride::vehicle::Vehicle;
@@ -21,12 +21,12 @@
 //! assert!(power[1] > power[0]); // faster over the same terrain: more power absorbed
 //! ```
 
-use super::{RandomError, RandomLinearization, RandomOptions, random_response, spectrum_coverage};
 use crate::frequency::linearize::{LinearizationError, LinearizationOptions};
 use crate::frequency::request::display;
 use crate::model::{OutputKind, RideModel};
 use crate::numbers::compact;
 use crate::plausibility::Warning;
+use crate::random_response::{RandomError, RandomLinearization, RandomOptions, random_response, spectrum_coverage};
 use crate::ride::quality::{QualityError, RideQuality, ride_quality};
 use crate::speed::{Speed, SpeedError};
 use crate::terrain::spectrum::TerrainSpectrum;
@@ -348,7 +348,7 @@ impl RideRequest {
 ///
 /// ```
 /// use trackride::model::{ModelKind, RideModel};
-/// use trackride::random_response::request::SpectraRequest;
+/// use trackride::ride::request::SpectraRequest;
 /// use trackride::speed::Speed;
 /// use trackride::terrain::spectrum::TerrainSpectrum;
 /// use trackride::vehicle::Vehicle;

@@ -10,14 +10,14 @@
 //! profile is synthesized over the spatial band that maps to 0.1–`max_hz` at the speed, so the
 //! input has nothing outside the frequency-domain bins.
 
-use super::absorbed_power::{AbsorbedPowerFilter, Axis, coefficient};
-use super::iso2631::{Weighting, weighted_rms};
-use super::quality::{QualityError, ride_quality};
 use crate::frequency::linearize::LinearizationOptions;
 use crate::model::RideModel;
 use crate::model::element::ElementKind;
 use crate::model::forces::{Contact, DamperLaw, ForceLaws, FrictionLaw};
 use crate::random_response::RandomOptions;
+use crate::ride::absorbed_power::{AbsorbedPowerFilter, Axis, coefficient};
+use crate::ride::iso2631::{Weighting, weighted_rms};
+use crate::ride::quality::{QualityError, ride_quality};
 use crate::signal::welch_psd;
 use crate::speed::Speed;
 use crate::terrain::Terrain;
@@ -26,9 +26,23 @@ use crate::terrain::synthesis::{SynthesisOptions, synthesize_profile};
 use crate::transient::excitation::Excitation;
 use crate::transient::integrate::{Limits, Method, Progress};
 use crate::transient::stiffness::{count, short};
-use crate::transient::{Record, TransientOptions, simulate_monitored};
+use crate::transient::{Record, TransientError, TransientOptions, simulate_monitored};
 use serde::Serialize;
 use std::borrow::Cow;
+
+/// Why a Monte Carlo check could not be completed.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum MonteCarloError {
+    /// The frequency-domain side, or the spectrum, bands or terrain of the check.
+    #[error(transparent)]
+    Quality(#[from] QualityError),
+    /// The time-domain simulation failed (diverged, could not finish, or refused its options).
+    #[error("time domain: {0}")]
+    Simulation(#[from] TransientError),
+    /// The time-domain record could not be analysed (its Welch spectrum).
+    #[error("time domain: {0}")]
+    Record(String),
+}
 
 /// Options of a Monte Carlo check.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -101,7 +115,7 @@ pub struct TimeDomainPower {
     /// W_d-weighted r.m.s. fore-aft acceleration after the discarded start, m/s².
     pub weighted_rms_horizontal_m_s2: f64,
     /// Absorbed-power density from the Welch spectra, over 0.1–max Hz: which frequencies carry
-    /// the power (compare [`super::quality::RideQuality::vertical_contributions_w`] divided by
+    /// the power (compare [`crate::ride::quality::RideQuality::vertical_contributions_w`] divided by
     /// the bin width).
     pub density: PowerDensity,
 }
@@ -125,7 +139,7 @@ pub fn monte_carlo(
     speed: Speed,
     random: &RandomOptions,
     options: &MonteCarloOptions,
-) -> Result<MonteCarlo, QualityError> {
+) -> Result<MonteCarlo, MonteCarloError> {
     let fd = ride_quality(model, spectrum, speed, random, &[(0.1, random.max_hz)])?;
     let td = time_domain_power(model, spectrum, speed, random, options)?;
     Ok(MonteCarlo::combine(&fd, &td))
@@ -133,7 +147,7 @@ pub fn monte_carlo(
 
 impl MonteCarlo {
     /// The comparison of a frequency-domain result with a time-domain estimate.
-    pub fn combine(fd: &super::quality::RideQuality, td: &TimeDomainPower) -> Self {
+    pub fn combine(fd: &crate::ride::quality::RideQuality, td: &TimeDomainPower) -> Self {
         MonteCarlo {
             frequency_domain_w: fd.total_w,
             frequency_domain_vertical_w: fd.vertical_w,
@@ -182,7 +196,7 @@ pub fn time_domain_power(
     speed: Speed,
     random: &RandomOptions,
     options: &MonteCarloOptions,
-) -> Result<TimeDomainPower, QualityError> {
+) -> Result<TimeDomainPower, MonteCarloError> {
     time_domain_power_monitored(model, spectrum, speed, random, options, &mut |_| {})
 }
 
@@ -195,20 +209,20 @@ pub fn time_domain_power_monitored(
     random: &RandomOptions,
     options: &MonteCarloOptions,
     monitor: &mut dyn FnMut(&Progress),
-) -> Result<TimeDomainPower, QualityError> {
+) -> Result<TimeDomainPower, MonteCarloError> {
     let speed_kmh = speed.kmh();
     let speed = speed.m_per_s();
     // Refused before the profile is synthesized (its points would fill the memory first).
     let samples = options.length_m / speed / 1e-3;
     if speed > 0.0 && samples > crate::transient::MAX_SAMPLES {
-        return Err(QualityError::Terrain(format!(
+        return Err(MonteCarloError::Quality(QualityError::Terrain(format!(
             "{} m at {} km/h take {} s, {} samples at 1 ms, more than the {} a record may hold: shorten the length",
             short(options.length_m),
             short(speed_kmh),
             short(options.length_m / speed),
             short(samples),
             count(crate::transient::MAX_SAMPLES as usize)
-        )));
+        ))));
     }
     let synthesis = SynthesisOptions {
         length: options.length_m,
@@ -267,9 +281,9 @@ pub fn time_domain_power_monitored(
     let relative_standard_error = (var / blocks.len().max(1) as f64).sqrt() / m;
     // Absorbed-power density K(f)·S_a(f) on the Welch lines inside 0.1–max Hz: (frequencies,
     // density), and the line spacing.
-    let welch = |axis: Axis, a: &[f64]| -> Result<(Vec<(f64, f64)>, f64), QualityError> {
+    let welch = |axis: Axis, a: &[f64]| -> Result<(Vec<(f64, f64)>, f64), MonteCarloError> {
         let psd =
-            welch_psd(&a[skip.min(a.len())..], fs, 1 << 14).map_err(|e| QualityError::Transient(e.to_string()))?;
+            welch_psd(&a[skip.min(a.len())..], fs, 1 << 14).map_err(|e| MonteCarloError::Record(e.to_string()))?;
         let lines = psd
             .frequencies
             .iter()
@@ -287,8 +301,10 @@ pub fn time_domain_power_monitored(
         welch_total_w,
         relative_standard_error,
         simulated_s: duration_s,
-        weighted_rms_vertical_m_s2: weighted_rms(Weighting::Wk, &av, fs, options.discard_s)?,
-        weighted_rms_horizontal_m_s2: weighted_rms(Weighting::Wd, &ah, fs, options.discard_s)?,
+        weighted_rms_vertical_m_s2: weighted_rms(Weighting::Wk, &av, fs, options.discard_s)
+            .map_err(QualityError::from)?,
+        weighted_rms_horizontal_m_s2: weighted_rms(Weighting::Wd, &ah, fs, options.discard_s)
+            .map_err(QualityError::from)?,
         density: PowerDensity {
             frequencies_hz: vertical.iter().map(|p| p.0).collect(),
             vertical_w_per_hz: vertical.iter().map(|p| p.1).collect(),
