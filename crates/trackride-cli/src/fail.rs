@@ -64,6 +64,10 @@ impl From<trackride::Error> for CliError {
             trackride::Error::Modal(m) if is_refused(&m) => CliError::BadInput(format!("modal analysis refused: {m}")),
             trackride::Error::Modal(m) => CliError::Failure(format!("modal analysis failed: {m}")),
             trackride::Error::Results(r) => trackride_report::Error::from(r).into(),
+            // A failed time-domain run of `monte-carlo` says what failed, as `transient` does.
+            trackride::Error::MonteCarlo(trackride::monte_carlo::MonteCarloError::Simulation(t)) => {
+                trackride::Error::Transient(t).into()
+            }
             e if e.is_bad_input() => CliError::BadInput(e.to_string()),
             e => CliError::Failure(e.to_string()),
         }

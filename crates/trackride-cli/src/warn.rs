@@ -1,9 +1,9 @@
 //! Plausibility warnings (`trackride::plausibility`) on stderr, one `warning: ...` line each.
 //! They never change the exit code. Vehicle-level warnings are printed where a vehicle is loaded
-//! (`commands::load_vehicle`), model-level ones where a model is built (`ModelArgs::build`),
-//! spectrum ones where a terrain spectrum is read (`commands::ride::terrain`), and a tabulated
-//! spectrum's coverage of the analysed bins where the speeds are known
-//! (`commands::ride::check_coverage`).
+//! (`ModelArgs::load_vehicle`), model-level ones where a model is built (`ModelArgs::build`),
+//! spectrum ones where a terrain spectrum is read (`commands::random_args::terrain`), and a
+//! tabulated spectrum's coverage of the analysed bins where the speeds are known
+//! (`commands::random_args::check_coverage`).
 
 use trackride::model::{ModelKind, RideModel};
 use trackride::plausibility::Warning;

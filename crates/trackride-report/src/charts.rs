@@ -61,8 +61,8 @@ pub fn acceleration_chart(title: &str, result: &TransientResult) -> Chart {
     Chart::new(title, Axis::linear("time (s)"), Axis::linear("acceleration (m/s², positive down)"), series)
 }
 
-/// Absorbed power at the driver's seat: against speed (`over_speed`), or per 0.1 Hz bin at the
-/// one speed of `results`.
+/// Absorbed power at the driver's seat (W): against speed (km/h, `over_speed`), or per 0.1 Hz
+/// bin at the one speed of `results`; `what` heads the title (vehicle, model, terrain).
 pub fn ride_chart(what: &str, results: &[RideAtSpeed], over_speed: bool) -> Chart {
     let results: Vec<&RideQuality> = results.iter().map(|r| &r.quality).collect();
     // The band of vertical_w, horizontal_w, total_w and of the per-bin contributions: every bin.
@@ -112,8 +112,9 @@ pub fn ride_chart(what: &str, results: &[RideAtSpeed], over_speed: bool) -> Char
     )
 }
 
-/// The roughness PSD of `spectrum` (named `name`), log-log: a curve over the range of
-/// `frequencies` (a factor 3 either side of a single one) and markers at `frequencies` themselves.
+/// The roughness PSD of `spectrum` (named `name`, m³), log-log: a curve over the range of the
+/// spatial `frequencies` (cycles/m; a factor 3 either side of a single one) and markers at
+/// `frequencies` themselves.
 pub fn spectrum_chart(name: &str, spectrum: &TerrainSpectrum, frequencies: &[f64]) -> Chart {
     let lo = frequencies.iter().copied().fold(f64::INFINITY, f64::min);
     let hi = frequencies.iter().copied().fold(0.0_f64, f64::max);
@@ -132,7 +133,8 @@ pub fn spectrum_chart(name: &str, spectrum: &TerrainSpectrum, frequencies: &[f64
 /// limit (dashed), every speed window over it (a segment on the limit line) and the first
 /// crossing; for several, the ride-limited speed against rms elevation with the other window
 /// edges as markers (roughnesses without a crossing inside the sweep left out: over the limit
-/// already at its lowest speed, or below it at every speed).
+/// already at its lowest speed, or below it at every speed). `band_hz` is the criterion's band
+/// (Hz), `limit_w` its limit (W). Refused if no roughness has a crossing to draw.
 pub fn limit_chart(
     curve: &[RoughnessPoint],
     labels: &Labels,
@@ -218,7 +220,8 @@ pub fn limit_chart(
 
 /// The `monte-carlo` plot: absorbed-power density against frequency, vertical and fore-aft,
 /// from the time domain's Welch spectra (solid) and, drawn over them, the frequency domain's
-/// bins (dashed, in other colours).
+/// bins (dashed, in other colours), at `speed_kmh` (km/h); `bin_hz` (Hz) turns the frequency
+/// domain's power per bin (W) into a density (W/Hz).
 pub fn density_chart(fd: &RideQuality, td: &TimeDomainPower, labels: &Labels, speed_kmh: f64, bin_hz: f64) -> Chart {
     let d = &td.density;
     let welch = |v: &[f64]| d.frequencies_hz.iter().copied().zip(v.iter().copied()).collect();

@@ -1,7 +1,7 @@
 //! # trackride-report
 //!
-//! What trackride's results look like on disk and on screen, for the command-line program, a
-//! Rust program and the Python package alike:
+//! What trackride's results look like on disk and on screen, for the command-line program and
+//! any other front end alike:
 //!
 //! - [`reproduce`]: the comparison with the thesis (every table and figure of
 //!   [`trackride::thesis`]) written as a report directory: Markdown, HTML, one CSV per table and

@@ -205,7 +205,7 @@ impl OutputDir {
             .collect::<Result<Vec<_>, Error>>()?;
         let manifest = Manifest {
             trackride_manifest: 1,
-            trackride_version: env!("CARGO_PKG_VERSION").to_string(),
+            trackride_version: trackride::VERSION.to_string(),
             command_line: std::env::args_os().map(|a| a.to_string_lossy().into_owned()).collect(),
             files,
         };

@@ -185,7 +185,7 @@ fn html_report(sections: &[Section], figures: &[Placed], svgs: &[String], elapse
         "<p>{} published numbers of the thesis recomputed: {}</p>\n<p>Computed in {elapsed:.2} s (tables and figures) by trackride {}.</p>\n<ul>\n",
         all.len(),
         badges(counts(&all)),
-        env!("CARGO_PKG_VERSION")
+        trackride::VERSION
     );
     for s in sections {
         let line = if s.statuses.is_empty() {

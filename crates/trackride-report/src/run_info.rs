@@ -11,7 +11,7 @@ use trackride::study::sweep::{Design, Metric, Sweep};
 use trackride::vehicle::Override;
 
 /// The trackride version that writes the outputs.
-pub const VERSION: &str = env!("CARGO_PKG_VERSION");
+pub const VERSION: &str = trackride::VERSION;
 
 /// What was run.
 #[derive(Debug, Clone, PartialEq, Serialize)]

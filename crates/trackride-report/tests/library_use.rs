@@ -53,8 +53,10 @@ fn a_written_sweep_reads_back_case_for_case() {
     assert_eq!(table.rows.len(), 4);
     // The file's values are the engine's, case for case (a CSV keeps 10 significant digits).
     let direct = sweep.run(0, 1, &|| {});
+    assert_eq!(direct.len(), table.rows.len());
     let total = table.columns.iter().position(|(name, _)| name == "total_w").unwrap();
     for (row, case) in table.rows.iter().zip(&direct) {
+        assert_eq!(row.cells[0], trackride::study::results::Cell::Index(case.case.index));
         let value = case.outcome.as_ref().unwrap()[0].unwrap();
         let trackride::study::results::Cell::Number(read) = row.cells[total] else { panic!("{:?}", row.cells) };
         assert!((read - value).abs() <= 1e-9 * value.abs(), "case {}: {read} against {value}", case.case.index);
@@ -65,13 +67,26 @@ fn a_written_sweep_reads_back_case_for_case() {
 }
 
 #[test]
-fn an_output_that_cannot_be_resumed_is_refused_before_any_work() {
+fn an_output_that_cannot_be_resumed_is_refused_and_nothing_is_touched() {
     let dir = scratch("refused");
     let sweep = small_sweep();
-    let parquet = SweepOutput { path: dir.join("r.parquet"), resume: Some(dir.join("r.csv")), plain: false };
+    // A result written first, then asked to be resumed into a Parquet file.
+    let csv = dir.join("r.csv");
+    let first = SweepOutput { path: csv.clone(), resume: None, plain: false };
+    SweepWriter::prepare(&sweep, "spec", "run".into(), (0, 1), first).unwrap().run().unwrap();
+    let before = std::fs::read(&csv).unwrap();
+    let parquet = SweepOutput { path: dir.join("r.parquet"), resume: Some(csv.clone()), plain: false };
     let err = SweepWriter::prepare(&sweep, "spec", "run".into(), (0, 1), parquet).err().unwrap();
     assert!(matches!(err, Error::Refused(ref m) if m.contains("--resume needs a CSV output")), "{err}");
-    assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 0);
+    assert_eq!(std::fs::read(&csv).unwrap(), before);
+    assert!(!dir.join("r.parquet").exists());
+    // Resuming a complete result of the same sweep keeps every case and runs none.
+    let again = SweepOutput { path: dir.join("again.csv"), resume: Some(csv.clone()), plain: false };
+    let writer = SweepWriter::prepare(&sweep, "spec", "run".into(), (0, 1), again).unwrap();
+    assert_eq!(writer.resumed_cases(), 4);
+    let done = writer.run().unwrap();
+    assert_eq!((done.cases, done.ran), (4, 0));
+    assert_eq!(std::fs::read(dir.join("again.csv")).unwrap(), before);
 }
 
 #[test]

@@ -100,7 +100,7 @@ pub enum Error {
 
 impl Error {
     /// Whether the error is the caller's input: a description, name, file, option or value the
-    /// analysis refuses (the CLI exits with 2, the Python package raises a `ValueError`), not a
+    /// analysis refuses (the CLI exits with 2), not a
     /// computation that failed: a frequency that cannot be solved, an integration that diverged
     /// or stalled, a non-finite result, a result that cannot be encoded (exit 1). A value so
     /// large that a matrix or a response leaves the floating-point range is bad input.
@@ -134,6 +134,9 @@ impl Error {
                 _ => true,
             },
             Error::TransientRequest(T::Transient(t)) | Error::HarmonicRequest(H::Transient(t)) => !t.is_failed_solve(),
+            // The thesis's comparison takes no input: a damaged embedded table or a failed case.
+            Error::Thesis(crate::thesis::ThesisError::Computation { cause, .. }) => cause.is_bad_input(),
+            Error::Thesis(_) => false,
             _ => true,
         }
     }

@@ -11,7 +11,7 @@
 //! quality at the driver's seat ([`ride::request::RideRequest`]), and the nonlinear
 //! forces for the time domain ([`transient::request::TransientRequest`]); [`study`] sweeps
 //! parameters over all of them, and [`thesis`] compares them with the thesis's published
-//! tables. SI units throughout, speeds as [`Speed`]. Each request checks its options and
+//! tables. SI units throughout; the analyses take their speed as a [`Speed`]. Each request checks its options and
 //! returns a typed error; every error is an [`Error`], which tells bad input from a failed
 //! computation ([`Error::is_bad_input`]). The usual types are re-exported at the root and,
 //! with the requests of each analysis, in [`prelude`].
@@ -48,6 +48,9 @@ pub mod transient;
 pub mod vehicle;
 
 pub use error::{Error, ParseError, Result};
+
+/// The version of trackride (of this library), written into every output and fingerprint.
+pub const VERSION: &str = env!("CARGO_PKG_VERSION");
 pub use grid::Grid;
 pub use model::{ModelKind, RideModel};
 pub use speed::Speed;

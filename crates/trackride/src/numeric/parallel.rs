@@ -1,6 +1,10 @@
 //! Parallel iteration over independent frequencies, speeds and cases: rayon's with the
 //! `parallel` feature (on by default), plain sequential iterators without it. The results are
-//! the same either way: every item is computed on its own and collected in order.
+//! the same either way: every item is computed on its own and collected in order, and where
+//! items can fail, the results are collected first and the first failed item's error (in
+//! order) is returned, not whichever thread failed first. Only the adapters used today are
+//! provided without the feature; a reduction (a parallel `sum` of floats) would not give the
+//! same bits and is not to be used here.
 
 #[cfg(feature = "parallel")]
 pub(crate) use rayon::prelude::*;

@@ -11,6 +11,9 @@
 //!   Janeway's limit (eq 5.2) and the German k-factor (eqs 5.3–5.5, Table 5.1).
 //! - [`filter`]: the small analogue/digital filter kit both time-domain methods share
 //!   (second-order sections, bilinear transform with prewarping, polynomial roots).
+//! - [`quality`]: absorbed power and weighted rms at the driver's seat over random terrain;
+//!   [`limit`]: the ride-limited speed; [`record`]: the seat evaluation of a time history;
+//!   [`request`]: the ride-quality and response-spectra requests of the workflows.
 //!
 //! Units: SI throughout (m, s, m/s², W); frequencies f in Hz, angular frequencies ω = 2πf in
 //! rad/s. A one-sided PSD S(f) has units (m/s²)²/Hz and ∫₀^∞ S df is the mean square.

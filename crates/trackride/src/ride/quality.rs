@@ -89,7 +89,7 @@ pub fn driver_acceleration_psds(model: &RideModel, response: &RandomResponse) ->
     (response.acceleration_psd(&vertical), response.acceleration_psd(&horizontal))
 }
 
-/// Ride quality of `model` over `spectrum` at `speed_kmh`, with absorbed power in each of `bands`
+/// Ride quality of `model` over `spectrum` at `speed`, with absorbed power in each of `bands`
 /// ((low, high) bin centres in Hz; the thesis's are (0.1, 10) and (0.1, 20)).
 ///
 /// ```

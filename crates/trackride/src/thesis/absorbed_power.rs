@@ -144,8 +144,12 @@ pub fn absorbed_power_values(readings: &[RandomOptions]) -> Result<Vec<AbsorbedP
     let mut cases: Vec<&Case> = entries.iter().map(|e| &e.case).collect();
     cases.sort_unstable();
     cases.dedup();
-    let computed: HashMap<&Case, Vec<RideQuality>> =
-        cases.par_iter().map(|&c| Ok((c, case_quality(c, readings)?))).collect::<Result<_, ThesisError>>()?;
+    let computed: HashMap<&Case, Vec<RideQuality>> = cases
+        .par_iter()
+        .map(|&c| Ok((c, case_quality(c, readings)?)))
+        .collect::<Vec<_>>()
+        .into_iter()
+        .collect::<Result<_, ThesisError>>()?;
     entries
         .iter()
         .map(|e| {

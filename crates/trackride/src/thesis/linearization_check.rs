@@ -107,6 +107,8 @@ pub fn linearization_check() -> Result<LinearizationCheck, ThesisError> {
     let per_vehicle = VEHICLES
         .par_iter()
         .map(|vehicle| check_vehicle(vehicle, &options, &grid))
+        .collect::<Vec<_>>()
+        .into_iter()
         .collect::<Result<Vec<_>, ThesisError>>()?;
     let (mut rows, mut curves) = (Vec::new(), Vec::new());
     for (r, c) in per_vehicle {

@@ -123,6 +123,8 @@ pub fn transient_cases(
             let keep = history.is_some_and(|k| case.is(k));
             Ok((case, keep.then_some(result)))
         })
+        .collect::<Vec<_>>()
+        .into_iter()
         .collect::<Result<Vec<_>, ThesisError>>()?;
     let mut kept = None;
     let mut cases = Vec::with_capacity(runs.len());

@@ -230,6 +230,8 @@ pub fn transmissibility_curves() -> Result<Vec<TransmissibilityCurves>, ThesisEr
             let curve = |values: Vec<f64>| grid.iter().copied().zip(values).collect();
             Ok(TransmissibilityCurves { vehicle, model, bounce: curve(bounce), pitch: curve(pitch) })
         })
+        .collect::<Vec<_>>()
+        .into_iter()
         .collect()
 }
 
@@ -258,6 +260,8 @@ pub fn peak_comparisons(spec: &PeakTable, reading: LinkageReading) -> Result<Vec
     let peaks: Vec<Peaks> = configurations
         .par_iter()
         .map(|c| configuration_peaks(c, spec.linearized, reading))
+        .collect::<Vec<_>>()
+        .into_iter()
         .collect::<Result<_, _>>()?;
     rows.iter()
         .map(|row| {

@@ -160,6 +160,9 @@ pub fn steady_state_with_progress(
             done();
             point
         })
+        .collect::<Vec<_>>()
+        // The first failed frequency's error, whatever the order the threads finished in.
+        .into_iter()
         .collect()
 }
 
