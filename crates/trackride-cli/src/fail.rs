@@ -60,23 +60,17 @@ impl From<trackride::Error> for CliError {
     /// a modal analysis says whether it was refused or failed; a sweep result file is mapped as
     /// the report crate maps it (naming the build with Parquet support).
     fn from(e: trackride::Error) -> Self {
-        match e {
-            trackride::Error::Modal(m) if is_refused(&m) => CliError::BadInput(format!("modal analysis refused: {m}")),
-            trackride::Error::Modal(m) => CliError::Failure(format!("modal analysis failed: {m}")),
-            trackride::Error::Results(r) => trackride_report::Error::from(r).into(),
+        let bad = e.is_bad_input();
+        let message = match e {
+            trackride::Error::Modal(m) if bad => format!("modal analysis refused: {m}"),
+            trackride::Error::Modal(m) => format!("modal analysis failed: {m}"),
+            trackride::Error::Results(r) => return trackride_report::Error::from(r).into(),
             // A failed time-domain run of `monte-carlo` says what failed, as `transient` does.
-            trackride::Error::MonteCarlo(trackride::monte_carlo::MonteCarloError::Simulation(t)) => {
-                trackride::Error::Transient(t).into()
-            }
-            e if e.is_bad_input() => CliError::BadInput(e.to_string()),
-            e => CliError::Failure(e.to_string()),
-        }
+            trackride::Error::MonteCarlo(trackride::monte_carlo::MonteCarloError::Simulation(t)) => t.to_string(),
+            e => e.to_string(),
+        };
+        if bad { CliError::BadInput(message) } else { CliError::Failure(message) }
     }
-}
-
-/// Whether a modal analysis was refused (a non-finite matrix) rather than failed.
-fn is_refused(e: &trackride::modal::ModalError) -> bool {
-    matches!(e, trackride::modal::ModalError::NonFinite { .. })
 }
 
 /// Bad input (exit 2) with message `m`.

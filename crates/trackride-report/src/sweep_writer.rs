@@ -47,8 +47,7 @@ pub struct SweepWriter<'a> {
     sweep: &'a Sweep,
     out: SweepOutput,
     format: FileFormat,
-    shard: (usize, usize),
-    total: usize,
+    /// The case count, the shard and the fingerprint (what the file's first line says).
     identity: Identity,
     columns: Vec<(String, Kind)>,
     run_line: String,
@@ -95,7 +94,7 @@ impl<'a> SweepWriter<'a> {
             Some(file) => read_resume(file, &mut form, (0..total).filter(|i| i % shard.1 == shard.0))?,
             None => Resumed::default(),
         };
-        Ok(SweepWriter { sweep, out, format, shard, total, identity, columns, run_line, form, resumed })
+        Ok(SweepWriter { sweep, out, format, identity, columns, run_line, form, resumed })
     }
 
     /// The completed cases kept from the resumed file (0 without one).
@@ -106,18 +105,8 @@ impl<'a> SweepWriter<'a> {
     /// Runs the remaining cases (a progress bar on a terminal's stderr) and writes the result
     /// file complete.
     pub fn run(self) -> Result<SweepWritten, Error> {
-        let SweepWriter {
-            sweep,
-            out,
-            format,
-            shard: (shard, shards),
-            total,
-            identity,
-            columns,
-            run_line,
-            mut form,
-            resumed,
-        } = self;
+        let SweepWriter { sweep, out, format, identity, columns, run_line, mut form, resumed } = self;
+        let (total, shard, shards) = (identity.cases, identity.shard - 1, identity.shards);
         let mine = (0..total).filter(|i| i % shards == shard).count();
         let mut stream = match format {
             FileFormat::Csv | FileFormat::PlainCsv => Some(Stream::create(&out.path, &form, &resumed)?),

@@ -185,11 +185,6 @@ pub fn damping_label(d: LinearDamping) -> String {
 pub use trackride::grid::Grid;
 pub use trackride_report::json;
 
-/// Parses a [`Grid`] (the value parser of the study commands' grids).
-pub fn parse_grid(s: &str) -> Result<Grid, trackride::ParseError> {
-    s.parse()
-}
-
 /// Parses `--set FIELD=VALUE`.
 pub fn parse_override(s: &str) -> Result<Override, String> {
     s.parse().map_err(|e: trackride::vehicle::OverrideError| e.to_string())
@@ -256,9 +251,4 @@ impl ModelArgs {
             }
         }
     }
-}
-
-/// The names a figure's title gives.
-pub fn labels<'a>(model: &'a str, terrain: &'a str, vehicle: &'a str) -> trackride_report::charts::Labels<'a> {
-    trackride_report::charts::Labels { vehicle, model, terrain }
 }

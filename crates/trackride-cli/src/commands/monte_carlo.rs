@@ -1,7 +1,6 @@
 //! `trackride monte-carlo`: the statistical absorbed power checked against direct integration
 //! over synthesized terrain.
 
-use super::labels;
 use super::random_args::*;
 use crate::commands::{ModelArgs, Number, json};
 use crate::fail::{CliResult, bad};
@@ -88,7 +87,11 @@ pub fn run_monte_carlo(args: &MonteCarloArgs) -> CliResult {
             trackride_report::charts::density_chart(
                 &fd,
                 &td,
-                &labels(args.target.model.as_str(), &args.terrain, &vehicle.name),
+                &trackride_report::charts::Labels {
+                    vehicle: &vehicle.name,
+                    model: args.target.model.as_str(),
+                    terrain: &args.terrain,
+                },
                 args.speed_kmh,
                 o.step_hz,
             )

@@ -37,7 +37,11 @@ pub fn run_psd(args: &RandomArgs) -> CliResult {
     let spectra = request.run(&model, &spectrum).map_err(error)?;
     let run = args.run_info("psd", &vehicle.name);
     if let Some(path) = &args.plot {
-        let labels = super::labels(args.target.model.as_str(), &args.terrain, &vehicle.name);
+        let labels = trackride_report::charts::Labels {
+            vehicle: &vehicle.name,
+            model: args.target.model.as_str(),
+            terrain: &args.terrain,
+        };
         let chart = trackride_report::charts::psd_chart(&labels, args.speed_kmh, &spectra);
         chart.with_footer(run.line()).write(path)?;
     }

@@ -1,9 +1,8 @@
 //! `trackride ride-limit`: the ride-limited speed (absorbed power reaching a limit) and its
 //! dependence on the terrain's roughness.
 
-use super::labels;
 use super::random_args::*;
-use crate::commands::{Grid, ModelArgs, Number, json, parse_grid};
+use crate::commands::{Grid, ModelArgs, Number, json};
 use crate::fail::{CliError, CliResult, bad};
 use crate::output::{Format, TextTable, print, sig, table_with_run};
 use std::path::PathBuf;
@@ -26,10 +25,10 @@ pub struct LimitArgs {
     pub band: (f64, f64),
     /// Speeds of the sweep that brackets the crossings, km/h (a window over the limit narrower
     /// than their spacing can be missed).
-    #[arg(long, default_value = trackride::ride::limit::DEFAULT_SPEEDS_KMH, allow_hyphen_values = true, value_parser = parse_grid)]
+    #[arg(long, default_value = trackride::ride::limit::DEFAULT_SPEEDS_KMH, allow_hyphen_values = true)]
     pub speeds: Grid,
     /// Factors on the roughness coefficient (the ride-limited-speed curve against roughness).
-    #[arg(long, default_value = "1", allow_hyphen_values = true, value_parser = parse_grid)]
+    #[arg(long, default_value = "1", allow_hyphen_values = true)]
     pub roughness_scales: Grid,
     /// Random-response linearization.
     #[arg(long, value_enum, default_value = "statistical")]
@@ -136,7 +135,11 @@ pub fn run_limit(args: &LimitArgs) -> CliResult {
     match &args.plot {
         Some(path) => Ok(trackride_report::charts::limit_chart(
             &curve,
-            &labels(args.target.model.as_str(), &args.terrain, &vehicle.name),
+            &trackride_report::charts::Labels {
+                vehicle: &vehicle.name,
+                model: args.target.model.as_str(),
+                terrain: &args.terrain,
+            },
             args.band,
             args.limit_w,
         )?

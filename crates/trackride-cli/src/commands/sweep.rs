@@ -2,7 +2,7 @@
 //! file (written by [`trackride_report::sweep_writer`]).
 
 use super::random_args::*;
-use crate::commands::{Grid, ModelArgs, Number, parse_grid};
+use crate::commands::{Grid, ModelArgs, Number};
 use crate::fail::{CliResult, bad};
 use std::path::PathBuf;
 use trackride::model::LinkageReading;
@@ -55,7 +55,7 @@ pub struct SweepArgs {
     #[arg(long, value_delimiter = ',', default_value = "pasture")]
     pub terrains: Vec<String>,
     /// Speeds, km/h (start:stop:step or a list).
-    #[arg(long, default_value = "15", allow_hyphen_values = true, value_parser = parse_grid)]
+    #[arg(long, default_value = "15", allow_hyphen_values = true)]
     pub speeds: Grid,
     /// Metrics (comma-separated): total_w, vertical_w, horizontal_w (absorbed power 0.1 Hz to
     /// --max-hz), total_10hz_w (0.1-10 Hz, the band of the 6 W criterion), iso_vertical_wk_m_s2,

@@ -38,6 +38,10 @@ pub const MAX_FREQUENCIES: usize = 1_000_000;
 /// Computing time per frequency of a linearized response of two outputs, s (measured).
 const SECONDS_PER_FREQUENCY: f64 = 6.4e-5;
 
+/// The outputs of the thesis's transmissibilities, the default of every frequency-domain and
+/// harmonic request: hull bounce and pitch at the first station.
+pub const TRANSMISSIBILITY_OUTPUTS: [OutputKind; 2] = [OutputKind::HullBounce, OutputKind::PitchAtFirstStation];
+
 /// Memory per frequency of a linearized response of two outputs, bytes (measured).
 const BYTES_PER_FREQUENCY: f64 = 750.0;
 
@@ -169,7 +173,7 @@ impl Default for FrequencyRequest {
     /// input, the thesis grid, nominal linear damping, at most [`DEFAULT_MAX_FREQUENCIES`].
     fn default() -> Self {
         FrequencyRequest {
-            outputs: vec![OutputKind::HullBounce, OutputKind::PitchAtFirstStation],
+            outputs: TRANSMISSIBILITY_OUTPUTS.to_vec(),
             grid: FrequencyGrid::Thesis,
             input: Input::InPhase,
             speed: None,

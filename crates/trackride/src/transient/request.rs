@@ -29,7 +29,8 @@ use super::{Channel, ChannelSummary, MAX_SAMPLES, Record, TransientError, Transi
 use super::{channel_names, simulate_monitored};
 use crate::frequency::linearize::{BumpStopTreatment, LinearizationOptions};
 use crate::frequency::request::{
-    FrequencyGrid, FrequencyRequest, FrequencyRequestError, Input, Treatment, check_count, display, display_each,
+    FrequencyGrid, FrequencyRequest, FrequencyRequestError, Input, TRANSMISSIBILITY_OUTPUTS, Treatment, check_count,
+    display, display_each,
 };
 use crate::model::forces::{Contact, DamperLaw, ForceLaws, FrictionLaw};
 use crate::model::{OutputKind, RideModel};
@@ -345,13 +346,18 @@ pub struct HarmonicRequest {
     pub comfort: bool,
 }
 
+/// The frequencies of the harmonic requests by default: 0.5 to 20 Hz by 0.5 Hz.
+fn harmonic_grid() -> Vec<f64> {
+    crate::frequency::linear_grid(0.5, 20.0, 0.5)
+}
+
 impl Default for HarmonicRequest {
     /// Hull bounce and pitch at the first station, 0.5 to 20 Hz by 0.5 Hz, the default
     /// [`HarmonicOptions`], no comfort rating.
     fn default() -> Self {
         HarmonicRequest {
-            outputs: vec![OutputKind::HullBounce, OutputKind::PitchAtFirstStation],
-            frequencies_hz: crate::frequency::linear_grid(0.5, 20.0, 0.5),
+            outputs: TRANSMISSIBILITY_OUTPUTS.to_vec(),
+            frequencies_hz: harmonic_grid(),
             options: HarmonicOptions::default(),
             comfort: false,
         }
@@ -433,8 +439,8 @@ impl Default for LinearizationCheck {
     /// linearization, at most [`DEFAULT_MAX_CHECK_FREQUENCIES`].
     fn default() -> Self {
         LinearizationCheck {
-            outputs: vec![OutputKind::HullBounce, OutputKind::PitchAtFirstStation],
-            frequencies_hz: crate::frequency::linear_grid(0.5, 20.0, 0.5),
+            outputs: TRANSMISSIBILITY_OUTPUTS.to_vec(),
+            frequencies_hz: harmonic_grid(),
             options: LinearizationOptions::default(),
             max_frequencies: DEFAULT_MAX_CHECK_FREQUENCIES,
         }
