@@ -16,6 +16,7 @@ use std::time::Instant;
 use trackride::frequency;
 use trackride::frequency::linearize::LinearizationOptions;
 use trackride::model::{ModelKind, RideModel};
+use trackride::study::sweep::PeakTreatment;
 use trackride::thesis::{self, Finding, TransientCase, TransientCaseKey, Verdict};
 use trackride::transient::crossing::THESIS_BLOCK_LENGTH_M;
 use trackride::vehicle::Vehicle;
@@ -650,7 +651,11 @@ fn study_section(file: &str, text: &str) -> Result<Section, Error> {
             "Study file studies/{file}; rerun with `trackride sweep-study studies/{file} --out results.csv`. The thesis's tables of this study are not part of this repository's reference data (docs/thesis-reading.md#tables-not-transcribed), so only trackride's values are shown."
         ),
         format!(
-            "Peaks: low (<= 6 Hz) and high (>= 9 Hz) maxima of the locally linearized in-phase transmissibility (amplitude 0.0267 m); total_w: total absorbed power at the driver's seat, 0.1-{} Hz, with the study file's `linearization = \"{}\"`: {}.",
+            "Peaks: low (<= 6 Hz) and high (>= 9 Hz) maxima of the in-phase transmissibility, {}; total_w: total absorbed power at the driver's seat, 0.1-{} Hz, with the study file's `linearization = \"{}\"`: {}.",
+            match sweep.peaks {
+                PeakTreatment::Linearized => format!("locally linearized (amplitude {} m, `peaks = \"linearized\"`)", LinearizationOptions::default().amplitude_m),
+                PeakTreatment::Nominal => "linear at the shock absorbers' nominal damping, Coulomb friction and bump stops neglected (`peaks = \"nominal\"`, the setting of section 4.6.3)".to_string(),
+            },
             sweep.random.max_hz,
             study.linearization,
             ride_quality::reading(&sweep.random)

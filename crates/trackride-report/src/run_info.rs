@@ -7,7 +7,7 @@
 use serde::Serialize;
 use trackride::model::{LinkageReading, ModelKind};
 use trackride::random_response::RandomLinearization;
-use trackride::study::sweep::{Design, Metric, Sweep};
+use trackride::study::sweep::{Design, Metric, PeakTreatment, Sweep};
 use trackride::vehicle::Override;
 
 /// The trackride version that writes the outputs.
@@ -170,7 +170,13 @@ impl RunInfo {
             treatment.push("modes: linear model, undamped".to_string());
         }
         if any(|m| matches!(m, Metric::BouncePeak | Metric::PitchPeak | Metric::BouncePeakHigh)) {
-            treatment.push("transmissibility peaks: locally linearized, in-phase input".to_string());
+            treatment.push(match sweep.peaks {
+                PeakTreatment::Linearized => "transmissibility peaks: locally linearized, in-phase input".to_string(),
+                PeakTreatment::Nominal => {
+                    "transmissibility peaks: linear, nominal damping (no friction, no bump stops), in-phase input"
+                        .to_string()
+                }
+            });
         }
         if any(|m| matches!(m, Metric::PeakDriverAcc | Metric::DriverVdv)) {
             treatment.push("obstacle metrics: all nonlinearities, the thesis's laws (20.32 cm semicircle)".to_string());

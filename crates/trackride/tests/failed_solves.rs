@@ -12,7 +12,7 @@ use trackride::model::{LinearDamping, ModelError, ModelKind, RideModel};
 use trackride::random_response::{self, RandomError, RandomLinearization, RandomOptions};
 use trackride::ride::quality::{QualityError, ride_quality};
 use trackride::speed::Speed;
-use trackride::study::sweep::{Design, Metric, Sweep, Variation};
+use trackride::study::sweep::{Design, Metric, PeakTreatment, Sweep, Variation};
 use trackride::terrain::spectrum::TerrainSpectrum;
 use trackride::vehicle::Vehicle;
 
@@ -225,6 +225,7 @@ fn a_sweep_case_whose_solve_fails_carries_the_error() {
         speeds: vec![15.0, 2000.0],
         metrics: vec![Metric::TotalW, Metric::BouncePeak],
         random: RandomOptions::default(),
+        peaks: PeakTreatment::default(),
     };
     let results = sweep.run(0, 1, &|| {});
     let outcome = |c1: f64, v: f64| {

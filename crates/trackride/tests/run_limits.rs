@@ -11,7 +11,7 @@ use trackride::model::{ModelKind, OutputKind, RideModel};
 use trackride::monte_carlo::{MonteCarloError, MonteCarloOptions, time_domain_power};
 use trackride::random_response::RandomOptions;
 use trackride::speed::Speed;
-use trackride::study::sweep::{Design, Metric, Sweep, Variation};
+use trackride::study::sweep::{Design, Metric, PeakTreatment, Sweep, Variation};
 use trackride::terrain::Terrain;
 use trackride::terrain::spectrum::TerrainSpectrum;
 use trackride::transient::excitation::Excitation;
@@ -218,6 +218,7 @@ fn a_sweep_records_the_stalled_obstacle_case_and_goes_on() {
         speeds: vec![15.0],
         metrics: vec![Metric::PeakDriverAcc],
         random: RandomOptions::default(),
+        peaks: PeakTreatment::default(),
     };
     let started = Instant::now();
     let results = sweep.run(0, 1, &|| {});

@@ -4,7 +4,7 @@
 
 use trackride::model::{LinearDamping, ModelKind};
 use trackride::random_response::{RandomLinearization, RandomOptions};
-use trackride::study::sweep::{Design, Metric, Sweep, Variation};
+use trackride::study::sweep::{Design, Metric, PeakTreatment, Sweep, Variation, transmissibility_peaks};
 use trackride::vehicle::Vehicle;
 
 fn sweep(design: Design) -> Sweep {
@@ -24,6 +24,7 @@ fn sweep(design: Design) -> Sweep {
             linearization: RandomLinearization::Linear(LinearDamping::Nominal),
             ..RandomOptions::default()
         },
+        peaks: PeakTreatment::default(),
     }
 }
 
@@ -189,27 +190,58 @@ fn thesis_ride_sensitivity_findings_hold() {
     }
 }
 
-/// Thesis §4.6.3 (Table 4.13 setting, Model IV): a steeper shock absorber (β0 up, turned about
-/// its hull mount B) lowers the low bounce and pitch peaks and raises the peaks at the wheel
-/// resonance. Measured with the physical damper lever, ratios to the nominal β0 (low, high β0):
-/// A1 bounce 1.231 / 0.912, pitch 1.286 / 0.876, high bounce 0.768 / 1.253; A2 bounce 1.059 /
-/// 0.991, pitch 0.972 / 1.057, high bounce 0.872 / 1.196; A1½ bounce 1.072 / 0.969, pitch 1.043 /
-/// 0.999, high bounce 0.856 / 1.205. The one exception is the A2's low pitch peak, which rises:
-/// its dampers (C̄1 = 47.4 kN·s/m at stations 1, 2, 5) are past the pitch mode's optimum damping,
-/// so a longer lever raises the peak, as heavier damping does in the thesis's own Table 4.11.
+/// §4.6.3: "the peak bounce and pitch transmissibility ... corresponding to vehicle bounce
+/// resonant frequency decrease considerably when the shock absorber inclination is increased",
+/// while the peaks at the road-wheel resonance increase. The study files use the setting §4.6.3
+/// states (`peaks = "nominal"`: nominal damping, Coulomb friction and bump stops neglected) and
+/// turn the damper about its hull mount B. Measured with the physical damper lever, ratios to the
+/// nominal β0 (low, high β0): A1 bounce 1.207 / 0.895, pitch 1.284 / 0.865, high bounce 0.881 /
+/// 1.079; A2 bounce 1.084 / 0.971, pitch 1.093 / 1.007, high bounce 0.887 / 1.112; A1½ bounce
+/// 1.094 / 0.959, pitch 1.102 / 0.977, high bounce 0.953 / 1.054. The one exception is the A2's
+/// low pitch peak between the nominal 0.524 rad and 0.572 rad: it has its minimum near 0.54 rad
+/// and rises 0.7 % beyond it. The A2's dampers (C̄1 = 47.4 kN·s/m at stations 1, 2, 5) reach the
+/// pitch mode's optimum damping there, and a longer lever past it locks the suspension (the
+/// peak's frequency climbs from 1.75 to 2.02 Hz). The thesis's own Table 4.11 shows the same
+/// minimum: the A2's low pitch peak is 0.3142, 0.2823, 0.2906 at C̄1 = 35.5, 47.4, 59.0 kN·s/m.
 #[test]
 fn thesis_inclination_trends_hold() {
     let value = |r: &trackride::study::sweep::CaseResult, k: usize| r.outcome.as_ref().unwrap()[k].unwrap();
-    for (file, pitch_falls) in
-        [("inclination_a1.toml", true), ("inclination_a2.toml", false), ("inclination_a1half.toml", true)]
-    {
+    for file in ["inclination_a1.toml", "inclination_a2.toml", "inclination_a1half.toml"] {
         let rows = study(file);
         assert_eq!(rows.len(), 3);
         let [low, nominal, high] = [&rows[0], &rows[1], &rows[2]];
         assert!(value(low, 0) > value(nominal, 0) && value(nominal, 0) > value(high, 0), "{file}: low bounce peak");
-        let falls = value(low, 1) > value(nominal, 1) && value(nominal, 1) > value(high, 1);
-        let rises = value(low, 1) < value(nominal, 1) && value(nominal, 1) < value(high, 1);
-        assert!(if pitch_falls { falls } else { rises }, "{file}: low pitch peak");
+        assert!(value(low, 1) > value(nominal, 1), "{file}: low pitch peak, low to nominal beta0");
+        if file == "inclination_a2.toml" {
+            // Past the optimum: the rise beyond the nominal is small (measured +0.7 %).
+            let rise = value(high, 1) / value(nominal, 1) - 1.0;
+            assert!((0.0..0.02).contains(&rise), "{file}: low pitch peak, nominal to high beta0: {rise}");
+        } else {
+            assert!(value(nominal, 1) > value(high, 1), "{file}: low pitch peak, nominal to high beta0");
+        }
         assert!(value(low, 2) < value(nominal, 2) && value(nominal, 2) < value(high, 2), "{file}: high bounce peak");
     }
+}
+
+/// A study file's `peaks` names the peak metrics' treatment; an unknown one is refused naming
+/// the field and the value, and the two treatments differ (friction adds equivalent damping).
+#[test]
+fn the_peak_treatment_is_read_from_the_study_file() {
+    use trackride::study::definition::StudyFile;
+    let path = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("studies/inclination_a1.toml");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let wrong = text.replacen("peaks = \"nominal\"", "peaks = \"linearised\"", 1);
+    let err = StudyFile::from_toml_str(&wrong, "wrong.toml").unwrap().sweep().unwrap_err().to_string();
+    assert!(err.contains("peaks") && err.contains("linearised") && err.contains("nominal"), "{err}");
+    let sweep = StudyFile::from_toml_str(&text, "a1.toml").unwrap().sweep().unwrap();
+    assert_eq!(sweep.peaks, PeakTreatment::Nominal);
+    let model = trackride::RideModel::new(&sweep.vehicle, trackride::ModelKind::IV).unwrap();
+    let [nominal, linearized] =
+        [PeakTreatment::Nominal, PeakTreatment::Linearized].map(|t| transmissibility_peaks(&model, t).unwrap());
+    for k in 0..3 {
+        let (a, b) = (nominal[k].unwrap(), linearized[k].unwrap());
+        assert!(a.is_finite() && b.is_finite() && (a - b).abs() > 1e-3 * a, "peak {k}: {a} vs {b}");
+    }
+    let default = StudyFile::from_toml_str(&text.replacen("peaks = \"nominal\"\n", "", 1), "d.toml").unwrap();
+    assert_eq!(default.sweep().unwrap().peaks, PeakTreatment::Linearized);
 }

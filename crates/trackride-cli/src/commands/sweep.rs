@@ -7,7 +7,7 @@ use crate::fail::{CliResult, bad};
 use std::path::PathBuf;
 use trackride::model::LinkageReading;
 use trackride::random_response::RandomOptions;
-use trackride::study::sweep::{Design, Metric, Shard, Sweep, Variation};
+use trackride::study::sweep::{Design, Metric, PeakTreatment, Shard, Sweep, Variation};
 use trackride_report::run_info::RunInfo;
 use trackride_report::sweep_writer::{SweepOutput, SweepWriter};
 
@@ -60,7 +60,8 @@ pub struct SweepArgs {
     /// Metrics (comma-separated): total_w, vertical_w, horizontal_w (absorbed power 0.1 Hz to
     /// --max-hz), total_10hz_w (0.1-10 Hz, the band of the 6 W criterion), iso_vertical_wk_m_s2,
     /// pitch_hz, bounce_hz, peak_driver_acc, driver_vdv (over the 20.32 cm semicircle),
-    /// bounce_peak_low, pitch_peak_low, bounce_peak_high (linearized transmissibility).
+    /// bounce_peak_low, pitch_peak_low, bounce_peak_high (in-phase transmissibility, see
+    /// --peaks).
     #[arg(long, value_delimiter = ',', default_value = "total_w,vertical_w")]
     pub metrics: Vec<Metric>,
     /// Highest frequency bin of the ride metrics, Hz (bins of 0.1 Hz from 0.1 Hz): total_w,
@@ -78,6 +79,12 @@ pub struct SweepArgs {
     /// Input amplitude of `--linearization harmonic`, m [default: 0.0254].
     #[arg(long, allow_hyphen_values = true, value_parser = Number::positive("m"))]
     pub amplitude_m: Option<f64>,
+    /// Treatment of the transmissibility-peak metrics: `linearized` (local equivalent
+    /// linearization with piecewise dampers and Coulomb friction, the setting of Tables
+    /// 4.10/4.11) or `nominal` (linear at each absorber's nominal damping, no friction: the
+    /// setting of the thesis's parametric studies, §4.6.3).
+    #[arg(long, default_value = "linearized")]
+    pub peaks: PeakTreatment,
     /// Run shard i of N (i from 1), e.g. `--shard 2/8`, for a cluster job array.
     #[arg(long)]
     pub shard: Option<Shard>,
@@ -127,6 +134,7 @@ pub fn run_sweep(args: &SweepArgs) -> CliResult {
         speeds: args.speeds.0.clone(),
         metrics,
         random: RandomOptions { max_hz: args.max_hz, ..random_options(args.linearization, args.amplitude_m)? },
+        peaks: args.peaks,
     };
     sweep.check_size(shards, rayon::current_num_threads(), args.output.force)?;
     warn_all(sweep.validate()?);

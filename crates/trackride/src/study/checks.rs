@@ -208,6 +208,7 @@ impl Sweep {
             let _ = writeln!(spec, "terrain {t:?} {:?}", TerrainSpectrum::named(t).ok());
         }
         let _ = writeln!(spec, "speeds {:?}\nmetrics {:?}\nrandom {:?}", self.speeds, self.metrics, self.random);
+        let _ = writeln!(spec, "peaks {}", self.peaks);
         Ok(super::results::sha256_hex(spec.as_bytes()))
     }
 }

@@ -11,6 +11,7 @@
 //! speeds_kmh = [15.0]
 //! linearization = "statistical"       # ride metrics: statistical | harmonic | thesis | linear
 //! max_hz = 20.0                       # ride metrics sum 0.1 Hz .. max_hz
+//! peaks = "nominal"                   # peak metrics: linearized (default) | nominal
 //! [[vary]]
 //! field = "stations[*].trailing_arm.damper_mount.beta0_rad"
 //! from = 0.5
@@ -64,6 +65,11 @@ pub struct StudyFile {
     /// (default 20; the thesis's sensitivity studies of §5.5 use 10).
     #[serde(default = "default_max_hz")]
     pub max_hz: f64,
+    /// Treatment of the transmissibility-peak metrics: `linearized` (default) or `nominal`
+    /// (linear at nominal damping, no friction: the §4.6.3 parametric setting), see
+    /// [`PeakTreatment`](super::sweep::PeakTreatment).
+    #[serde(default = "default_peaks")]
+    pub peaks: String,
     /// Varied fields.
     #[serde(default)]
     pub vary: Vec<VaryEntry>,
@@ -84,6 +90,10 @@ fn default_speeds() -> Vec<f64> {
 
 fn default_linearization() -> String {
     "statistical".into()
+}
+
+fn default_peaks() -> String {
+    super::sweep::PeakTreatment::default().name().into()
 }
 
 fn default_max_hz() -> f64 {
@@ -180,6 +190,7 @@ impl StudyFile {
             speeds: self.speeds_kmh.clone(),
             metrics,
             random: RandomOptions { linearization, max_hz: self.max_hz, ..RandomOptions::default() },
+            peaks: self.peaks.parse()?,
         };
         sweep.check_design()?;
         Ok(sweep)

@@ -183,12 +183,12 @@ pub enum Metric {
     /// ISO 2631-1 vibration dose value (W_k) of the driver's vertical acceleration over the same
     /// crossing, m/s^1.75 (the standard's measure for shocks).
     DriverVdv,
-    /// Low-frequency (≤ 6 Hz) peak of the locally linearized in-phase hull bounce transmissibility
-    /// (the thesis's §4.6.3 measure), on the thesis's 0.1 Hz grid.
+    /// Low-frequency (≤ 6 Hz) peak of the in-phase hull bounce transmissibility (the thesis's
+    /// §4.6.3 measure), on the thesis's 0.1 Hz grid, treated as the sweep's [`PeakTreatment`].
     BouncePeak,
-    /// Low-frequency peak of the linearized pitch transmissibility a_1 φ/y0.
+    /// Low-frequency peak of the pitch transmissibility a_1 φ/y0, treated likewise.
     PitchPeak,
-    /// High-frequency (≥ 9 Hz) peak of the linearized hull bounce transmissibility.
+    /// High-frequency (≥ 9 Hz) peak of the hull bounce transmissibility, treated likewise.
     BouncePeakHigh,
 }
 
@@ -331,6 +331,48 @@ pub struct Sweep {
     pub metrics: Vec<Metric>,
     /// Random-response options of the ride metrics.
     pub random: RandomOptions,
+    /// How the transmissibility-peak metrics treat the suspension.
+    pub peaks: PeakTreatment,
+}
+
+/// How the transmissibility-peak metrics (`bounce_peak_low`, `pitch_peak_low`,
+/// `bounce_peak_high`) treat the suspension's nonlinearities.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum PeakTreatment {
+    /// Local equivalent linearization at the default options: piecewise-linear shock absorbers
+    /// and Coulomb friction, bump stops off (the setting of Tables 4.10/4.11, §4.6.1).
+    #[default]
+    Linearized,
+    /// Linear, each shock absorber at its nominal damping C̄1, no Coulomb friction or bump
+    /// stops: the setting §4.6.3 states for its parametric studies ("nonlinearities due to
+    /// Coulomb friction and bump stops are neglected", damping "the nominal values determined
+    /// from the force-velocity characteristics").
+    Nominal,
+}
+
+impl PeakTreatment {
+    /// Name in study files and on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            PeakTreatment::Linearized => "linearized",
+            PeakTreatment::Nominal => "nominal",
+        }
+    }
+}
+
+impl std::fmt::Display for PeakTreatment {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl FromStr for PeakTreatment {
+    type Err = ParseError;
+    fn from_str(s: &str) -> Result<Self, ParseError> {
+        [PeakTreatment::Linearized, PeakTreatment::Nominal].into_iter().find(|t| t.name() == s).ok_or_else(|| {
+            ParseError::new("peaks", s, format!("peaks `{s}`: unknown peak treatment, use linearized or nominal"))
+        })
+    }
 }
 
 /// One case: its number, parameter values, terrain and speed.
@@ -538,7 +580,7 @@ impl Sweep {
             if needs_modes { Some(modal::undamped_modes(&model.linear(LinearDamping::Undamped))?) } else { None };
         let needs_peaks =
             self.metrics.iter().any(|m| matches!(m, Metric::BouncePeak | Metric::PitchPeak | Metric::BouncePeakHigh));
-        let peaks = if needs_peaks { Some(transmissibility_peaks(&model)?) } else { None };
+        let peaks = if needs_peaks { Some(transmissibility_peaks(&model, self.peaks)?) } else { None };
         let peak = |k: usize| peaks.as_ref().and_then(|p: &[Option<f64>; 3]| p[k]);
         let needs_crossing = self.metrics.iter().any(|m| matches!(m, Metric::PeakDriverAcc | Metric::DriverVdv));
         let with_vdv = self.metrics.contains(&Metric::DriverVdv);
@@ -579,18 +621,29 @@ impl Sweep {
     }
 }
 
-/// [low bounce, low pitch, high bounce] peaks of the locally linearized in-phase
-/// transmissibility (default linearization options) on the thesis's grid; `None` where the
-/// window holds no local maximum.
-fn transmissibility_peaks(model: &RideModel) -> crate::Result<[Option<f64>; 3]> {
+/// [low bounce, low pitch, high bounce] peaks of the in-phase transmissibility (hull bounce
+/// y/y0 and pitch a_1 φ/y0, dimensionless) on the thesis's 0.1 Hz grid, under `treatment`;
+/// `None` where the window holds no local maximum. The values of the metrics
+/// [`Metric::BouncePeak`], [`Metric::PitchPeak`] and [`Metric::BouncePeakHigh`].
+pub fn transmissibility_peaks(model: &RideModel, treatment: PeakTreatment) -> crate::Result<[Option<f64>; 3]> {
     use crate::frequency::linearize::{LinearizationOptions, Linearizer};
     use crate::frequency::{self, InputPattern};
     use crate::model::OutputKind;
     let grid = frequency::thesis_grid();
-    let points = Linearizer::new(model, LinearizationOptions::default()).over(&grid, InputPattern::InPhase)?;
+    let responses: Vec<Vec<frequency::C64>> = match treatment {
+        PeakTreatment::Linearized => Linearizer::new(model, LinearizationOptions::default())
+            .over(&grid, InputPattern::InPhase)?
+            .into_iter()
+            .map(|p| p.response)
+            .collect(),
+        PeakTreatment::Nominal => {
+            let linear = model.linear(LinearDamping::Nominal);
+            grid.iter().map(|&f| frequency::in_phase_response(&linear, f)).collect::<Result<_, _>>()?
+        }
+    };
     let curve = |kind: OutputKind| -> crate::Result<Vec<f64>> {
         let row = model.output_row(kind)?;
-        Ok(points.iter().map(|p| frequency::output(&row, &p.response).norm()).collect())
+        Ok(responses.iter().map(|r| frequency::output(&row, r).norm()).collect())
     };
     let (bounce, pitch) = (curve(OutputKind::HullBounce)?, curve(OutputKind::PitchAtFirstStation)?);
     let (bl, bh) = frequency::low_high_peaks(&grid, &bounce);
