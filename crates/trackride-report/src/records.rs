@@ -1,10 +1,49 @@
-//! The text and files of a transient run: its record as CSV, the key channels' peaks and rms,
-//! the driver's-seat evaluation (ISO 2631-1).
+//! The records of results shared by the front ends: a mode as the `modes` JSON document has
+//! it; the text and files of a transient run (its record as CSV, the key channels' peaks and
+//! rms, the driver's-seat evaluation, ISO 2631-1).
 
 use crate::output::{TextTable, sig};
 use trackride::ride::record::AxisEvaluation;
 use trackride::transient::ChannelSummary;
 use trackride::transient::request::{DriverSeat, LinearizationComparison, TransientReport};
+
+/// One mode as the JSON document of `modes` (and the Python package) has it: the damped
+/// mode's values flattened beside the undamped ones, `None` where there is no damped mode.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct ModeRecord {
+    /// Mode number, from 0 in ascending undamped frequency.
+    pub index: usize,
+    /// Undamped mode's label (bounce, pitch, wheel k, ...).
+    pub label: String,
+    /// Undamped natural frequency, Hz.
+    pub undamped_hz: f64,
+    /// Label of the damped mode paired with it.
+    pub damped_label: Option<String>,
+    /// Damped natural frequency, Hz (`None` when overdamped or unpaired).
+    pub damped_hz: Option<f64>,
+    /// Damping ratio of the damped mode (dimensionless).
+    pub damping_ratio: Option<f64>,
+    /// Whether the damped mode is overdamped (no oscillation).
+    pub overdamped: bool,
+    /// Undamped mode shape over the model's coordinates (m, rad; normalized).
+    pub shape: Vec<f64>,
+}
+
+impl From<&trackride::modal::Mode> for ModeRecord {
+    fn from(m: &trackride::modal::Mode) -> Self {
+        let d = m.damped.as_ref();
+        ModeRecord {
+            index: m.index,
+            label: m.label.to_string(),
+            undamped_hz: m.undamped_hz,
+            damped_label: d.and_then(|d| d.label.as_ref()).map(|l| l.to_string()),
+            damped_hz: d.and_then(|d| d.damped_hz),
+            damping_ratio: d.and_then(|d| d.damping_ratio),
+            overdamped: d.is_some_and(|d| d.overdamped),
+            shape: m.shape.clone(),
+        }
+    }
+}
 
 /// The seat evaluation as lines under the key table.
 pub fn seat_text(seat: &DriverSeat) -> String {

@@ -8,7 +8,7 @@ use std::path::PathBuf;
 use trackride::frequency::request::{FrequencyGrid, FrequencyRequest};
 use trackride::model::{LinearDamping, ModelKind, OutputKind, RideModel};
 use trackride::random_response::{RandomLinearization, RandomOptions};
-use trackride::study::sweep::{Design, Metric, Sweep, Variation};
+use trackride::study::sweep::{Design, Metric, PeakTreatment, Sweep, Variation};
 use trackride::vehicle::Vehicle;
 use trackride_report::Error;
 use trackride_report::sweep_writer::{SweepOutput, SweepWriter};
@@ -35,6 +35,7 @@ fn small_sweep() -> Sweep {
             linearization: RandomLinearization::Linear(LinearDamping::Nominal),
             ..RandomOptions::default()
         },
+        peaks: PeakTreatment::default(),
     }
 }
 

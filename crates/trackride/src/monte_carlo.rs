@@ -24,7 +24,7 @@ use crate::terrain::Terrain;
 use crate::terrain::spectrum::TerrainSpectrum;
 use crate::terrain::synthesis::{SynthesisOptions, synthesize_profile};
 use crate::transient::excitation::Excitation;
-use crate::transient::integrate::{Limits, Method, Progress};
+use crate::transient::integrate::{Limits, Method};
 use crate::transient::stiffness::{count, short};
 use crate::transient::{Record, TransientError, TransientOptions, simulate_monitored};
 use serde::Serialize;
@@ -197,7 +197,7 @@ pub fn time_domain_power(
     random: &RandomOptions,
     options: &MonteCarloOptions,
 ) -> Result<TimeDomainPower, MonteCarloError> {
-    time_domain_power_monitored(model, spectrum, speed, random, options, &mut |_| {})
+    time_domain_power_monitored(model, spectrum, speed, random, options, &mut crate::transient::integrate::unmonitored)
 }
 
 /// As [`time_domain_power`], calling `monitor` with the progress of the integration (see
@@ -208,7 +208,7 @@ pub fn time_domain_power_monitored(
     speed: Speed,
     random: &RandomOptions,
     options: &MonteCarloOptions,
-    monitor: &mut dyn FnMut(&Progress),
+    monitor: &mut crate::transient::integrate::Monitor,
 ) -> Result<TimeDomainPower, MonteCarloError> {
     let speed_kmh = speed.kmh();
     let speed = speed.m_per_s();

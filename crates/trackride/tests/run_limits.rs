@@ -112,7 +112,11 @@ fn a_wall_clock_limit_stops_a_long_run_with_progress_reported() {
     };
     let mut reports = Vec::new();
     let started = Instant::now();
-    let err = simulate_monitored(&m, &flat, &options, &vec![0.0; 2 * m.dof()], &mut |p| reports.push(*p)).unwrap_err();
+    let err = simulate_monitored(&m, &flat, &options, &vec![0.0; 2 * m.dof()], &mut |p| {
+        reports.push(*p);
+        std::ops::ControlFlow::Continue(())
+    })
+    .unwrap_err();
     assert!(started.elapsed() < PROMPT, "took {:?}", started.elapsed());
     let TransientError::WallClock { time, limit_s, .. } = &err else { panic!("{err}") };
     assert_eq!(*limit_s, 0.3);

@@ -31,20 +31,7 @@ pub fn parse_model(s: &str) -> Result<ModelKind, String> {
 /// Parses `--damping`: `nominal` (C̄1 of each shock absorber, eq 4.37), `none`, or a constant
 /// coefficient in N·s/m at every damped station (finite, not negative).
 pub fn parse_damping(s: &str) -> Result<LinearDamping, String> {
-    match s {
-        "nominal" => Ok(LinearDamping::Nominal),
-        "none" | "0" => Ok(LinearDamping::Undamped),
-        _ => match s.parse::<f64>() {
-            Ok(c) if c.is_finite() && c >= 0.0 => Ok(LinearDamping::Constant(c)),
-            Ok(c) if c.is_finite() => {
-                Err(format!("a damping coefficient must not be negative, got {} N·s/m", trackride::numbers::compact(c)))
-            }
-            Ok(_) => {
-                Err(format!("`{s}` is not a finite number: give `nominal`, `none` or a damping coefficient in N·s/m"))
-            }
-            Err(_) => Err(format!("`{s}` is not `nominal`, `none` or a non-negative damping coefficient in N·s/m")),
-        },
-    }
+    s.parse().map_err(|e: trackride::ParseError| e.to_string())
 }
 
 /// The range a numeric flag's value must lie in ([`Number`]).
@@ -175,11 +162,7 @@ pub fn linear_model(
 
 /// Describes the damping choice for output.
 pub fn damping_label(d: LinearDamping) -> String {
-    match d {
-        LinearDamping::Nominal => "nominal (C1bar = (C1+C3)/2 of each shock absorber)".into(),
-        LinearDamping::Constant(c) => format!("constant {c} N s/m at the damped stations"),
-        LinearDamping::Undamped => "none".into(),
-    }
+    d.label()
 }
 
 pub use trackride::grid::Grid;

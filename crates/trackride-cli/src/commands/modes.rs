@@ -4,8 +4,9 @@ use crate::commands::{ModelArgs, damping_label, json, parse_damping};
 use crate::fail::CliResult;
 use crate::output::{Format, TextTable, print, sig, table_with_run};
 use serde::Serialize;
-use trackride::modal::{self, Mode};
+use trackride::modal;
 use trackride::model::LinearDamping;
+use trackride_report::records::ModeRecord;
 
 /// Options of `trackride modes`.
 #[derive(clap::Args)]
@@ -32,35 +33,7 @@ struct ModesJson<'a> {
     model: &'a str,
     damping: String,
     coordinates: Vec<String>,
-    modes: Vec<ModeJson>,
-}
-
-#[derive(Serialize)]
-struct ModeJson {
-    index: usize,
-    label: String,
-    undamped_hz: f64,
-    damped_label: Option<String>,
-    damped_hz: Option<f64>,
-    damping_ratio: Option<f64>,
-    overdamped: bool,
-    shape: Vec<f64>,
-}
-
-impl From<&Mode> for ModeJson {
-    fn from(m: &Mode) -> Self {
-        let d = m.damped.as_ref();
-        ModeJson {
-            index: m.index,
-            label: m.label.to_string(),
-            undamped_hz: m.undamped_hz,
-            damped_label: d.and_then(|d| d.label.as_ref()).map(|l| l.to_string()),
-            damped_hz: d.and_then(|d| d.damped_hz),
-            damping_ratio: d.and_then(|d| d.damping_ratio),
-            overdamped: d.is_some_and(|d| d.overdamped),
-            shape: m.shape.clone(),
-        }
-    }
+    modes: Vec<ModeRecord>,
 }
 
 /// Runs `modes`.
@@ -86,7 +59,7 @@ pub fn run(args: &Args) -> CliResult {
                 model: args.target.model.as_str(),
                 damping: damping_label(args.damping),
                 coordinates: model.coordinate_names(),
-                modes: modes.iter().map(ModeJson::from).collect(),
+                modes: modes.iter().map(ModeRecord::from).collect(),
             };
             print(&json(&doc)?)
         }
@@ -94,7 +67,7 @@ pub fn run(args: &Args) -> CliResult {
             let mut t =
                 TextTable::new(&["index", "label", "undamped_hz", "damped_label", "damped_hz", "damping_ratio"]);
             for m in &modes {
-                let j = ModeJson::from(m);
+                let j = ModeRecord::from(m);
                 let damped = if j.overdamped {
                     "overdamped".to_string()
                 } else {

@@ -68,7 +68,8 @@ pub fn run_monte_carlo(args: &MonteCarloArgs) -> CliResult {
     let mut shown = trackride_report::progress::RunProgress::new("monte-carlo");
     let td =
         time_domain_power_monitored(&model, &spectrum, Speed::from_kmh(args.speed_kmh), &base, &options, &mut |p| {
-            shown.update(p)
+            shown.update(p);
+            std::ops::ControlFlow::Continue(())
         });
     shown.finish();
     let td = td?;

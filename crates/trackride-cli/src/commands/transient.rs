@@ -234,7 +234,10 @@ pub fn run(args: &Args) -> CliResult {
     };
     // A bar on a terminal, periodic lines otherwise (see `RunProgress`).
     let mut shown = RunProgress::new("transient");
-    let report = request.run(&model, &mut |p| shown.update(p));
+    let report = request.run(&model, &mut |p| {
+        shown.update(p);
+        std::ops::ControlFlow::Continue(())
+    });
     shown.finish();
     let report = report.map_err(|e| transient_error(e, args))?;
     let run = run_info(args, &vehicle.name, &report.options);

@@ -145,6 +145,43 @@ pub enum LinearDamping {
     Undamped,
 }
 
+impl FromStr for LinearDamping {
+    type Err = crate::ParseError;
+    /// Reads `nominal` (C̄1 of each shock absorber, eq 4.37), `none` (or `0`), or a constant
+    /// coefficient in N·s/m at every damped station (finite, not negative).
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        let refuse = |message: String| Err(crate::ParseError::new("damping", s, message));
+        match s {
+            "nominal" => Ok(LinearDamping::Nominal),
+            "none" | "0" => Ok(LinearDamping::Undamped),
+            _ => match s.parse::<f64>() {
+                Ok(c) if c.is_finite() && c >= 0.0 => Ok(LinearDamping::Constant(c)),
+                Ok(c) if c.is_finite() => refuse(format!(
+                    "a damping coefficient must not be negative, got {} N·s/m",
+                    crate::numbers::compact(c)
+                )),
+                Ok(_) => refuse(format!(
+                    "`{s}` is not a finite number: give `nominal`, `none` or a damping coefficient in N·s/m"
+                )),
+                Err(_) => {
+                    refuse(format!("`{s}` is not `nominal`, `none` or a non-negative damping coefficient in N·s/m"))
+                }
+            },
+        }
+    }
+}
+
+impl LinearDamping {
+    /// Describes the damping for an output's header.
+    pub fn label(self) -> String {
+        match self {
+            LinearDamping::Nominal => "nominal (C1bar = (C1+C3)/2 of each shock absorber)".into(),
+            LinearDamping::Constant(c) => format!("constant {c} N s/m at the damped stations"),
+            LinearDamping::Undamped => "none".into(),
+        }
+    }
+}
+
 /// One road-wheel station as the model sees it (per side).
 #[derive(Debug, Clone, PartialEq)]
 pub struct StationModel {

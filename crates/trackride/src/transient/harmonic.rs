@@ -286,7 +286,7 @@ fn run_block(
         &schedule,
         limits,
         &mut observe,
-        &mut |_| {},
+        &mut integrate::unmonitored,
     )?;
     let scale = 2.0 / count as f64;
     let amplitude = sin_sum.iter().zip(&cos_sum).map(|(s, c)| scale * s.hypot(*c)).collect();

@@ -13,6 +13,7 @@
 //! [`PROGRESS_EVERY`] steps, for a progress display.
 
 use serde::Serialize;
+use std::ops::ControlFlow;
 use std::time::Instant;
 
 /// A first-order system y' = f(t, y).
@@ -125,8 +126,14 @@ pub struct Progress {
 /// Steps (accepted or rejected) between two calls of the monitor.
 pub const PROGRESS_EVERY: usize = 1024;
 
-/// Receives the progress of a run every [`PROGRESS_EVERY`] steps.
-pub type Monitor<'a> = dyn FnMut(&Progress) + 'a;
+/// Receives the progress of a run every [`PROGRESS_EVERY`] steps; [`ControlFlow::Break`]
+/// stops the run with [`Halt::Interrupted`] (a caller's cancellation, e.g. Ctrl-C in Python).
+pub type Monitor<'a> = dyn FnMut(&Progress) -> ControlFlow<()> + 'a;
+
+/// A monitor that lets every run finish.
+pub fn unmonitored(_: &Progress) -> ControlFlow<()> {
+    ControlFlow::Continue(())
+}
 
 /// Where and how the adaptive method stalled ([`Halt::TooManySteps`]): more of its own steps
 /// per simulated second than [`Limits::max_steps_per_second`] over a window of
@@ -180,6 +187,14 @@ pub enum Halt {
         .0.window_steps, .0.window_s, .0.max_steps_per_second, .0.time
     )]
     TooManySteps(Stall),
+    /// The monitor asked the run to stop ([`Monitor`]).
+    #[error("the run was interrupted at t = {time} s after {steps} steps")]
+    Interrupted {
+        /// Time, s.
+        time: f64,
+        /// Accepted steps until then.
+        steps: usize,
+    },
     /// The wall-clock limit [`Limits::max_wall_s`] was reached.
     #[error("the wall-clock limit of {limit_s} s was reached at t = {time} s after {steps} steps")]
     WallClock {
@@ -218,7 +233,7 @@ pub fn integrate<S: OdeSystem>(
     schedule: &Schedule,
     observe: &mut Observer,
 ) -> Result<Stats, Halt> {
-    integrate_limited(sys, y0, t_end, method, schedule, &Limits::default(), observe, &mut |_| {})
+    integrate_limited(sys, y0, t_end, method, schedule, &Limits::default(), observe, &mut unmonitored)
 }
 
 /// As [`integrate`], under `limits`, calling `monitor` with the progress every
@@ -313,7 +328,9 @@ impl Guard {
         }
         if self.attempts.is_multiple_of(PROGRESS_EVERY) {
             let elapsed_s = self.started.elapsed().as_secs_f64();
-            monitor(&Progress { time_s: t, end_s: self.t_end, steps, elapsed_s });
+            if monitor(&Progress { time_s: t, end_s: self.t_end, steps, elapsed_s }).is_break() {
+                return Err(Halt::Interrupted { time: t, steps });
+            }
             if let Some(limit_s) = self.limits.max_wall_s.filter(|l| elapsed_s > *l) {
                 return Err(Halt::WallClock { time: t, steps, elapsed_s, limit_s });
             }
@@ -664,7 +681,8 @@ mod tests {
         let method = Method::Adaptive { rtol: 1e-6, atol: 1e-9, max_step: 0.1, events: true };
         let (mut reports, limits) = (0, Limits::default());
         let halt = integrate_limited(&Stiff, &[1.0], 1.0, method, &schedule, &limits, &mut |_, _, _| {}, &mut |_| {
-            reports += 1
+            reports += 1;
+            ControlFlow::Continue(())
         });
         match halt {
             Err(Halt::TooManySteps(Stall { window_steps, window_s, recent_steps, .. })) => {
@@ -685,7 +703,7 @@ mod tests {
             &schedule,
             &wall,
             &mut |_, _, _| {},
-            &mut |_| {},
+            &mut unmonitored,
         );
         assert!(matches!(halt, Err(Halt::WallClock { limit_s, .. }) if limit_s == 0.05), "{halt:?}");
     }

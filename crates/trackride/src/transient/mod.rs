@@ -19,7 +19,7 @@ use crate::model::forces::{ElementForces, ForceLaws, NonlinearModel};
 use crate::numeric::linalg;
 use crate::speed::Speed;
 use excitation::Excitation;
-use integrate::{Halt, Limits, Method, Monitor, OdeSystem, Progress, Schedule, Stats};
+use integrate::{Halt, Limits, Method, Monitor, OdeSystem, Schedule, Stats};
 use serde::Serialize;
 use stiffness::{Diagnosis, count, short};
 use thiserror::Error;
@@ -144,6 +144,14 @@ pub enum TransientError {
         /// The stiffest element and what it needs.
         diagnosis: Box<Diagnosis>,
     },
+    /// The caller's monitor stopped the run (a cancellation, e.g. Ctrl-C in Python).
+    #[error("the run was interrupted at t = {} s after {} steps", time_text(*time), count(*steps))]
+    Interrupted {
+        /// Time, s.
+        time: f64,
+        /// Accepted steps until then.
+        steps: usize,
+    },
     /// A fixed-step run would need steps so short for stability that it could not finish
     /// (more than [`Limits::max_steps_per_second`]); refused before integrating.
     #[error(
@@ -198,6 +206,7 @@ pub(crate) fn halt_error(halt: Halt, model: &RideModel, laws: &ForceLaws, durati
             TransientError::StepTooSmall { time, step_s, min_step_s, steps, diagnosis: diagnosis() }
         }
         Halt::TooManySteps(stall) => TransientError::TooManySteps { stall, diagnosis: diagnosis() },
+        Halt::Interrupted { time, steps } => TransientError::Interrupted { time, steps },
         Halt::WallClock { time, steps, limit_s, .. } => {
             TransientError::WallClock { time, steps, limit_s, diagnosis: diagnosis() }
         }
@@ -374,10 +383,10 @@ pub fn simulate_observed(
     initial: &[f64],
     progress: &mut dyn FnMut(f64),
 ) -> Result<TransientResult, TransientError> {
-    run(model, excitation, options, initial, progress, &mut |_| {})
+    run(model, excitation, options, initial, progress, &mut integrate::unmonitored)
 }
 
-/// As [`simulate_from`], calling `monitor` with the [`Progress`] of the integration every
+/// As [`simulate_from`], calling `monitor` with the [`integrate::Progress`] of the integration every
 /// [`integrate::PROGRESS_EVERY`] steps (simulated time, steps, wall-clock time: for a progress
 /// display; the library prints nothing).
 pub fn simulate_monitored(
@@ -385,7 +394,7 @@ pub fn simulate_monitored(
     excitation: &Excitation,
     options: &TransientOptions,
     initial: &[f64],
-    monitor: &mut dyn FnMut(&Progress),
+    monitor: &mut Monitor,
 ) -> Result<TransientResult, TransientError> {
     run(model, excitation, options, initial, &mut |_| {}, monitor)
 }

@@ -16,7 +16,7 @@
 //!     output_interval_s: 0.01,
 //!     ..TransientRequest::default()
 //! };
-//! let report = request.run(&model, &mut |_| {}).unwrap();
+//! let report = request.run(&model, &mut trackride::transient::integrate::unmonitored).unwrap();
 //! let bounce = report.channels.iter().find(|c| c.name == "y_h_acc_m_s2").unwrap();
 //! assert!(bounce.peak > 5.0 && bounce.peak < 20.0); // m/s², over a 10 cm bump
 //! ```
@@ -24,7 +24,7 @@
 use super::crossing::{LEAD_IN_M, crossing_duration};
 use super::excitation::Excitation;
 use super::harmonic::{HarmonicOptions, HarmonicPoint, steady_state_with_progress};
-use super::integrate::{Limits, Method, Progress};
+use super::integrate::{Limits, Method};
 use super::{Channel, ChannelSummary, MAX_SAMPLES, Record, TransientError, TransientOptions, TransientResult};
 use super::{channel_names, simulate_monitored};
 use crate::frequency::linearize::{BumpStopTreatment, LinearizationOptions};
@@ -257,11 +257,11 @@ impl TransientRequest {
     }
 
     /// Drives `model` over the terrain from rest, calling `monitor` with the integration's
-    /// [`Progress`]; the record, its summary and the driver's seat evaluation.
+    /// [`Progress`](super::integrate::Progress) (a [`Break`](std::ops::ControlFlow::Break) interrupts it); the record, its summary and the driver's seat evaluation.
     pub fn run(
         &self,
         model: &RideModel,
-        monitor: &mut dyn FnMut(&Progress),
+        monitor: &mut crate::transient::integrate::Monitor,
     ) -> Result<TransientReport, TransientRequestError> {
         let options = self.options(model)?;
         let excitation =
