@@ -280,6 +280,12 @@ fn sweep_files_say_what_was_run() {
     {
         assert!(line.contains(part), "`{part}` not in {line}");
     }
+    // The inclination study sets `peaks = "nominal"` (the setting of the thesis's §4.6.3).
+    assert!(line.contains("transmissibility peaks: linear, nominal damping (no friction, no bump stops)"), "{line}");
+    let damping = concat!(env!("CARGO_MANIFEST_DIR"), "/../../studies/damping_a1.toml");
+    let out = dir.join("damping.csv");
+    ok(&["sweep-study", damping, "--shard", "1/40", "--out", s(&out)]);
+    let line = read(&out).lines().nth(1).unwrap().to_string();
     assert!(line.contains("transmissibility peaks: locally linearized"), "{line}");
 }
 

@@ -69,6 +69,14 @@ impl RunInfo {
         }
     }
 
+    /// A run of `sweep-study` on the study file `file` (as given) that defines `sweep`.
+    pub fn for_study(file: &str, study: &trackride::study::definition::StudyFile, sweep: &Sweep) -> Self {
+        let model = (sweep.model, LinkageReading::Physical);
+        RunInfo::for_model("sweep-study", &study.vehicle, &sweep.vehicle.name, model, &[])
+            .with("study", format!("{file} ({})", study.name))
+            .with_sweep(sweep)
+    }
+
     /// The run with one more setting.
     pub fn with(mut self, name: &str, value: impl std::fmt::Display) -> Self {
         self.settings.push((name.into(), value.to_string()));

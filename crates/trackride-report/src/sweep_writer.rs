@@ -14,7 +14,7 @@ use crate::progress::progress;
 use crate::sweep_file::{Cell, FileFormat, Identity, Kind, Row, SweepTable, column_kinds};
 use crate::sweep_stream::{CsvForm, Resumed, Stream, read_resume};
 use std::path::PathBuf;
-use trackride::study::sweep::{CaseResult, Sweep};
+use trackride::study::sweep::{Case, CaseResult, Sweep};
 
 /// Where a sweep writes.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -161,7 +161,7 @@ impl<'a> SweepWriter<'a> {
 
 /// The columns of a sweep's result: case, configuration, the varied fields, terrain, speed,
 /// the metrics and the error.
-fn result_columns(sweep: &Sweep) -> Result<Vec<(String, Kind)>, Error> {
+pub fn result_columns(sweep: &Sweep) -> Result<Vec<(String, Kind)>, Error> {
     let mut names = vec!["case".to_string(), "configuration".to_string()];
     names.extend(sweep.variations.iter().map(|v| v.field.clone()));
     names.extend(["terrain".to_string(), "speed_kmh".to_string()]);
@@ -174,17 +174,24 @@ fn result_columns(sweep: &Sweep) -> Result<Vec<(String, Kind)>, Error> {
 /// The row of one case at line `at` of the file: a metric without a value (no peak in its
 /// window) is an empty cell; a failed case has empty metrics and its error.
 fn result_row(sweep: &Sweep, r: &CaseResult, at: usize) -> Row {
-    let mut cells = vec![Cell::Index(r.case.index), Cell::Text(r.case.configuration.clone())];
-    cells.extend(r.case.values.iter().map(|v| Cell::Number(*v)));
-    cells.extend([Cell::Text(r.case.terrain.clone()), Cell::Number(r.case.speed_kmh)]);
-    match &r.outcome {
+    let outcome = r.outcome.as_ref().map(|v| v.as_slice()).map_err(|e| e.to_string());
+    case_row(sweep, &r.case, outcome, at)
+}
+
+/// The row of `case` at line `at` of the file with its `outcome`: the metrics' values (`None`:
+/// no value, an empty cell) or the message of the case's error (empty metrics).
+pub fn case_row(sweep: &Sweep, case: &Case, outcome: Result<&[Option<f64>], String>, at: usize) -> Row {
+    let mut cells = vec![Cell::Index(case.index), Cell::Text(case.configuration.clone())];
+    cells.extend(case.values.iter().map(|v| Cell::Number(*v)));
+    cells.extend([Cell::Text(case.terrain.clone()), Cell::Number(case.speed_kmh)]);
+    match outcome {
         Ok(values) => {
             cells.extend(values.iter().map(|v| v.map_or(Cell::Empty, Cell::Number)));
             cells.push(Cell::Empty);
         }
-        Err(e) => {
+        Err(message) => {
             cells.extend(sweep.metrics.iter().map(|_| Cell::Empty));
-            cells.push(Cell::Text(e.to_string()));
+            cells.push(Cell::Text(message));
         }
     }
     Row { at, cells }

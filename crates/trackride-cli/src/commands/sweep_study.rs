@@ -39,9 +39,6 @@ pub fn run_study(args: &StudyArgs) -> CliResult {
     // The fingerprint covers what the study file and the files it names say, not their text:
     // the vehicle's description, the terrains' spectra, every option.
     let spec = sweep.fingerprint("sweep-study", trackride_report::run_info::VERSION, &[], LinkageReading::Physical)?;
-    let model = (sweep.model, LinkageReading::Physical);
-    let run = RunInfo::for_model("sweep-study", &study.vehicle, &sweep.vehicle.name, model, &[])
-        .with("study", format!("{file} ({})", study.name))
-        .with_sweep(&sweep);
+    let run = RunInfo::for_study(&file, &study, &sweep);
     run_and_write(&sweep, &spec, &run, (shard, shards), &args.output)
 }

@@ -69,6 +69,14 @@ pub enum StudyError {
         /// Why.
         reason: String,
     },
+    /// A case number beyond the sweep's cases ([`sweep::Sweep::run_cases`]).
+    #[error("the sweep has {cases} cases, numbered 0 to {}; there is no case {index}", cases.saturating_sub(1))]
+    NoSuchCase {
+        /// The number asked for.
+        index: usize,
+        /// The sweep's number of cases.
+        cases: usize,
+    },
     /// A ride metric's band lies outside the response's frequency bins.
     #[error("metric {metric} needs the band {low_hz}..{high_hz} Hz within the bins {step_hz}..{max_hz} Hz")]
     MetricBand {

@@ -481,6 +481,25 @@ impl Sweep {
             .collect()
     }
 
+    /// Runs the cases numbered `indices` (each below [`Sweep::cases`]' count) in parallel: their
+    /// results in the order of `indices`, each that of [`Sweep::run`] (a case's result does not
+    /// depend on which others run with it). A distributed run (a Dask cluster) hands each
+    /// worker a list of numbers.
+    pub fn run_cases(&self, indices: &[usize]) -> Result<Vec<CaseResult>, StudyError> {
+        let all = self.cases();
+        let picked: Vec<Case> = indices
+            .iter()
+            .map(|&i| all.get(i).cloned().ok_or(StudyError::NoSuchCase { index: i, cases: all.len() }))
+            .collect::<Result<_, _>>()?;
+        Ok(picked
+            .into_par_iter()
+            .map(|case| {
+                let outcome = self.evaluate(&case);
+                CaseResult { case, outcome }
+            })
+            .collect())
+    }
+
     /// Runs the cases of shard `shard` of `shards` (as [`Sweep::run`]) after the first `skip`
     /// of them, in parallel, and hands each result to `emit`, on the calling thread, in case
     /// order: a case completed before an earlier one waits until that one is emitted. Cases are

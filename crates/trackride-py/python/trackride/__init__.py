@@ -1,0 +1,214 @@
+"""trackride: ride dynamics of tracked and multi-wheeled vehicles (the M113 thesis models I-IV).
+
+The functions take the options of the CLI command of the same name, with the same names
+(snake_case) and defaults, and return frozen dataclasses whose arrays are numpy arrays::
+
+    import trackride
+    v = trackride.Vehicle.preset("m113a1")
+    modes = trackride.modes(v, model="IV")
+    ride = trackride.ride(v, model="IV", terrain="pasture", speeds="5:40:5")
+
+Units are SI unless a name says otherwise (``speed_kmh``, ``frequency_hz``). Errors are
+:class:`TrackrideError` (bad input an :class:`InputError`, also a ``ValueError``); the
+computation runs with the GIL released and stops on Ctrl-C.
+"""
+
+from __future__ import annotations
+
+from os import PathLike
+from typing import Any, Iterable, Mapping, Optional, Sequence, Tuple, Union
+
+from . import _native
+from ._errors import ComputationError, InputError, OutputError, TrackrideError, TrackrideWarning
+from ._native import Spectrum, Sweep, Vehicle, presets
+from ._results import (
+    FrequencyResponse, Harmonic, LinearizationCheck, Modes, MonteCarlo, Peaks, Report, Ride, RideLimit,
+    Spectra, SweepResult, Transient,
+)
+from . import terrain
+
+__version__: str = _native.__version__
+
+__all__ = [
+    "Vehicle", "Spectrum", "Sweep", "presets", "modes", "frf", "peaks", "validate_linearization", "transient",
+    "harmonic", "ride", "psd", "ride_limit", "monte_carlo", "study", "sweep", "reproduce", "terrain",
+    "TrackrideError", "InputError", "ComputationError", "OutputError", "TrackrideWarning", "__version__",
+]
+
+Grid = Union[str, Sequence[float]]
+Damping = Union[str, float]
+Outputs = Union[str, Sequence[str]]
+TRANSMISSIBILITY = ("hull-bounce", "pitch-at-first-station")
+
+
+def modes(vehicle: Vehicle, *, model: str, damping: Damping = "nominal", linkage_reading: str = "physical") -> Modes:
+    """Undamped and damped natural frequencies (Hz), damping ratios and mode shapes of the linear
+    model with ``damping``: ``"nominal"`` (each absorber's C̄1), ``"none"`` or N·s/m."""
+    return Modes._from(_native.modes(vehicle, model=model, damping=damping, linkage_reading=linkage_reading))
+
+
+def frf(
+    vehicle: Vehicle, *, model: str, outputs: Outputs = TRANSMISSIBILITY, input: str = "in-phase",
+    speed_kmh: Optional[float] = None, grid: Optional[Grid] = None,
+    log_grid: Optional[Union[str, Tuple[float, float, int]]] = None, damping: Damping = "nominal",
+    linearize: bool = False, amplitude: float = 0.0267, friction_band: float = 0.01, no_friction: bool = False,
+    bump_stops: str = "off", linkage_reading: str = "physical", force: bool = False,
+) -> FrequencyResponse:
+    """Frequency response per metre of input of the linear model (or, ``linearize=True``, the
+    locally linearized one at input ``amplitude`` m, friction band ``friction_band`` m/s) over
+    ``grid`` (Hz; default the thesis's 0.1-20 Hz by 0.1 Hz) for the ``input`` ``"in-phase"``,
+    ``"wheel:K"`` or ``"moving"`` (at ``speed_kmh``)."""
+    return FrequencyResponse._from(_native.frf(
+        vehicle, model=model, outputs=list(_texts(outputs)), input=input, speed_kmh=speed_kmh, grid=grid,
+        log_grid=log_grid, damping=damping, linearize=linearize, amplitude=amplitude, friction_band=friction_band,
+        no_friction=no_friction, bump_stops=bump_stops, linkage_reading=linkage_reading, force=force))
+
+
+def peaks(
+    vehicle: Vehicle, *, model: str, outputs: Outputs = TRANSMISSIBILITY, input: str = "in-phase",
+    speed_kmh: Optional[float] = None, grid: Optional[Grid] = None,
+    log_grid: Optional[Union[str, Tuple[float, float, int]]] = None, damping: Damping = "nominal",
+    linearize: bool = False, amplitude: float = 0.0267, friction_band: float = 0.01, no_friction: bool = False,
+    bump_stops: str = "off", linkage_reading: str = "physical", force: bool = False,
+) -> Peaks:
+    """The thesis's low (<= 6 Hz) and high (>= 9 Hz) peaks of each output of ``frf`` (same
+    options): None where a window holds no local maximum."""
+    return Peaks._from(_native.peaks(
+        vehicle, model=model, outputs=list(_texts(outputs)), input=input, speed_kmh=speed_kmh, grid=grid,
+        log_grid=log_grid, damping=damping, linearize=linearize, amplitude=amplitude, friction_band=friction_band,
+        no_friction=no_friction, bump_stops=bump_stops, linkage_reading=linkage_reading, force=force))
+
+
+def validate_linearization(
+    vehicle: Vehicle, *, model: str, outputs: Outputs = TRANSMISSIBILITY, grid: Optional[Grid] = None,
+    amplitude: float = 0.0267, friction_band: float = 0.01, no_friction: bool = False, bump_stops: str = "off",
+    linkage_reading: str = "physical", force: bool = False,
+) -> LinearizationCheck:
+    """The locally linearized transmissibility against the steady-state amplitude of the
+    nonlinear model by direct integration (Fig 4.18), at ``grid`` (Hz; default 0.5-20 by 0.5)."""
+    return LinearizationCheck._from(_native.validate_linearization(
+        vehicle, model=model, outputs=list(_texts(outputs)), grid=grid, amplitude=amplitude,
+        friction_band=friction_band, no_friction=no_friction, bump_stops=bump_stops,
+        linkage_reading=linkage_reading, force=force))
+
+
+def transient(
+    vehicle: Vehicle, *, model: str, speed_kmh: float, obstacle: Optional[str] = None,
+    height: Optional[float] = None, length: Optional[float] = None,
+    profile: Optional[Union[str, PathLike]] = None, duration: Optional[float] = None,
+    integrator: str = "adaptive", dt: float = 1e-4, rtol: float = 1e-6, atol: float = 1e-9,
+    output_interval: float = 1e-3, channels: Sequence[str] = (), dampers: str = "piecewise",
+    friction: str = "regularized", friction_band: float = 0.01, contact: Optional[str] = None,
+    no_bump_stops: bool = False, no_track_segments: bool = False, linear: bool = False,
+    max_seconds: Optional[float] = None, force: bool = False, linkage_reading: str = "physical",
+) -> Transient:
+    """A nonlinear run at ``speed_kmh`` over an ``obstacle`` (``"semicircle"`` of ``height`` m,
+    ``"block"`` of ``height`` and ``length`` m) or a ``profile`` CSV (distance_m,height_m),
+    from rest: the record (every ``output_interval`` s), the channels' peaks and rms, the
+    driver's-seat evaluation. Default contact: unilateral (a wheel may lift off)."""
+    return Transient._from(_native.transient(
+        vehicle, model=model, speed_kmh=speed_kmh, obstacle=obstacle, height=height, length=length,
+        profile=profile, duration=duration, integrator=integrator, dt=dt, rtol=rtol, atol=atol,
+        output_interval=output_interval, channels=list(channels), dampers=dampers, friction=friction,
+        friction_band=friction_band, contact=contact, no_bump_stops=no_bump_stops,
+        no_track_segments=no_track_segments, linear=linear, max_seconds=max_seconds, force=force,
+        linkage_reading=linkage_reading))
+
+
+def harmonic(
+    vehicle: Vehicle, *, model: str, amplitude: float = 0.01, freqs: Grid = "0.5:20:0.5",
+    outputs: Outputs = TRANSMISSIBILITY, tolerance: float = 1e-4, max_duration: float = 60.0,
+    dampers: str = "piecewise", friction: str = "regularized", friction_band: float = 0.01,
+    contact: Optional[str] = None, no_bump_stops: bool = False, no_track_segments: bool = False,
+    linear: bool = False, comfort: bool = False, linkage_reading: str = "physical",
+) -> Harmonic:
+    """Steady-state amplitudes (m, rad) of the nonlinear model under a harmonic input of
+    ``amplitude`` m at every wheel in phase, at each of ``freqs`` (Hz). Default contact:
+    bilateral (the thesis's assumption)."""
+    return Harmonic._from(_native.harmonic(
+        vehicle, model=model, amplitude=amplitude, freqs=freqs, outputs=list(_texts(outputs)), tolerance=tolerance,
+        max_duration=max_duration, dampers=dampers, friction=friction, friction_band=friction_band,
+        contact=contact, no_bump_stops=no_bump_stops, no_track_segments=no_track_segments, linear=linear,
+        comfort=comfort, linkage_reading=linkage_reading))
+
+
+def ride(
+    vehicle: Vehicle, *, model: str, terrain: Union[str, Spectrum], roughness_scale: float = 1.0,
+    speed_kmh: float = 15.0, speeds: Optional[Grid] = None, linearization: str = "statistical",
+    amplitude_m: Optional[float] = None, friction_band: float = 0.01, max_hz: float = 20.0,
+    bands: Sequence[Tuple[float, float]] = (), linkage_reading: str = "physical",
+) -> Ride:
+    """Absorbed power (W) and ISO 2631-1 weighted rms (m/s²) at the driver's seat over the
+    random ``terrain`` (a name, a CSV path or a :class:`Spectrum`) at ``speed_kmh`` or each of
+    ``speeds`` (km/h), bins of 0.1 Hz up to ``max_hz``, extra ``bands`` (Hz)."""
+    return Ride._from(_native.ride(
+        vehicle, model=model, terrain=terrain, roughness_scale=roughness_scale, speed_kmh=speed_kmh, speeds=speeds,
+        linearization=linearization, amplitude_m=amplitude_m, friction_band=friction_band, max_hz=max_hz,
+        bands=[tuple(b) for b in bands], linkage_reading=linkage_reading))
+
+
+def psd(
+    vehicle: Vehicle, *, model: str, terrain: Union[str, Spectrum], roughness_scale: float = 1.0,
+    speed_kmh: float = 15.0, linearization: str = "statistical", amplitude_m: Optional[float] = None,
+    friction_band: float = 0.01, max_hz: float = 20.0, linkage_reading: str = "physical",
+) -> Spectra:
+    """Acceleration spectra ((m/s²)²/Hz, (rad/s²)²/Hz) of the driver's seat and the hull over
+    the random ``terrain`` at ``speed_kmh``, per 0.1 Hz bin."""
+    return Spectra._from(_native.psd(
+        vehicle, model=model, terrain=terrain, roughness_scale=roughness_scale, speed_kmh=speed_kmh,
+        linearization=linearization, amplitude_m=amplitude_m, friction_band=friction_band, max_hz=max_hz,
+        linkage_reading=linkage_reading))
+
+
+def ride_limit(
+    vehicle: Vehicle, *, model: str, terrain: Union[str, Spectrum], limit_w: float = 6.0,
+    band: Tuple[float, float] = (0.1, 10.0), speeds: Grid = "2:60:2", roughness_scales: Grid = (1.0,),
+    linearization: str = "statistical", amplitude_m: Optional[float] = None, linkage_reading: str = "physical",
+) -> RideLimit:
+    """The ride-limited speed (km/h): the lowest speed at which the total absorbed power over
+    ``band`` (Hz) reaches ``limit_w`` (W), and every speed window over it, per roughness scale."""
+    return RideLimit._from(_native.ride_limit(
+        vehicle, model=model, terrain=terrain, limit_w=limit_w, band=tuple(band), speeds=speeds,
+        roughness_scales=roughness_scales, linearization=linearization, amplitude_m=amplitude_m,
+        linkage_reading=linkage_reading))
+
+
+def monte_carlo(
+    vehicle: Vehicle, *, model: str, terrain: Union[str, Spectrum], speed_kmh: float = 15.0,
+    length: float = 1500.0, seed: int = 1, max_seconds: Optional[float] = None,
+    linkage_reading: str = "physical",
+) -> MonteCarlo:
+    """The frequency-domain absorbed power of each linearization reading against the nonlinear
+    time domain over a profile of ``length`` m synthesized with ``seed``."""
+    return MonteCarlo._from(_native.monte_carlo(
+        vehicle, model=model, terrain=terrain, speed_kmh=speed_kmh, length=length, seed=seed,
+        max_seconds=max_seconds, linkage_reading=linkage_reading))
+
+
+def study(spec: Union[str, PathLike, Sweep], *, text: Optional[str] = None, name: str = "<string>",
+          directory: str = "") -> Sweep:
+    """The sweep of a study file (a path), or of a study file's ``text``; a :class:`Sweep` as it is."""
+    if isinstance(spec, Sweep):
+        return spec
+    if text is not None:
+        return _native.study_from_text(text, name, directory)
+    return _native.study_from_file(spec)
+
+
+def sweep(spec: Union[str, PathLike, Sweep], *, shard: Optional[Tuple[int, int]] = None) -> SweepResult:
+    """Runs a sweep defined by a study file (``trackride sweep-study``), or shard ``(i, N)`` of
+    it, on this machine's cores: the table of its cases (``.csv()`` is the CLI's file byte for
+    byte). See :func:`trackride.dask.sweep` for a cluster."""
+    s = study(spec)
+    mine = s.shard_cases(shard)
+    return SweepResult.of(s, s.run(mine), shard)
+
+
+def reproduce(out_dir: Union[str, PathLike], *, png_figures: bool = False) -> Report:
+    """Recomputes the thesis's results next to its published values into ``out_dir`` (written
+    complete or not at all; as ``trackride reproduce --out``)."""
+    return Report(**_native.reproduce(out_dir, png_figures=png_figures))
+
+
+def _texts(value: Union[str, Iterable[str]]) -> Iterable[str]:
+    return [v.strip() for v in value.split(",")] if isinstance(value, str) else value

@@ -1,0 +1,200 @@
+//! The arguments the functions share, read as the CLI reads its flags (same names, values and
+//! defaults), and the model every analysis builds from a vehicle.
+
+use crate::errors;
+use crate::vehicle::PyVehicle;
+use pyo3::prelude::*;
+use pyo3::types::{PyList, PyString, PyTuple};
+use std::ffi::CString;
+use trackride::model::forces::{Contact, DamperLaw, ForceLaws, FrictionLaw};
+use trackride::model::{LinearDamping, LinkageReading, ModelKind, OutputKind, RideModel};
+
+/// A damping argument: `"nominal"`, `"none"`, or a constant coefficient in N·s/m (a number or
+/// its text).
+#[derive(Debug, Clone, FromPyObject)]
+pub enum DampingArg {
+    /// A name or a number as text.
+    Text(String),
+    /// A coefficient, N·s/m.
+    Number(f64),
+}
+
+impl DampingArg {
+    /// `"nominal"`, the default.
+    pub fn nominal() -> Self {
+        DampingArg::Text("nominal".into())
+    }
+
+    /// The library's damping, or the error naming `damping`.
+    pub fn read(&self, py: Python<'_>) -> PyResult<LinearDamping> {
+        let text = match self {
+            DampingArg::Text(t) => t.clone(),
+            DampingArg::Number(x) => format!("{x:?}"),
+        };
+        text.parse::<LinearDamping>().map_err(|e| errors::argument(py, "damping", e))
+    }
+}
+
+/// Frequencies or speeds: a `start:stop:step` text, a comma-separated list, or a sequence of
+/// numbers.
+#[derive(Debug, Clone, FromPyObject)]
+pub enum GridArg {
+    /// `start:stop:step` or `a,b,c`.
+    Text(String),
+    /// The values.
+    Values(Vec<f64>),
+}
+
+impl GridArg {
+    /// The values, or the error naming `argument`; non-finite values are refused.
+    pub fn read(&self, py: Python<'_>, argument: &str) -> PyResult<Vec<f64>> {
+        let values = match self {
+            GridArg::Text(t) => t.parse::<trackride::Grid>().map_err(|e| errors::argument(py, argument, e))?.0,
+            GridArg::Values(v) => v.clone(),
+        };
+        match values.iter().find(|x| !x.is_finite()) {
+            Some(x) => Err(errors::bad_input(py, argument, format!("{argument}: {x} is not a finite number"))),
+            None => Ok(values),
+        }
+    }
+}
+
+/// The model kind of `model` (`"I"`..`"IV"` or `"1"`..`"4"`).
+pub fn model_kind(py: Python<'_>, model: &str) -> PyResult<ModelKind> {
+    model.parse::<ModelKind>().map_err(|e| errors::argument(py, "model", e))
+}
+
+/// The linkage reading of `linkage_reading` (`"physical"` or `"thesis"`).
+pub fn reading(py: Python<'_>, linkage_reading: &str) -> PyResult<LinkageReading> {
+    linkage_reading.parse::<LinkageReading>().map_err(|e| errors::argument(py, "linkage_reading", e))
+}
+
+/// The outputs named in `outputs` (`"hull-bounce"`, `"wheel-2"`, ...).
+pub fn outputs(py: Python<'_>, outputs: &[String]) -> PyResult<Vec<OutputKind>> {
+    outputs.iter().map(|o| o.parse::<OutputKind>().map_err(|e| errors::argument(py, "outputs", e))).collect()
+}
+
+/// A text or a sequence of texts as a list (`"hull-bounce"` is one output, not its letters).
+pub fn texts(py: Python<'_>, argument: &str, value: &Bound<'_, PyAny>) -> PyResult<Vec<String>> {
+    if value.downcast::<PyString>().is_ok() {
+        return Ok(value.extract::<String>()?.split(',').map(|p| p.trim().to_string()).collect());
+    }
+    if value.downcast::<PyList>().is_ok() || value.downcast::<PyTuple>().is_ok() {
+        return value.extract::<Vec<String>>();
+    }
+    Err(errors::bad_input(py, argument, format!("{argument}: give a text or a list of texts")))
+}
+
+/// The nonlinearity options of the time-domain commands (`--dampers`, `--friction`, ...).
+#[derive(Debug, Clone)]
+pub struct Laws<'a> {
+    /// `piecewise`, `linear` or `off`.
+    pub dampers: &'a str,
+    /// `regularized`, `ideal` or `off`.
+    pub friction: &'a str,
+    /// Half-width of the regularized friction band, m/s.
+    pub friction_band: f64,
+    /// `unilateral`, `bilateral`, or `None` for the command's default.
+    pub contact: Option<&'a str>,
+    /// Bump stops off.
+    pub no_bump_stops: bool,
+    /// Free track segments off.
+    pub no_track_segments: bool,
+    /// Every nonlinearity off.
+    pub linear: bool,
+}
+
+impl Laws<'_> {
+    /// The force laws; `default_contact` when no contact is given.
+    pub fn read(&self, py: Python<'_>, default_contact: Contact) -> PyResult<ForceLaws> {
+        if self.linear {
+            return Ok(ForceLaws::linear());
+        }
+        if !(self.friction_band.is_finite() && self.friction_band > 0.0) {
+            let shown = trackride::numbers::compact(self.friction_band);
+            return Err(errors::bad_input(
+                py,
+                "friction_band",
+                format!("friction_band must be positive, got {shown} m/s"),
+            ));
+        }
+        let choice = |argument: &str, value: &str, names: &[&str]| -> PyResult<usize> {
+            names.iter().position(|n| *n == value).ok_or_else(|| {
+                errors::bad_input(py, argument, format!("{argument} `{value}`: use {}", names.join(", ")))
+            })
+        };
+        let dampers = [DamperLaw::Piecewise, DamperLaw::Linear, DamperLaw::Off]
+            [choice("dampers", self.dampers, &["piecewise", "linear", "off"])?];
+        let friction =
+            [FrictionLaw::Regularized { band_m_per_s: self.friction_band }, FrictionLaw::Ideal, FrictionLaw::Off]
+                [choice("friction", self.friction, &["regularized", "ideal", "off"])?];
+        let contact = match self.contact {
+            None => default_contact,
+            Some(c) => [Contact::Unilateral, Contact::Bilateral][choice("contact", c, &["unilateral", "bilateral"])?],
+        };
+        Ok(ForceLaws {
+            dampers,
+            friction,
+            bump_stops: !self.no_bump_stops,
+            contact,
+            track_segments: !self.no_track_segments,
+        })
+    }
+}
+
+/// Emits each warning as a Python `trackride.TrackrideWarning`.
+pub fn warn(py: Python<'_>, prefix: &str, warnings: impl IntoIterator<Item = String>) -> PyResult<()> {
+    let mut warnings = warnings.into_iter().peekable();
+    if warnings.peek().is_none() {
+        return Ok(());
+    }
+    let category = py.import("trackride._errors")?.getattr("TrackrideWarning")?;
+    for w in warnings {
+        let message = CString::new(format!("{prefix}{w}")).unwrap_or_default();
+        PyErr::warn(py, &category, &message, 2)?;
+    }
+    Ok(())
+}
+
+/// The vehicle and model of an analysis: the vehicle's overrides checked against the model
+/// (a field the model never reads is refused, as by the CLI), the model built, its warnings
+/// and, for a frequency-domain analysis (`linearized` given), the overrides the frequency
+/// domain reads otherwise emitted as warnings.
+pub struct Target {
+    /// The vehicle's name.
+    pub name: String,
+    /// The model.
+    pub model: RideModel,
+    /// The model kind.
+    pub kind: ModelKind,
+}
+
+impl Target {
+    /// Builds the target of `vehicle` for `model` with `linkage_reading`.
+    pub fn build(
+        py: Python<'_>,
+        vehicle: &PyVehicle,
+        model: &str,
+        linkage_reading: &str,
+        frequency_domain: Option<bool>,
+    ) -> PyResult<Target> {
+        let kind = model_kind(py, model)?;
+        let reading = reading(py, linkage_reading)?;
+        trackride::model::read_fields::check_read_by(vehicle.overrides(), vehicle.base(), kind, reading)
+            .map_err(|e| errors::library(py, e.into()))?;
+        let built = RideModel::with_linkage_reading(&vehicle.vehicle, kind, reading)
+            .map_err(|e| errors::library(py, e.into()))?;
+        let name = &vehicle.vehicle.name;
+        warn(py, &format!("vehicle `{name}`, "), vehicle.model_warnings(kind, reading, &built))?;
+        if let Some(linearized) = frequency_domain {
+            let notes = vehicle.overrides().iter().filter_map(|o| {
+                let field = o.keys().last().copied().unwrap_or_default();
+                trackride::frequency::request::frequency_domain_reading(field, linearized).map(|note| {
+                    format!("override {o:#}: {note}; the time domain (`transient`, `harmonic`) reads it as given")
+                })
+            });
+            warn(py, "", notes.collect::<Vec<_>>())?;
+        }
+        Ok(Target { name: vehicle.vehicle.name.clone(), model: built, kind })
+    }
+}
