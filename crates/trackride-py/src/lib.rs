@@ -47,6 +47,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(terrain::synthesize, m)?)?;
     m.add_function(wrap_pyfunction!(sweep::study_from_file, m)?)?;
     m.add_function(wrap_pyfunction!(sweep::study_from_text, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::sweep_from_options, m)?)?;
     m.add_function(wrap_pyfunction!(report::reproduce, m)?)?;
     Ok(())
 }

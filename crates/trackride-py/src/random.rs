@@ -36,7 +36,7 @@ use trackride::speed::Speed;
 
 /// The reading of `linearization` (`statistical`, `harmonic`, `thesis`, `linear`);
 /// `amplitude_m` (m) is the harmonic reading's input amplitude, refused with the others.
-fn reading(py: Python<'_>, linearization: &str, amplitude_m: Option<f64>) -> PyResult<RandomLinearization> {
+pub fn reading(py: Python<'_>, linearization: &str, amplitude_m: Option<f64>) -> PyResult<RandomLinearization> {
     match (linearization, amplitude_m) {
         ("harmonic", a) => Ok(RandomLinearization::Harmonic { amplitude_m: a.unwrap_or(HARMONIC_AMPLITUDE_M) }),
         ("statistical" | "thesis" | "linear", Some(_)) => {
@@ -150,7 +150,7 @@ pub fn psd(
 }
 
 /// The random options of a reading (the default friction band and bins).
-fn random_options(reading: RandomLinearization) -> RandomOptions {
+pub fn random_options(reading: RandomLinearization) -> RandomOptions {
     RandomOptions { linearization: reading, elements: LinearizationOptions::default(), ..RandomOptions::default() }
 }
 

@@ -2,14 +2,18 @@
 //! (`run` takes a list of case numbers, so a Dask cluster can partition them), and the table
 //! of their results, the CLI's result file byte for byte.
 
+use crate::args::GridArg;
 use crate::convert::{Arrays, to_python};
 use crate::errors;
+use crate::vehicle::PyVehicle;
 use pyo3::prelude::*;
+use pyo3::types::PyTuple;
 use std::path::{Path, PathBuf};
 use trackride::model::LinkageReading;
+use trackride::random_response::RandomOptions;
 use trackride::study::definition::StudyFile;
 use trackride::study::results::{FileFormat, Identity, SweepTable};
-use trackride::study::sweep::{Case, Sweep};
+use trackride::study::sweep::{Case, Design, Metric, PeakTreatment, Sweep, Variation};
 use trackride_report::run_info::{RunInfo, VERSION};
 use trackride_report::sweep_writer::{case_row, result_columns};
 
@@ -17,17 +21,108 @@ use trackride_report::sweep_writer::{case_row, result_columns};
 #[pyclass(frozen, name = "Sweep", module = "trackride._native")]
 pub struct PySweep {
     sweep: Sweep,
-    /// The study file's text, its name as given and the directory its relative vehicle path is
-    /// taken from (what pickling carries).
-    text: String,
-    file: String,
-    dir: String,
+    /// What the sweep is built from (what pickling carries).
+    recipe: Recipe,
     spec: String,
     run_line: String,
     cases: Vec<Case>,
 }
 
+/// What a sweep is built from.
+enum Recipe {
+    /// A study file's text, its name as given and the directory its relative vehicle path is
+    /// taken from (`sweep-study`).
+    Study { text: String, file: String, dir: String },
+    /// A vehicle and the options of `trackride sweep`, as JSON.
+    Options { vehicle: Py<PyVehicle>, options: String },
+}
+
+/// The options of `trackride sweep` (the same names and defaults, see [`sweep_from_options`]).
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
+struct SweepOptions {
+    model: String,
+    vary: Vec<String>,
+    lhs: Option<usize>,
+    seed: u64,
+    terrains: Vec<String>,
+    speeds: Vec<f64>,
+    metrics: Vec<String>,
+    max_hz: f64,
+    bands: Vec<(f64, f64)>,
+    linearization: String,
+    amplitude_m: Option<f64>,
+    peaks: String,
+    force: bool,
+}
+
 impl PySweep {
+    /// The sweep of `trackride sweep` on `vehicle` (its overrides the `--set`s) with `o`.
+    fn from_options(py: Python<'_>, vehicle: &Bound<'_, PyVehicle>, o: SweepOptions) -> PyResult<PySweep> {
+        let v = vehicle.get();
+        let library = |e: trackride::Error| errors::library(py, e);
+        let kind = crate::args::model_kind(py, &o.model)?;
+        let physical = LinkageReading::Physical;
+        trackride::model::read_fields::check_read_by(v.overrides(), v.base(), kind, physical)
+            .map_err(|e| library(e.into()))?;
+        for t in &o.terrains {
+            crate::terrain::PySpectrum::load(py, t, 1.0)?;
+        }
+        if let Some(x) = o.speeds.iter().find(|x| !(x.is_finite() && **x > 0.0)) {
+            return Err(errors::bad_input(py, "speeds", format!("speeds must be positive, got {x} km/h")));
+        }
+        let step_hz = trackride::random_response::RandomOptions::default().step_hz;
+        trackride::ride::request::check_max_hz(o.max_hz).map_err(|e| errors::argument(py, "max_hz", e))?;
+        trackride::ride::request::check_bands(&o.bands, step_hz, o.max_hz)
+            .map_err(|e| errors::argument(py, "bands", e))?;
+        let mut metrics: Vec<Metric> = o
+            .metrics
+            .iter()
+            .map(|m| m.parse().map_err(|e| errors::argument(py, "metrics", e)))
+            .collect::<PyResult<_>>()?;
+        let metric_bands: Vec<(f64, f64)> =
+            metrics.iter().filter(|m| matches!(m, Metric::Band { .. })).filter_map(|m| m.band_hz(o.max_hz)).collect();
+        trackride::ride::request::check_bands(&metric_bands, step_hz, o.max_hz)
+            .map_err(|e| errors::argument(py, "metrics", e))?;
+        metrics.extend(o.bands.iter().flat_map(|(lo, hi)| Metric::band(*lo, *hi)));
+        let design = match o.lhs {
+            Some(0) => return Err(errors::bad_input(py, "lhs", "lhs needs at least 1 sample")),
+            Some(samples) => Design::LatinHypercube { samples, seed: o.seed },
+            None => Design::Grid,
+        };
+        let variations = o
+            .vary
+            .iter()
+            .map(|t| t.parse::<Variation>().map_err(|e| errors::argument(py, "vary", e)))
+            .collect::<PyResult<_>>()?;
+        let reading = crate::random::reading(py, &o.linearization, o.amplitude_m)?;
+        let random = RandomOptions { max_hz: o.max_hz, ..crate::random::random_options(reading) };
+        let peaks: PeakTreatment = o.peaks.parse().map_err(|e| errors::argument(py, "peaks", e))?;
+        let sweep = Sweep {
+            configurations: Vec::new(),
+            vehicle: v.vehicle.clone(),
+            model: kind,
+            variations,
+            design,
+            terrains: o.terrains.clone(),
+            speeds: o.speeds.clone(),
+            metrics,
+            random,
+            peaks,
+        };
+        sweep.check_size(1, rayon::current_num_threads(), o.force).map_err(|e| library(e.into()))?;
+        let mut warnings = sweep.validate().map_err(|e| library(e.into()))?;
+        warnings.extend(sweep.check_fields_read().map_err(library)?);
+        crate::args::warn(py, "", warnings)?;
+        let spec = sweep.fingerprint("sweep", VERSION, v.overrides(), physical).map_err(|e| library(e.into()))?;
+        let name = sweep.vehicle.name.clone();
+        let run_line =
+            RunInfo::for_model("sweep", v.argument(), &name, (kind, physical), v.overrides()).with_sweep(&sweep).line();
+        let options = serde_json::to_string(&o).map_err(|e| errors::failed(py, e.to_string()))?;
+        let recipe = Recipe::Options { vehicle: vehicle.clone().unbind(), options };
+        let cases = sweep.cases();
+        Ok(PySweep { sweep, recipe, spec, run_line, cases })
+    }
+
     fn build(py: Python<'_>, text: &str, file: &str, dir: &str) -> PyResult<PySweep> {
         let library = |e: trackride::Error| errors::library(py, e);
         let study = StudyFile::from_toml_str(text, file).map_err(|e| library(e.into()))?.relative_to(Path::new(dir));
@@ -39,7 +134,8 @@ impl PySweep {
             sweep.fingerprint("sweep-study", VERSION, &[], LinkageReading::Physical).map_err(|e| library(e.into()))?;
         let run_line = RunInfo::for_study(file, &study, &sweep).line();
         let cases = sweep.cases();
-        Ok(PySweep { sweep, text: text.into(), file: file.into(), dir: dir.into(), spec, run_line, cases })
+        let recipe = Recipe::Study { text: text.into(), file: file.into(), dir: dir.into() };
+        Ok(PySweep { sweep, recipe, spec, run_line, cases })
     }
 
     /// The CSV result of shard `shard` (index, count) from the case records: every case of the
@@ -181,15 +277,34 @@ impl PySweep {
         shard: Option<(usize, usize)>,
     ) -> PyResult<()> {
         let text = self.csv(py, records, shard)?;
-        trackride_report::inputs::register(&Path::new(&self.dir).join(&self.file));
-        trackride_report::inputs::register_name(&self.sweep.vehicle.name);
+        if let Recipe::Study { file, dir, .. } = &self.recipe {
+            trackride_report::inputs::register(&Path::new(dir).join(file));
+        }
+        if let Recipe::Options { vehicle, .. } = &self.recipe {
+            trackride_report::inputs::register_name(vehicle.get().argument());
+        }
         trackride_report::inputs::check_file(&path).map_err(|e| errors::report(py, e))?;
         trackride_report::output::write_atomic(&path, &text).map_err(|e| errors::report(py, e))
     }
 
-    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, (String, String, String))> {
-        let me = slf.get();
-        Ok((slf.getattr("_restore")?, (me.text.clone(), me.file.clone(), me.dir.clone())))
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
+        let py = slf.py();
+        match &slf.get().recipe {
+            Recipe::Study { text, file, dir } => {
+                Ok((slf.getattr("_restore")?, PyTuple::new(py, [text.as_str(), file.as_str(), dir.as_str()])?))
+            }
+            Recipe::Options { vehicle, options } => {
+                let args = (vehicle.clone_ref(py), options.as_str()).into_pyobject(py)?;
+                Ok((slf.getattr("_restore_options")?, args))
+            }
+        }
+    }
+
+    /// Rebuilds a pickled sweep of `trackride sweep` options.
+    #[staticmethod]
+    fn _restore_options(py: Python<'_>, vehicle: &Bound<'_, PyVehicle>, options: &str) -> PyResult<Self> {
+        let o: SweepOptions = serde_json::from_str(options).map_err(|e| errors::failed(py, e.to_string()))?;
+        PySweep::from_options(py, vehicle, o)
     }
 
     /// Rebuilds a pickled sweep (its vehicle and terrain files must be readable where it is).
@@ -199,8 +314,60 @@ impl PySweep {
     }
 
     fn __repr__(&self) -> String {
-        format!("Sweep('{}', {} cases)", self.file, self.cases.len())
+        match &self.recipe {
+            Recipe::Study { file, .. } => format!("Sweep('{file}', {} cases)", self.cases.len()),
+            Recipe::Options { .. } => format!("Sweep('{}', {} cases)", self.sweep.vehicle.name, self.cases.len()),
+        }
     }
+}
+
+/// The sweep of `trackride sweep` on `vehicle` (its overrides the `--set`s): the varied fields
+/// `vary` (`FIELD=FROM:TO:COUNT`, or `FIELD=FROM:TO` with `lhs` samples of a Latin hypercube
+/// seeded `seed`) × `terrains` × `speeds` (km/h), the `metrics` (and the absorbed power of each
+/// of `bands`, Hz) with the random-terrain `linearization` up to `max_hz`, the peak metrics
+/// treated as `peaks` says.
+#[pyfunction]
+#[pyo3(signature = (vehicle, *, model, vary, lhs = None, seed = 1, terrains = vec!["pasture".to_string()],
+    speeds = GridArg::Text("15".into()), metrics = vec!["total_w".to_string(), "vertical_w".to_string()],
+    max_hz = 20.0, bands = Vec::new(), linearization = "statistical", amplitude_m = None, peaks = "linearized",
+    force = false))]
+#[allow(clippy::too_many_arguments)]
+pub fn sweep_from_options(
+    py: Python<'_>,
+    vehicle: &Bound<'_, PyVehicle>,
+    model: &str,
+    vary: Vec<String>,
+    lhs: Option<usize>,
+    seed: u64,
+    terrains: Vec<String>,
+    speeds: GridArg,
+    metrics: Vec<String>,
+    max_hz: f64,
+    bands: Vec<(f64, f64)>,
+    linearization: &str,
+    amplitude_m: Option<f64>,
+    peaks: &str,
+    force: bool,
+) -> PyResult<PySweep> {
+    if vary.is_empty() {
+        return Err(errors::bad_input(py, "vary", "vary: give at least one FIELD=FROM:TO:COUNT"));
+    }
+    let options = SweepOptions {
+        model: model.into(),
+        vary,
+        lhs,
+        seed,
+        terrains,
+        speeds: speeds.read(py, "speeds")?,
+        metrics,
+        max_hz,
+        bands,
+        linearization: linearization.into(),
+        amplitude_m,
+        peaks: peaks.into(),
+        force,
+    };
+    PySweep::from_options(py, vehicle, options)
 }
 
 /// The sweep of a study file (`trackride sweep-study FILE`): a relative vehicle path is taken

@@ -31,7 +31,7 @@ __version__: str = _native.__version__
 
 __all__ = [
     "Vehicle", "Spectrum", "Sweep", "presets", "modes", "frf", "peaks", "validate_linearization", "transient",
-    "harmonic", "ride", "psd", "ride_limit", "monte_carlo", "study", "sweep", "reproduce", "terrain",
+    "harmonic", "ride", "psd", "ride_limit", "monte_carlo", "study", "define_sweep", "sweep", "reproduce", "terrain",
     "TrackrideError", "InputError", "ComputationError", "OutputError", "TrackrideWarning", "__version__",
 ]
 
@@ -195,13 +195,45 @@ def study(spec: Union[str, PathLike, Sweep], *, text: Optional[str] = None, name
     return _native.study_from_file(spec)
 
 
-def sweep(spec: Union[str, PathLike, Sweep], *, shard: Optional[Tuple[int, int]] = None) -> SweepResult:
-    """Runs a sweep defined by a study file (``trackride sweep-study``), or shard ``(i, N)`` of
-    it, on this machine's cores: the table of its cases (``.csv()`` is the CLI's file byte for
-    byte). See :func:`trackride.dask.sweep` for a cluster."""
-    s = study(spec)
+Variation = Union[str, Tuple[str, float, float], Tuple[str, float, float, int]]
+
+
+def define_sweep(
+    vehicle: Vehicle, *, model: str, vary: Sequence[Variation], lhs: Optional[int] = None, seed: int = 1,
+    terrains: Sequence[str] = ("pasture",), speeds: Grid = "15", metrics: Sequence[str] = ("total_w", "vertical_w"),
+    max_hz: float = 20.0, bands: Sequence[Tuple[float, float]] = (), linearization: str = "statistical",
+    amplitude_m: Optional[float] = None, peaks: str = "linearized", force: bool = False,
+) -> Sweep:
+    """The sweep of ``trackride sweep`` (same options): each varied field ``vary``
+    (``"FIELD=FROM:TO:COUNT"`` or (field, from, to, count); with ``lhs`` samples of a Latin
+    hypercube, (field, from, to)) × ``terrains`` × ``speeds`` (km/h), the ``metrics`` (and the
+    absorbed power over each of ``bands``, Hz), the vehicle's overrides as the ``--set``s."""
+    texts = [v if isinstance(v, str) else f"{v[0]}={':'.join(repr(float(x)) if k < 2 else str(int(x)) for k, x in enumerate(v[1:]))}"
+             for v in vary]
+    return _native.sweep_from_options(
+        vehicle, model=model, vary=texts, lhs=lhs, seed=seed, terrains=list(_texts(terrains)), speeds=speeds,
+        metrics=list(_texts(metrics)), max_hz=max_hz, bands=[tuple(b) for b in bands], linearization=linearization,
+        amplitude_m=amplitude_m, peaks=peaks, force=force)
+
+
+def sweep(spec: Union[str, PathLike, Sweep, Vehicle], *, shard: Optional[Tuple[int, int]] = None,
+          **options: Any) -> SweepResult:
+    """Runs a sweep, or shard ``(i, N)`` of it, on this machine's cores: ``spec`` a study file
+    (``trackride sweep-study``), a :class:`Sweep`, or a vehicle with the options of
+    ``trackride sweep`` (``model=``, ``vary=``, ... as :func:`define_sweep`). The table of its
+    cases: ``.csv()`` is the CLI's file byte for byte. See :func:`trackride.dask.sweep` for a
+    cluster."""
+    s = _sweep_of(spec, options)
     mine = s.shard_cases(shard)
     return SweepResult.of(s, s.run(mine), shard)
+
+
+def _sweep_of(spec: Any, options: Mapping[str, Any]) -> Sweep:
+    if isinstance(spec, Vehicle):
+        return define_sweep(spec, **options)
+    if options:
+        raise TypeError(f"options {sorted(options)} apply to a vehicle's sweep, not to a study file's")
+    return study(spec)
 
 
 def reproduce(out_dir: Union[str, PathLike], *, png_figures: bool = False) -> Report:

@@ -16,8 +16,8 @@ from __future__ import annotations
 from os import PathLike
 from typing import Any, Callable, List, Optional, Tuple, Union
 
-from . import study as _study
-from ._native import Sweep
+from . import _sweep_of
+from ._native import Sweep, Vehicle
 from ._results import SweepResult
 
 __all__ = ["sweep"]
@@ -35,21 +35,23 @@ def _partitions(indices: List[int], count: int) -> List[List[int]]:
 
 def sweep(
     client: Any,
-    spec: Union[str, PathLike, Sweep],
+    spec: Union[str, PathLike, Sweep, Vehicle],
     *,
     shard: Optional[Tuple[int, int]] = None,
     partitions: Optional[int] = None,
     retries: int = 3,
     on_partition: Optional[Callable[[int, int], None]] = None,
+    **options: Any,
 ) -> SweepResult:
-    """Runs the sweep of ``spec`` (a study file, or a :class:`trackride.Sweep`), or its shard
+    """Runs the sweep of ``spec`` (a study file, a :class:`trackride.Sweep`, or a vehicle with
+    the options of ``trackride sweep`` as :func:`trackride.define_sweep` takes them), or its shard
     ``(i, N)``, on the cluster of the ``dask.distributed`` ``client``, in ``partitions`` tasks
     (default: four per worker thread). Results stream back as tasks finish; ``on_partition(done,
     total)`` is called after each. A task whose worker fails is run again up to ``retries``
     times. Returns the same table as :func:`trackride.sweep`."""
     from distributed import as_completed
 
-    s = _study(spec)
+    s = _sweep_of(spec, options)
     mine = s.shard_cases(shard)
     threads = sum(w.get("nthreads", 1) for w in client.scheduler_info().get("workers", {}).values()) or 1
     parts = _partitions(mine, partitions or 4 * threads)
