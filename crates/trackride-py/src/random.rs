@@ -189,8 +189,15 @@ pub fn ride_limit(
     warn_coverage(py, &name, coverage)?;
     let scales = roughness_scales.read(py, "roughness_scales")?;
     let criterion = PowerLimit { limit_w, band_hz: band };
-    let curve = py.allow_threads(|| ride_limit_curve(&target.model, &spectrum, &options, &criterion, &speeds, &scales));
-    let curve = curve.map_err(|e| errors::library(py, e.into()))?;
+    // One roughness scale at a time, Python's signals checked between them (each point is
+    // computed on its own, so the curve is that of one call).
+    let mut curve = Vec::with_capacity(scales.len());
+    for scale in scales {
+        py.check_signals()?;
+        let point =
+            py.allow_threads(|| ride_limit_curve(&target.model, &spectrum, &options, &criterion, &speeds, &[scale]));
+        curve.extend(point.map_err(|e| errors::library(py, e.into()))?);
+    }
     let points: Vec<LimitPoint> = curve
         .iter()
         .map(|p| LimitPoint {

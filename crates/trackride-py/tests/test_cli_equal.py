@@ -166,7 +166,7 @@ def test_sweep_is_the_cli_file_byte_for_byte(cli, tmp_path):
 
 
 SWEEP_FLAGS = ["--vehicle", "m113a1", "--model", "IV", "--set", "hull.mass_kg=9000",
-               "--vary", "shock_absorbers[1].c1_ns_per_m=20000:60000:5", "--vary", "track.inter_wheel_stiffness_n_per_m=40000:90000:4",
+               "--vary", "shock_absorbers[1].c1_ns_per_m=20000:60000:10", "--vary", "track.inter_wheel_stiffness_n_per_m=40000:90000:5",
                "--terrains", "pasture,belgian-pave", "--speeds", "10,20", "--metrics", "total_w,iso_vertical_wk_m_s2,pitch_hz",
                "--band", "4:8", "--linearization", "linear"]
 
@@ -174,7 +174,7 @@ SWEEP_FLAGS = ["--vehicle", "m113a1", "--model", "IV", "--set", "hull.mass_kg=90
 def flag_sweep(vehicle):
     return trackride.define_sweep(
         vehicle.with_overrides({"hull.mass_kg": 9000}), model="IV",
-        vary=["shock_absorbers[1].c1_ns_per_m=20000:60000:5", ("track.inter_wheel_stiffness_n_per_m", 40000, 90000, 4)],
+        vary=["shock_absorbers[1].c1_ns_per_m=20000:60000:10", ("track.inter_wheel_stiffness_n_per_m", 40000, 90000, 5)],
         terrains=["pasture", "belgian-pave"], speeds=[10, 20], metrics=["total_w", "iso_vertical_wk_m_s2", "pitch_hz"],
         bands=[(4, 8)], linearization="linear")
 
@@ -183,7 +183,7 @@ def test_a_vehicle_sweep_is_the_cli_sweep_file_byte_for_byte(cli, a1, tmp_path):
     out = tmp_path / "cli.csv"
     run_cli(cli, "sweep", *SWEEP_FLAGS, "--out", str(out))
     s = flag_sweep(a1)
-    assert s.case_count == 80
+    assert s.case_count == 200
     assert trackride.sweep(s).csv() == out.read_text()
     run_cli(cli, "sweep", *SWEEP_FLAGS, "--shard", "3/4", "--out", str(tmp_path / "shard.csv"))
     assert trackride.sweep(s, shard=(3, 4)).csv() == (tmp_path / "shard.csv").read_text()

@@ -36,14 +36,14 @@ def test_a_200_case_sweep_on_two_workers_is_the_cli_file(cluster, cli, tmp_path)
 
 
 def test_a_vehicle_sweep_on_the_cluster_is_the_cli_sweep_file(cluster, cli, a1, tmp_path):
-    """`trackride.dask.sweep(client, vehicle, **options)` against `trackride sweep --out`."""
+    """`trackride.dask.sweep(client, sweep)` of 200 cases against `trackride sweep --out`."""
     from test_cli_equal import SWEEP_FLAGS, flag_sweep
     _, client = cluster
     out = tmp_path / "cli.csv"
     subprocess.run([cli, "sweep", *SWEEP_FLAGS, "--out", str(out)], check=True, capture_output=True, timeout=600)
     s = flag_sweep(a1)
-    result = trackride.dask.sweep(client, s, partitions=7)
-    assert result.csv() == out.read_text()
+    result = trackride.dask.sweep(client, s, partitions=17)
+    assert len(result.records) == 200 and result.csv() == out.read_text()
 
 
 def test_a_killed_worker_loses_and_duplicates_no_case(cluster):
