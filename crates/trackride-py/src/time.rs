@@ -65,7 +65,7 @@ impl<T: serde::Serialize> serde::Serialize for Ordered<'_, T> {
     duration = None, integrator = "adaptive", dt = 1e-4, rtol = 1e-6, atol = 1e-9, output_interval = 1e-3,
     channels = Vec::new(), dampers = "piecewise", friction = "regularized", friction_band = 0.01, contact = None,
     no_bump_stops = false, no_track_segments = false, linear = false, max_seconds = None, force = false,
-    linkage_reading = "physical"))]
+    contact_model = "point", linkage_reading = "physical"))]
 #[allow(clippy::too_many_arguments)]
 pub fn transient(
     py: Python<'_>,
@@ -92,10 +92,12 @@ pub fn transient(
     linear: bool,
     max_seconds: Option<f64>,
     force: bool,
+    contact_model: &str,
     linkage_reading: &str,
 ) -> PyResult<PyObject> {
     let target = Target::build(py, vehicle.get(), model, linkage_reading, None)?;
     let terrain = terrain(py, obstacle, height, length, profile)?;
+    let contact_model = contact_model.parse().map_err(|e| errors::argument(py, "contact_model", e))?;
     let laws = Laws { dampers, friction, friction_band, contact, no_bump_stops, no_track_segments, linear }
         .read(py, Contact::Unilateral)?;
     let method = match integrator {
@@ -113,6 +115,7 @@ pub fn transient(
         limits: Limits { max_wall_s: max_seconds, ..Limits::default() },
         channels,
         max_samples: if force { MAX_SAMPLES } else { DEFAULT_MAX_SAMPLES },
+        contact_model,
     };
     let interrupt = Interrupt::default();
     let report = py.allow_threads(|| request.run(&target.model, &mut |_| interrupt.check()));

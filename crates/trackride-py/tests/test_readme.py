@@ -19,3 +19,13 @@ def test_the_examples_are_the_ones_the_readme_names():
     readme = (ROOT / "README.md").read_text()
     for example in ("examples/python/quickstart.py", "examples/python/dask_sweep.py"):
         assert example in readme and (ROOT / example).exists()
+
+
+def test_the_readme_contact_table_is_what_the_example_prints(capsys):
+    import runpy
+    readme = (ROOT / "README.md").read_text()
+    runpy.run_path(str(ROOT / "examples" / "python" / "contact_models.py"), run_name="__main__")
+    printed = [line for line in capsys.readouterr().out.splitlines() if line.startswith("| ")]
+    section = readme.split("#### Wheel-terrain contact", 1)[1].split("\n#", 1)[0]
+    shown = [line for line in section.splitlines() if line.startswith("| ") and not line.startswith("|---")]
+    assert printed == shown

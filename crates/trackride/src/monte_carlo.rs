@@ -236,7 +236,7 @@ pub fn time_domain_power_monitored(
     let front = points.iter().copied().fold(f64::NEG_INFINITY, f64::max);
     let rear = points.iter().copied().fold(f64::INFINITY, f64::min);
     // Start with the foremost point at the profile's start; stop before the rearmost leaves it.
-    let excitation = Excitation::Path { terrain, speed_m_per_s: speed, start_m: -front };
+    let excitation = Excitation::Path { terrain, speed_m_per_s: speed, start_m: -front, wheel_radii_m: Vec::new() };
     let duration_s = (options.length_m - (front - rear)) / speed;
     let laws = ForceLaws {
         dampers: if random.elements.piecewise_dampers { DamperLaw::Piecewise } else { DamperLaw::Linear },
@@ -257,6 +257,8 @@ pub fn time_domain_power_monitored(
         laws,
         record: Record::Accelerations,
         limits: options.limits,
+        // The frequency domain reads the terrain at points: so does its time-domain check.
+        contact_model: crate::terrain::contact::ContactModel::Point,
     };
     let model = &with_frictions(model, &random.elements);
     let initial = vec![0.0; 2 * model.dof()];

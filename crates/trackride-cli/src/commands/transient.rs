@@ -8,6 +8,7 @@ use serde::Serialize;
 use std::path::PathBuf;
 use trackride::model::forces::Contact;
 use trackride::speed::Speed;
+use trackride::terrain::contact::ContactModel;
 use trackride::terrain::{Profile, Terrain};
 use trackride::transient::integrate::{Limits, Method, Stats};
 use trackride::transient::request::{
@@ -91,6 +92,11 @@ pub struct Args {
     /// Nonlinearities.
     #[command(flatten)]
     pub laws: LawArgs,
+    /// How the road wheels read the terrain: `point` (under the wheel's centre, the thesis's)
+    /// or `envelope` (a rigid wheel of `wheel_diameter_m` rolling on the profile, see README
+    /// "Wheel-terrain contact").
+    #[arg(long, default_value = "point")]
+    pub contact_model: ContactModel,
     /// Directory for `transient.csv` and `summary.json`.
     #[arg(long)]
     pub out: PathBuf,
@@ -231,6 +237,7 @@ pub fn run(args: &Args) -> CliResult {
         limits: Limits { max_wall_s: args.max_seconds, ..Limits::default() },
         channels: args.channels.clone(),
         max_samples: if args.force { MAX_SAMPLES } else { DEFAULT_MAX_SAMPLES },
+        contact_model: args.contact_model,
     };
     // A bar on a terminal, periodic lines otherwise (see `RunProgress`).
     let mut shown = RunProgress::new("transient");
@@ -285,6 +292,7 @@ fn run_info(args: &Args, vehicle: &str, options: &TransientOptions) -> RunInfo {
         .with("excitation", excitation)
         .with("speed", format!("{} km/h", args.speed_kmh))
         .with("treatment", options.laws)
+        .with("wheel contact", options.contact_model)
         .with("integrator", integrator)
         .with("duration", format!("{} s, sampled every {} s", sig(options.duration_s, 4), options.output_interval_s))
 }

@@ -100,19 +100,22 @@ def transient(
     output_interval: float = 1e-3, channels: Sequence[str] = (), dampers: str = "piecewise",
     friction: str = "regularized", friction_band: float = 0.01, contact: Optional[str] = None,
     no_bump_stops: bool = False, no_track_segments: bool = False, linear: bool = False,
-    max_seconds: Optional[float] = None, force: bool = False, linkage_reading: str = "physical",
+    max_seconds: Optional[float] = None, force: bool = False, contact_model: str = "point",
+    linkage_reading: str = "physical",
 ) -> Transient:
     """A nonlinear run at ``speed_kmh`` over an ``obstacle`` (``"semicircle"`` of ``height`` m,
     ``"block"`` of ``height`` and ``length`` m) or a ``profile`` CSV (distance_m,height_m),
     from rest: the record (every ``output_interval`` s), the channels' peaks and rms, the
-    driver's-seat evaluation. Default contact: unilateral (a wheel may lift off)."""
+    driver's-seat evaluation. Default contact: unilateral (a wheel may lift off); the wheels
+    read the terrain at a point under their centre, or as rigid discs of their diameter
+    rolling on it (``contact_model="envelope"``)."""
     return Transient._from(_native.transient(
         vehicle, model=model, speed_kmh=speed_kmh, obstacle=obstacle, height=height, length=length,
         profile=profile, duration=duration, integrator=integrator, dt=dt, rtol=rtol, atol=atol,
         output_interval=output_interval, channels=list(channels), dampers=dampers, friction=friction,
         friction_band=friction_band, contact=contact, no_bump_stops=no_bump_stops,
         no_track_segments=no_track_segments, linear=linear, max_seconds=max_seconds, force=force,
-        linkage_reading=linkage_reading))
+        contact_model=contact_model, linkage_reading=linkage_reading))
 
 
 def harmonic(

@@ -82,7 +82,7 @@ def transient(vehicle: Vehicle, *, model: str, speed_kmh: float, obstacle: Optio
               output_interval: float = 1e-3, channels: Sequence[str] = ..., dampers: str = "piecewise",
               friction: str = "regularized", friction_band: float = 0.01, contact: Optional[str] = None,
               no_bump_stops: bool = False, no_track_segments: bool = False, linear: bool = False,
-              max_seconds: Optional[float] = None, force: bool = False,
+              max_seconds: Optional[float] = None, force: bool = False, contact_model: str = "point",
               linkage_reading: str = "physical") -> Dict[str, Any]: ...
 def harmonic(vehicle: Vehicle, *, model: str, amplitude: float = 0.01, freqs: Grid = "0.5:20:0.5",
              outputs: Optional[Outputs] = None, tolerance: float = 1e-4, max_duration: float = 60.0,

@@ -2,6 +2,7 @@
 //! measured or designed profiles. Heights are in metres, positive **up**, as functions of the
 //! distance s along the path (m); the ground is flat (height 0) away from an obstacle.
 
+pub mod contact;
 mod profile;
 
 pub use profile::{Profile, ProfileError};

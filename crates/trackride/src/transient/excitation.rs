@@ -3,6 +3,7 @@
 //! simultaneous harmonic input at all wheels (the thesis's Fig 4.18 validation runs).
 
 use crate::terrain::Terrain;
+use crate::terrain::contact::{envelope_breakpoints, envelope_height};
 use serde::Serialize;
 
 /// What drives the road wheels.
@@ -17,6 +18,10 @@ pub enum Excitation {
         speed_m_per_s: f64,
         /// Path position of the hull c.g. at t = 0, m.
         start_m: f64,
+        /// Radius of each road wheel (the first contact points) for the envelope contact
+        /// ([`crate::terrain::contact`]), m; empty: point contact for every point.
+        #[serde(skip_serializing_if = "Vec::is_empty")]
+        wheel_radii_m: Vec<f64>,
     },
     /// h = A sin(2π f t) under every road wheel, in phase; the free track segments stay clear.
     Harmonic {
@@ -34,17 +39,31 @@ impl Excitation {
     pub fn drive(terrain: Terrain, speed_m_per_s: f64, contact_points: &[f64], lead_in_m: f64) -> Self {
         let front = contact_points.iter().copied().fold(f64::NEG_INFINITY, f64::max);
         let start_m = terrain.start() - lead_in_m - front;
-        Excitation::Path { terrain, speed_m_per_s, start_m }
+        Excitation::Path { terrain, speed_m_per_s, start_m, wheel_radii_m: Vec::new() }
+    }
+
+    /// The excitation with the road wheels (the first contact points) reading the terrain as
+    /// rigid wheels of radii `radii_m` (m) rolling on it (a harmonic input is unchanged).
+    pub fn with_wheel_radii(self, radii_m: Vec<f64>) -> Self {
+        match self {
+            Excitation::Path { terrain, speed_m_per_s, start_m, .. } => {
+                Excitation::Path { terrain, speed_m_per_s, start_m, wheel_radii_m: radii_m }
+            }
+            harmonic => harmonic,
+        }
     }
 
     /// Terrain heights (m, up positive) under each contact point at time t. Wheels are the
     /// first `wheels` points; for the harmonic input the remaining (track-segment) points see 0.
     pub fn heights(&self, t: f64, contact_points: &[f64], wheels: usize, out: &mut [f64]) {
         match self {
-            Excitation::Path { terrain, speed_m_per_s, start_m } => {
+            Excitation::Path { terrain, speed_m_per_s, start_m, wheel_radii_m } => {
                 let s = start_m + speed_m_per_s * t;
-                for (h, a) in out.iter_mut().zip(contact_points) {
-                    *h = terrain.height(s + a);
+                for (k, (h, a)) in out.iter_mut().zip(contact_points).enumerate() {
+                    *h = match wheel_radii_m.get(k) {
+                        Some(&r) => envelope_height(terrain, r, s + a),
+                        None => terrain.height(s + a),
+                    };
                 }
             }
             Excitation::Harmonic { amplitude_m, frequency_hz } => {
@@ -59,11 +78,15 @@ impl Excitation {
     /// Times in (0, t_end) when a contact point passes a terrain breakpoint (obstacle edges,
     /// profile vertices), sorted.
     pub fn time_stops(&self, contact_points: &[f64], t_end: f64) -> Vec<f64> {
-        let Excitation::Path { terrain, speed_m_per_s, start_m } = self else { return Vec::new() };
-        let mut stops: Vec<f64> = terrain
-            .breakpoints()
+        let Excitation::Path { terrain, speed_m_per_s, start_m, wheel_radii_m } = self else { return Vec::new() };
+        let (point, by_radius) = (terrain.breakpoints(), |r: f64| envelope_breakpoints(terrain, r));
+        let mut stops: Vec<f64> = contact_points
             .iter()
-            .flat_map(|b| contact_points.iter().map(move |a| (b - a - start_m) / speed_m_per_s))
+            .enumerate()
+            .flat_map(|(k, a)| {
+                let breakpoints = wheel_radii_m.get(k).map_or_else(|| point.clone(), |&r| by_radius(r));
+                breakpoints.into_iter().map(move |b| (b - a - start_m) / speed_m_per_s)
+            })
             .filter(|&t| t > 0.0 && t < t_end)
             .collect();
         stops.sort_by(f64::total_cmp);

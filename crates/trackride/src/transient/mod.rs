@@ -18,6 +18,7 @@ use crate::model::element::ElementKind;
 use crate::model::forces::{ElementForces, ForceLaws, NonlinearModel};
 use crate::numeric::linalg;
 use crate::speed::Speed;
+use crate::terrain::contact::ContactModel;
 use excitation::Excitation;
 use integrate::{Halt, Limits, Method, Monitor, OdeSystem, Schedule, Stats};
 use serde::Serialize;
@@ -44,6 +45,8 @@ pub struct TransientOptions {
     /// Caps on the integration's work and time (see [`Limits`]; the defaults never stop a
     /// run that can finish).
     pub limits: Limits,
+    /// How the road wheels read the terrain (point contact by default, as the thesis).
+    pub contact_model: ContactModel,
 }
 
 /// Which channels a simulation records.
@@ -66,6 +69,7 @@ impl Default for TransientOptions {
             laws: ForceLaws::default(),
             record: Record::All,
             limits: Limits::default(),
+            contact_model: ContactModel::Point,
         }
     }
 }
@@ -399,6 +403,25 @@ pub fn simulate_monitored(
     run(model, excitation, options, initial, &mut |_| {}, monitor)
 }
 
+/// The road wheels' radii (m, front to rear) for the envelope contact: half of each
+/// station's `wheel_diameter_m`, which it needs.
+fn wheel_radii(model: &RideModel) -> Result<Vec<f64>, TransientError> {
+    let stations = &model.vehicle().stations;
+    stations
+        .iter()
+        .enumerate()
+        .map(|(k, s)| {
+            s.wheel_diameter_m.map(|d| 0.5 * d).ok_or_else(|| TransientError::Invalid {
+                option: "contact model",
+                reason: format!(
+                    "the envelope contact needs each road wheel's diameter: stations[{}].wheel_diameter_m is not given",
+                    k + 1
+                ),
+            })
+        })
+        .collect()
+}
+
 fn run(
     model: &RideModel,
     excitation: &Excitation,
@@ -408,6 +431,14 @@ fn run(
     monitor: &mut Monitor,
 ) -> Result<TransientResult, TransientError> {
     check_options(excitation, options)?;
+    let enveloped;
+    let excitation = match options.contact_model {
+        ContactModel::Point => excitation,
+        ContactModel::Envelope => {
+            enveloped = excitation.clone().with_wheel_radii(wheel_radii(model)?);
+            &enveloped
+        }
+    };
     if initial.len() != 2 * model.dof() || initial.iter().any(|v| !v.is_finite()) {
         return Err(TransientError::Invalid {
             option: "initial state",

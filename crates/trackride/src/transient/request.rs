@@ -39,6 +39,7 @@ use crate::ride::criteria::{SinusoidalComfort, sinusoidal_comfort};
 use crate::ride::record::{SeatEvaluation, evaluate_seat};
 use crate::speed::{Speed, SpeedError};
 use crate::terrain::Terrain;
+use crate::terrain::contact::ContactModel;
 use serde::Serialize;
 
 /// Most samples per channel a [`TransientRequest`] records unless it raises
@@ -73,6 +74,8 @@ pub struct TransientRequest {
     /// Most samples per channel (at most [`MAX_SAMPLES`]); a longer record is refused before
     /// the run ([`TransientRequestError::RecordTooLong`]).
     pub max_samples: f64,
+    /// How the road wheels read the terrain.
+    pub contact_model: ContactModel,
 }
 
 impl Default for TransientRequest {
@@ -90,6 +93,7 @@ impl Default for TransientRequest {
             limits: options.limits,
             channels: Vec::new(),
             max_samples: DEFAULT_MAX_SAMPLES,
+            contact_model: ContactModel::Point,
         }
     }
 }
@@ -232,6 +236,7 @@ impl TransientRequest {
             laws: self.laws,
             limits: self.limits,
             record: Record::All,
+            contact_model: self.contact_model,
         };
         let known = channel_names(model, options.record);
         if let Some(name) = self.channels.iter().find(|n| !known.contains(n)) {
