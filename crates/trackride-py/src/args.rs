@@ -59,6 +59,24 @@ impl GridArg {
     }
 }
 
+/// A speed argument (km/h) within the range every analysis takes, or the error naming it.
+pub fn speed(py: Python<'_>, argument: &str, kmh: f64) -> PyResult<trackride::Speed> {
+    let speed = trackride::Speed::from_kmh(kmh);
+    speed.checked().map_err(|e| errors::bad_input(py, argument, format!("{argument}: a speed {}", e.reason())))?;
+    Ok(speed)
+}
+
+/// Absorbed-power bands (bin centres, Hz) as the CLI's `--band LO:HI` takes them: finite,
+/// 0 < LO < HI.
+pub fn bands(py: Python<'_>, argument: &str, bands: &[(f64, f64)]) -> PyResult<()> {
+    match bands.iter().find(|(lo, hi)| !(lo.is_finite() && hi.is_finite() && *lo > 0.0 && hi > lo)) {
+        Some((lo, hi)) => {
+            Err(errors::bad_input(py, argument, format!("{argument}: a band needs 0 < LO < HI, got {lo}:{hi} Hz")))
+        }
+        None => Ok(()),
+    }
+}
+
 /// The model kind of `model` (`"I"`..`"IV"` or `"1"`..`"4"`).
 pub fn model_kind(py: Python<'_>, model: &str) -> PyResult<ModelKind> {
     model.parse::<ModelKind>().map_err(|e| errors::argument(py, "model", e))

@@ -11,7 +11,6 @@ use trackride::frequency::request::{
     DEFAULT_MAX_FREQUENCIES, FrequencyGrid, FrequencyRequest, FrequencyResponse, MAX_FREQUENCIES, Treatment,
     finite_linear_model,
 };
-use trackride::speed::Speed;
 use trackride::transient::request::{DEFAULT_MAX_CHECK_FREQUENCIES, LinearizationCheck};
 use trackride_report::records::ModeRecord;
 
@@ -113,7 +112,7 @@ fn frequency_options(
         (Some(g), None) => FrequencyGrid::Frequencies(g.read(py, "grid")?),
         (None, Some(LogGridArg::Values(start_hz, stop_hz, count))) => FrequencyGrid::Log { start_hz, stop_hz, count },
         (None, Some(LogGridArg::Text(t))) => {
-            let parts: Vec<f64> = t.split(':').filter_map(|p| p.trim().parse().ok()).collect();
+            let parts: Vec<f64> = t.split(':').map(|p| p.trim().parse().unwrap_or(f64::NAN)).collect();
             match parts[..] {
                 [start_hz, stop_hz, count] if count.fract() == 0.0 && (2.0..=1e6).contains(&count) => {
                     FrequencyGrid::Log { start_hz, stop_hz, count: count as usize }
@@ -157,7 +156,7 @@ fn frequency_options(
         outputs: outputs(py, &texts(py, "outputs", outputs_arg)?)?,
         grid,
         input: input.parse().map_err(|e| errors::argument(py, "input", trackride::Error::Input(e)))?,
-        speed: speed_kmh.map(Speed::from_kmh),
+        speed: speed_kmh.map(|v| crate::args::speed(py, "speed_kmh", v)).transpose()?,
         treatment,
         max_frequencies: if force { MAX_FREQUENCIES } else { DEFAULT_MAX_FREQUENCIES },
     };

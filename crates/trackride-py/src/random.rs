@@ -81,6 +81,7 @@ pub fn ride(
     linkage_reading: &str,
 ) -> PyResult<PyObject> {
     let reading = reading(py, linearization, amplitude_m)?;
+    crate::args::bands(py, "bands", &bands)?;
     let speeds = match speeds {
         Some(g) => g.read(py, "speeds")?,
         None => vec![speed_kmh],
@@ -184,6 +185,10 @@ pub fn ride_limit(
     if speeds.is_empty() {
         return Err(errors::bad_input(py, "speeds", "speeds: give at least one speed"));
     }
+    for v in &speeds {
+        crate::args::speed(py, "speeds", *v)?;
+    }
+    crate::args::bands(py, "band", &[band])?;
     let checked: Vec<Speed> = speeds.iter().map(|v| Speed::from_kmh(*v)).collect();
     let coverage = check_coverage(&spectrum, &checked, &options).map_err(|e| errors::argument(py, "speeds", e))?;
     warn_coverage(py, &name, coverage)?;
@@ -235,8 +240,9 @@ pub fn monte_carlo(
 ) -> PyResult<PyObject> {
     let target = Target::build(py, vehicle.get(), model, linkage_reading, None)?;
     let (spectrum, name) = terrain.load(py, 1.0)?;
-    if !(speed_kmh.is_finite() && speed_kmh > 0.0 && length.is_finite() && length > 50.0) {
-        return Err(errors::bad_input(py, "length", "speed_kmh must be positive and length more than 50 m"));
+    crate::args::speed(py, "speed_kmh", speed_kmh)?;
+    if !(length.is_finite() && length > 50.0) {
+        return Err(errors::bad_input(py, "length", format!("length must be more than 50 m, got {length} m")));
     }
     if let Some(s) = max_seconds.filter(|s| !(s.is_finite() && *s > 0.0)) {
         return Err(errors::bad_input(py, "max_seconds", format!("max_seconds must be positive, got {s} s")));

@@ -56,8 +56,15 @@ struct SweepOptions {
 }
 
 impl PySweep {
-    /// The sweep of `trackride sweep` on `vehicle` (its overrides the `--set`s) with `o`.
-    fn from_options(py: Python<'_>, vehicle: &Bound<'_, PyVehicle>, o: SweepOptions) -> PyResult<PySweep> {
+    /// The sweep of `trackride sweep` on `vehicle` (its overrides the `--set`s) with `o`; its
+    /// size checked against the caps on the machine that defines it (`check_size`), not where
+    /// it is rebuilt.
+    fn from_options(
+        py: Python<'_>,
+        vehicle: &Bound<'_, PyVehicle>,
+        o: SweepOptions,
+        check_size: bool,
+    ) -> PyResult<PySweep> {
         let v = vehicle.get();
         let library = |e: trackride::Error| errors::library(py, e);
         let kind = crate::args::model_kind(py, &o.model)?;
@@ -70,6 +77,7 @@ impl PySweep {
         if let Some(x) = o.speeds.iter().find(|x| !(x.is_finite() && **x > 0.0)) {
             return Err(errors::bad_input(py, "speeds", format!("speeds must be positive, got {x} km/h")));
         }
+        crate::args::bands(py, "bands", &o.bands)?;
         let step_hz = trackride::random_response::RandomOptions::default().step_hz;
         trackride::ride::request::check_max_hz(o.max_hz).map_err(|e| errors::argument(py, "max_hz", e))?;
         trackride::ride::request::check_bands(&o.bands, step_hz, o.max_hz)
@@ -109,7 +117,9 @@ impl PySweep {
             random,
             peaks,
         };
-        sweep.check_size(1, rayon::current_num_threads(), o.force).map_err(|e| library(e.into()))?;
+        if check_size {
+            sweep.check_size(1, rayon::current_num_threads(), o.force).map_err(|e| library(e.into()))?;
+        }
         let mut warnings = sweep.validate().map_err(|e| library(e.into()))?;
         warnings.extend(sweep.check_fields_read().map_err(library)?);
         crate::args::warn(py, "", warnings)?;
@@ -123,10 +133,13 @@ impl PySweep {
         Ok(PySweep { sweep, recipe, spec, run_line, cases })
     }
 
-    fn build(py: Python<'_>, text: &str, file: &str, dir: &str) -> PyResult<PySweep> {
+    fn build(py: Python<'_>, text: &str, file: &str, dir: &str, check_size: bool) -> PyResult<PySweep> {
         let library = |e: trackride::Error| errors::library(py, e);
         let study = StudyFile::from_toml_str(text, file).map_err(|e| library(e.into()))?.relative_to(Path::new(dir));
         let sweep = study.sweep().map_err(library)?;
+        if check_size {
+            sweep.check_size(1, rayon::current_num_threads(), false).map_err(|e| library(e.into()))?;
+        }
         let mut warnings = sweep.validate().map_err(|e| library(e.into()))?;
         warnings.extend(sweep.check_fields_read().map_err(library)?);
         crate::args::warn(py, "", warnings)?;
@@ -136,6 +149,22 @@ impl PySweep {
         let cases = sweep.cases();
         let recipe = Recipe::Study { text: text.into(), file: file.into(), dir: dir.into() };
         Ok(PySweep { sweep, recipe, spec, run_line, cases })
+    }
+
+    /// The sweep, refused when its fingerprint is not `spec`: rebuilt where a vehicle or
+    /// terrain file differs from the one it was defined with, or by another trackride.
+    fn same_as(self, py: Python<'_>, spec: &str) -> PyResult<PySweep> {
+        if self.spec == spec {
+            return Ok(self);
+        }
+        Err(errors::bad_input(
+            py,
+            "sweep",
+            format!(
+                "the sweep rebuilt here is not the one sent (fingerprint {} instead of {spec}): a vehicle or terrain file differs here, or trackride {VERSION} is another version",
+                self.spec
+            ),
+        ))
     }
 
     /// The CSV result of shard `shard` (index, count) from the case records: every case of the
@@ -247,8 +276,16 @@ impl PySweep {
         let mut records = Vec::with_capacity(indices.len());
         for part in indices.chunks(group) {
             py.check_signals()?;
-            let results = py.allow_threads(|| self.sweep.run_cases(part));
-            for r in results.map_err(|e| errors::library(py, e.into()))? {
+            let cases: Vec<Case> = part
+                .iter()
+                .map(|&i| {
+                    self.cases.get(i).cloned().ok_or_else(|| {
+                        let e = trackride::study::StudyError::NoSuchCase { index: i, cases: self.cases.len() };
+                        errors::argument(py, "indices", e)
+                    })
+                })
+                .collect::<PyResult<_>>()?;
+            for r in py.allow_threads(|| self.sweep.run_given(cases)) {
                 records.push(match r.outcome {
                     Ok(values) => Record(r.case.index, Some(values), None),
                     Err(e) => Record(r.case.index, None, Some(e.to_string())),
@@ -291,26 +328,29 @@ impl PySweep {
         let py = slf.py();
         match &slf.get().recipe {
             Recipe::Study { text, file, dir } => {
-                Ok((slf.getattr("_restore")?, PyTuple::new(py, [text.as_str(), file.as_str(), dir.as_str()])?))
+                let args = [text.as_str(), file.as_str(), dir.as_str(), slf.get().spec.as_str()];
+                Ok((slf.getattr("_restore")?, PyTuple::new(py, args)?))
             }
             Recipe::Options { vehicle, options } => {
-                let args = (vehicle.clone_ref(py), options.as_str()).into_pyobject(py)?;
+                let args = (vehicle.clone_ref(py), options.as_str(), slf.get().spec.as_str()).into_pyobject(py)?;
                 Ok((slf.getattr("_restore_options")?, args))
             }
         }
     }
 
-    /// Rebuilds a pickled sweep of `trackride sweep` options.
+    /// Rebuilds a pickled sweep of `trackride sweep` options, refused unless it is the sweep
+    /// that was pickled (fingerprint `spec`).
     #[staticmethod]
-    fn _restore_options(py: Python<'_>, vehicle: &Bound<'_, PyVehicle>, options: &str) -> PyResult<Self> {
+    fn _restore_options(py: Python<'_>, vehicle: &Bound<'_, PyVehicle>, options: &str, spec: &str) -> PyResult<Self> {
         let o: SweepOptions = serde_json::from_str(options).map_err(|e| errors::failed(py, e.to_string()))?;
-        PySweep::from_options(py, vehicle, o)
+        PySweep::from_options(py, vehicle, o, false)?.same_as(py, spec)
     }
 
-    /// Rebuilds a pickled sweep (its vehicle and terrain files must be readable where it is).
+    /// Rebuilds a pickled sweep (its vehicle and terrain files must be readable where it is),
+    /// refused unless it is the sweep that was pickled (fingerprint `spec`).
     #[staticmethod]
-    fn _restore(py: Python<'_>, text: &str, file: &str, dir: &str) -> PyResult<Self> {
-        PySweep::build(py, text, file, dir)
+    fn _restore(py: Python<'_>, text: &str, file: &str, dir: &str, spec: &str) -> PyResult<Self> {
+        PySweep::build(py, text, file, dir, false)?.same_as(py, spec)
     }
 
     fn __repr__(&self) -> String {
@@ -367,7 +407,7 @@ pub fn sweep_from_options(
         peaks: peaks.into(),
         force,
     };
-    PySweep::from_options(py, vehicle, options)
+    PySweep::from_options(py, vehicle, options, true)
 }
 
 /// The sweep of a study file (`trackride sweep-study FILE`): a relative vehicle path is taken
@@ -378,7 +418,7 @@ pub fn study_from_file(py: Python<'_>, path: PathBuf) -> PyResult<PySweep> {
     let text = trackride::io::read_capped_text(&path, trackride::io::STUDY_TOML_CAP_BYTES, "a study file")
         .map_err(|e| errors::argument(py, "path", e))?;
     let dir = path.parent().map(|d| d.display().to_string()).unwrap_or_default();
-    PySweep::build(py, &text, &file, &dir)
+    PySweep::build(py, &text, &file, &dir, true)
 }
 
 /// The sweep of a study file's text, named `name`; a relative vehicle path is taken relative to
@@ -386,5 +426,5 @@ pub fn study_from_file(py: Python<'_>, path: PathBuf) -> PyResult<PySweep> {
 #[pyfunction]
 #[pyo3(signature = (text, name = "<string>", directory = ""))]
 pub fn study_from_text(py: Python<'_>, text: &str, name: &str, directory: &str) -> PyResult<PySweep> {
-    PySweep::build(py, text, name, directory)
+    PySweep::build(py, text, name, directory, true)
 }

@@ -93,8 +93,16 @@ fn value_text(value: &Bound<'_, PyAny>) -> PyResult<String> {
     if value.downcast::<PyBool>().is_ok() {
         return Ok(if value.extract::<bool>()? { "true" } else { "false" }.into());
     }
-    if value.downcast::<PyInt>().is_ok() || value.downcast::<PyFloat>().is_ok() {
-        return Ok(value.repr()?.to_string());
+    // Python's and numpy's numbers by value (numpy's repr is `np.float64(9000.0)`): the
+    // shortest text that reads back as the same number.
+    if value.downcast::<PyInt>().is_ok() {
+        return Ok(value.extract::<i128>()?.to_string());
+    }
+    if value.downcast::<PyFloat>().is_ok() {
+        return Ok(format!("{:?}", value.extract::<f64>()?));
+    }
+    if value.hasattr("__index__")? {
+        return Ok(value.call_method0("__index__")?.extract::<i128>()?.to_string());
     }
     if let Ok(s) = value.downcast::<PyString>() {
         return Ok(s.to_string());
@@ -103,8 +111,8 @@ fn value_text(value: &Bound<'_, PyAny>) -> PyResult<String> {
         let items: Vec<String> = value.try_iter()?.map(|item| value_text(&item?)).collect::<PyResult<_>>()?;
         return Ok(format!("[{}]", items.join(", ")));
     }
-    // numpy scalars and other numbers.
-    Ok(value.call_method0("__float__")?.repr()?.to_string())
+    // Other numbers (numpy's float32, Decimal, ...).
+    Ok(format!("{:?}", value.call_method0("__float__")?.extract::<f64>()?))
 }
 
 /// The overrides of a mapping {field: value} or a sequence of `"FIELD=VALUE"` texts.

@@ -84,6 +84,16 @@ def test_an_override_the_model_never_reads(a1):
     (lambda v: trackride.transient(v, model="IV", speed_kmh=10, obstacle="semicircle", height=0.1,
                                    dampers="magic"), "dampers"),
     (lambda v: trackride.ride_limit(v, model="IV", terrain="pasture", speeds=[]), "speeds"),
+    (lambda v: trackride.ride_limit(v, model="IV", terrain="pasture", speeds=[5, 2000]), "speeds"),
+    (lambda v: trackride.frf(v, model="IV", log_grid="a:1:100:50"), "log_grid"),
+    (lambda v: trackride.frf(v, model="IV", log_grid="1:100:50:"), "log_grid"),
+    (lambda v: trackride.frf(v, model="IV", input="moving", speed_kmh=5000), "speed_kmh"),
+    (lambda v: trackride.ride(v, model="IV", terrain="pasture", bands=[(5, 5)]), "bands"),
+    (lambda v: trackride.ride(v, model="IV", terrain="pasture", bands=[(float("nan"), 5)]), "bands"),
+    (lambda v: trackride.monte_carlo(v, model="I", terrain="pasture", speed_kmh=0), "speed_kmh"),
+    (lambda v: trackride.transient(v, model="IV", speed_kmh=10, obstacle="semicircle", height=0.1,
+                                   contact_model="sticky"), "contact_model"),
+    (lambda v: trackride.define_sweep(v, model="IV", vary=["hull.mass_kg=8000:9000:2"], bands=[(8, 4)]), "bands"),
 ])
 def test_bad_arguments_name_their_argument(a1, call, field):
     e = raises(trackride.InputError, lambda: call(a1), field=field)
@@ -145,3 +155,26 @@ def test_errors_pickle_with_their_attributes():
     except trackride.InputError as e:
         again = pickle.loads(pickle.dumps(e))
         assert (type(again), str(again), again.field, again.line) == (type(e), str(e), e.field, e.line)
+
+
+def test_a_sweep_rebuilt_from_a_changed_file_is_refused(a1, tmp_path):
+    import pickle
+    vehicle_file = tmp_path / "v.toml"
+    vehicle_file.write_text(a1.to_toml())
+    study = tmp_path / "s.toml"
+    study.write_text((DATA / "sweep_200.toml").read_text().replace('vehicle = "m113a1"', 'vehicle = "v.toml"'))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        s = trackride.study(study)
+        sent = pickle.dumps(s)
+        assert pickle.loads(sent).spec == s.spec  # the same files: the same sweep
+        vehicle_file.write_text(a1.with_overrides({"hull.pitch_inertia_kg_m2": 17000.0}).to_toml())
+        e = raises(trackride.InputError, lambda: pickle.loads(sent), field="sweep")
+    assert "not the one sent" in str(e)
+
+
+def test_numpy_numbers_are_override_values(a1):
+    import numpy as np
+    v = a1.with_overrides({"hull.mass_kg": np.float64(9000.0), "shock_absorbers[1].stations": np.array([1, 2, 5]).tolist()})
+    assert v.to_dict()["hull"]["mass_kg"] == 9000.0
+    assert a1.with_overrides({"hull.mass_kg": np.int64(9000)}) == v.with_overrides({"shock_absorbers[1].stations": [1, 5]})

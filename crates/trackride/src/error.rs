@@ -105,7 +105,6 @@ impl Error {
     /// or stalled, a non-finite result, a result that cannot be encoded (exit 1). A value so
     /// large that a matrix or a response leaves the floating-point range is bad input.
     pub fn is_bad_input(&self) -> bool {
-        use crate::frequency::request::FrequencyRequestError as F;
         use crate::ride::request::RandomRequestError as R;
         use crate::study::StudyError as S;
         use crate::transient::request::{HarmonicRequestError as H, TransientRequestError as T};
@@ -122,11 +121,7 @@ impl Error {
             },
             Error::Study(e) => !matches!(e, S::NotFinite { .. } | S::MissingRecord { .. } | S::Describe { .. }),
             Error::Results(e) => !matches!(e, crate::study::results::ResultsError::Encode { .. }),
-            Error::FrequencyRequest(e) => match e {
-                F::Solve(s) => solve_is_bad_input(s),
-                F::NonFiniteResponse { .. } => false,
-                _ => true,
-            },
+            Error::FrequencyRequest(e) | Error::HarmonicRequest(H::Frequencies(e)) => frequency_is_bad_input(e),
             Error::RandomRequest(e) => match e {
                 R::Random(r) => random_is_bad_input(r),
                 R::Quality(q) => quality_is_bad_input(q),
@@ -139,6 +134,17 @@ impl Error {
             Error::Thesis(_) => false,
             _ => true,
         }
+    }
+}
+
+/// A frequency response that could not be solved or came out non-finite is a failed
+/// computation; a refused option bad input.
+fn frequency_is_bad_input(e: &crate::frequency::request::FrequencyRequestError) -> bool {
+    use crate::frequency::request::FrequencyRequestError as F;
+    match e {
+        F::Solve(s) => solve_is_bad_input(s),
+        F::NonFiniteResponse { .. } => false,
+        _ => true,
     }
 }
 
@@ -188,6 +194,10 @@ mod tests {
         let stalled =
             crate::transient::request::HarmonicRequestError::Transient(TransientError::Diverged { time: 1.0 });
         assert!(!Error::from(stalled).is_bad_input());
+        // The linearized side of a linearization check failing is a failed solve too.
+        let check =
+            crate::transient::request::HarmonicRequestError::Frequencies(FrequencyRequestError::Solve(singular));
+        assert!(!Error::from(check).is_bad_input());
         let nan = crate::study::StudyError::NotFinite { metric: "total_w".into(), value: f64::NAN };
         assert!(!Error::from(nan).is_bad_input());
         assert!(Error::from(ParseError::new("grid", "1:x", "not a grid")).is_bad_input());

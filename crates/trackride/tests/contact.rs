@@ -1,5 +1,7 @@
 //! Wheel-terrain contact: the rigid-wheel envelope against exact geometry, its limit of a
 //! vanishing radius, and its use by the time domain.
+#![cfg(test)]
+#![allow(missing_docs)]
 
 use trackride::model::{ModelKind, RideModel};
 use trackride::speed::Speed;

@@ -491,13 +491,18 @@ impl Sweep {
             .iter()
             .map(|&i| all.get(i).cloned().ok_or(StudyError::NoSuchCase { index: i, cases: all.len() }))
             .collect::<Result<_, _>>()?;
-        Ok(picked
+        Ok(self.run_given(picked))
+    }
+
+    /// Runs `cases` (of [`Sweep::cases`]) in parallel: their results in their order.
+    pub fn run_given(&self, cases: Vec<Case>) -> Vec<CaseResult> {
+        cases
             .into_par_iter()
             .map(|case| {
                 let outcome = self.evaluate(&case);
                 CaseResult { case, outcome }
             })
-            .collect())
+            .collect()
     }
 
     /// Runs the cases of shard `shard` of `shards` (as [`Sweep::run`]) after the first `skip`
