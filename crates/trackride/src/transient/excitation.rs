@@ -59,11 +59,13 @@ impl Excitation {
         match self {
             Excitation::Path { terrain, speed_m_per_s, start_m, wheel_radii_m } => {
                 let s = start_m + speed_m_per_s * t;
-                for (k, (h, a)) in out.iter_mut().zip(contact_points).enumerate() {
-                    *h = match wheel_radii_m.get(k) {
-                        Some(&r) => envelope_height(terrain, r, s + a),
-                        None => terrain.height(s + a),
-                    };
+                // Road wheels by their envelope (when radii are given), the rest at points.
+                let enveloped = wheel_radii_m.len().min(out.len()).min(contact_points.len());
+                for ((h, a), r) in out.iter_mut().zip(contact_points).zip(wheel_radii_m) {
+                    *h = envelope_height(terrain, *r, s + a);
+                }
+                for (h, a) in out[enveloped..].iter_mut().zip(&contact_points[enveloped..]) {
+                    *h = terrain.height(s + a);
                 }
             }
             Excitation::Harmonic { amplitude_m, frequency_hz } => {
