@@ -92,6 +92,15 @@ pub fn outputs(py: Python<'_>, outputs: &[String]) -> PyResult<Vec<OutputKind>> 
     outputs.iter().map(|o| o.parse::<OutputKind>().map_err(|e| errors::argument(py, "outputs", e))).collect()
 }
 
+/// The outputs named by `outputs` (a text or a list of texts), or the thesis's
+/// transmissibility outputs (hull bounce, pitch at the first station) when it is `None`.
+pub fn outputs_or_default(py: Python<'_>, outputs_arg: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<OutputKind>> {
+    match outputs_arg {
+        Some(o) => outputs(py, &texts(py, "outputs", o)?),
+        None => Ok(trackride::frequency::request::TRANSMISSIBILITY_OUTPUTS.to_vec()),
+    }
+}
+
 /// A text or a sequence of texts as a list (`"hull-bounce"` is one output, not its letters).
 pub fn texts(py: Python<'_>, argument: &str, value: &Bound<'_, PyAny>) -> PyResult<Vec<String>> {
     if value.downcast::<PyString>().is_ok() {

@@ -1,7 +1,7 @@
 //! `modes`, `frf`, `peaks`, `validate_linearization`: the linear(ized) models in the
 //! frequency domain (thesis §4.2.2, §4.6).
 
-use crate::args::{DampingArg, GridArg, Target, outputs, texts};
+use crate::args::{DampingArg, GridArg, Target, outputs_or_default};
 use crate::convert::{Arrays, Document, to_python};
 use crate::errors;
 use crate::vehicle::PyVehicle;
@@ -95,16 +95,49 @@ struct FrequencyOptions {
     linearized: bool,
 }
 
+/// The local linearization's options of the arguments `amplitude` (m), `friction_band` (m/s),
+/// `no_friction` and `bump_stops` (as the CLI's flags of those names).
+fn linearization_options(
+    py: Python<'_>,
+    amplitude: f64,
+    friction_band: f64,
+    no_friction: bool,
+    bump_stops: &str,
+) -> PyResult<LinearizationOptions> {
+    let bump_stops = match bump_stops {
+        "off" => BumpStopTreatment::Off,
+        "binary" => BumpStopTreatment::Binary,
+        "describing" => BumpStopTreatment::DescribingFunction,
+        other => {
+            return Err(errors::bad_input(
+                py,
+                "bump_stops",
+                format!("bump_stops `{other}`: use off, binary, describing"),
+            ));
+        }
+    };
+    Ok(LinearizationOptions {
+        amplitude_m: amplitude,
+        friction_band_m_per_s: friction_band,
+        damper_friction: !no_friction,
+        linkage_friction: !no_friction,
+        bump_stops,
+        ..LinearizationOptions::default()
+    })
+}
+
+/// The request of `frf` and `peaks`: the local linearization when `linearization` is given,
+/// the linear model with `damping` otherwise.
 #[allow(clippy::too_many_arguments)]
 fn frequency_options(
     py: Python<'_>,
-    outputs_arg: &Bound<'_, PyAny>,
+    outputs: Vec<trackride::model::OutputKind>,
     input: &str,
     speed_kmh: Option<f64>,
     grid: Option<GridArg>,
     log_grid: Option<LogGridArg>,
     damping: DampingArg,
-    (linearize, amplitude, friction_band, no_friction, bump_stops): (bool, f64, f64, bool, &str),
+    linearization: Option<LinearizationOptions>,
     force: bool,
 ) -> PyResult<FrequencyOptions> {
     let grid = match (grid, log_grid) {
@@ -128,39 +161,20 @@ fn frequency_options(
         }
         (None, None) => FrequencyGrid::Thesis,
     };
-    let bump_stops = match bump_stops {
-        "off" => BumpStopTreatment::Off,
-        "binary" => BumpStopTreatment::Binary,
-        "describing" => BumpStopTreatment::DescribingFunction,
-        other => {
-            return Err(errors::bad_input(
-                py,
-                "bump_stops",
-                format!("bump_stops `{other}`: use off, binary, describing"),
-            ));
-        }
-    };
-    let treatment = if linearize {
-        Treatment::Linearized(LinearizationOptions {
-            amplitude_m: amplitude,
-            friction_band_m_per_s: friction_band,
-            damper_friction: !no_friction,
-            linkage_friction: !no_friction,
-            bump_stops,
-            ..LinearizationOptions::default()
-        })
-    } else {
-        Treatment::Linear(damping.read(py)?)
+    let linearized = linearization.is_some();
+    let treatment = match linearization {
+        Some(options) => Treatment::Linearized(options),
+        None => Treatment::Linear(damping.read(py)?),
     };
     let request = FrequencyRequest {
-        outputs: outputs(py, &texts(py, "outputs", outputs_arg)?)?,
+        outputs,
         grid,
         input: input.parse().map_err(|e| errors::argument(py, "input", trackride::Error::Input(e)))?,
         speed: speed_kmh.map(|v| crate::args::speed(py, "speed_kmh", v)).transpose()?,
         treatment,
         max_frequencies: if force { MAX_FREQUENCIES } else { DEFAULT_MAX_FREQUENCIES },
     };
-    Ok(FrequencyOptions { request, linearized: linearize })
+    Ok(FrequencyOptions { request, linearized })
 }
 
 /// Runs a frequency request on the vehicle's model.
@@ -202,9 +216,10 @@ pub fn frf(
     linkage_reading: &str,
     force: bool,
 ) -> PyResult<PyObject> {
-    let default_outputs = default_outputs(py)?;
-    let outputs = outputs.unwrap_or(&default_outputs);
-    let linearization = (linearize, amplitude, friction_band, no_friction, bump_stops);
+    let outputs = outputs_or_default(py, outputs)?;
+    // Read (and checked) whether used or not, as the CLI's flags are.
+    let linearization = linearization_options(py, amplitude, friction_band, no_friction, bump_stops)?;
+    let linearization = linearize.then_some(linearization);
     let options = frequency_options(py, outputs, input, speed_kmh, grid, log_grid, damping, linearization, force)?;
     let (target, response) = response(py, vehicle.get(), model, linkage_reading, &options)?;
     Ok(Document::new(py)
@@ -240,9 +255,10 @@ pub fn peaks(
     linkage_reading: &str,
     force: bool,
 ) -> PyResult<PyObject> {
-    let default_outputs = default_outputs(py)?;
-    let outputs = outputs.unwrap_or(&default_outputs);
-    let linearization = (linearize, amplitude, friction_band, no_friction, bump_stops);
+    let outputs = outputs_or_default(py, outputs)?;
+    // Read (and checked) whether used or not, as the CLI's flags are.
+    let linearization = linearization_options(py, amplitude, friction_band, no_friction, bump_stops)?;
+    let linearization = linearize.then_some(linearization);
     let options = frequency_options(py, outputs, input, speed_kmh, grid, log_grid, damping, linearization, force)?;
     let (target, response) = response(py, vehicle.get(), model, linkage_reading, &options)?;
     Ok(Document::new(py)
@@ -250,13 +266,6 @@ pub fn peaks(
         .with("model", &target.kind)?
         .with("peaks", &response.peaks())?
         .finish())
-}
-
-/// The thesis's transmissibility outputs as a Python list (the default of `outputs`).
-fn default_outputs(py: Python<'_>) -> PyResult<Bound<'_, PyAny>> {
-    let names: Vec<String> =
-        trackride::frequency::request::TRANSMISSIBILITY_OUTPUTS.iter().map(|o| o.to_string()).collect();
-    Ok(pyo3::types::PyList::new(py, names)?.into_any())
 }
 
 /// The locally linearized transmissibility against the steady-state fundamental amplitude of
@@ -278,20 +287,14 @@ pub fn validate_linearization(
     linkage_reading: &str,
     force: bool,
 ) -> PyResult<PyObject> {
-    let default_outputs = default_outputs(py)?;
-    let outputs = outputs.unwrap_or(&default_outputs);
-    let linearization = (true, amplitude, friction_band, no_friction, bump_stops);
-    let options =
-        frequency_options(py, outputs, "in-phase", None, None, None, DampingArg::nominal(), linearization, force)?;
-    let Treatment::Linearized(linearization) = options.request.treatment else {
-        return Err(errors::failed(py, "the linearization options were not built"));
-    };
+    let outputs = outputs_or_default(py, outputs)?;
+    let linearization = linearization_options(py, amplitude, friction_band, no_friction, bump_stops)?;
     let frequencies_hz = match grid {
         Some(g) => g.read(py, "grid")?,
         None => trackride::frequency::linear_grid(0.5, 20.0, 0.5),
     };
     let check = LinearizationCheck {
-        outputs: options.request.outputs.clone(),
+        outputs,
         frequencies_hz,
         options: linearization,
         max_frequencies: if force { MAX_FREQUENCIES } else { DEFAULT_MAX_CHECK_FREQUENCIES },

@@ -1,6 +1,6 @@
 //! `transient`, `harmonic`: the nonlinear models in the time domain (thesis §4.5, Fig 4.18).
 
-use crate::args::{GridArg, Laws, Target, texts};
+use crate::args::{GridArg, Laws, Target};
 use crate::convert::Document;
 use crate::errors;
 use crate::signals::Interrupt;
@@ -169,14 +169,10 @@ pub fn harmonic(
     linkage_reading: &str,
 ) -> PyResult<PyObject> {
     let target = Target::build(py, vehicle.get(), model, linkage_reading, None)?;
-    let names = match outputs {
-        Some(o) => texts(py, "outputs", o)?,
-        None => trackride::frequency::request::TRANSMISSIBILITY_OUTPUTS.iter().map(|o| o.to_string()).collect(),
-    };
     let laws = Laws { dampers, friction, friction_band, contact, no_bump_stops, no_track_segments, linear }
         .read(py, Contact::Bilateral)?;
     let request = HarmonicRequest {
-        outputs: crate::args::outputs(py, &names)?,
+        outputs: crate::args::outputs_or_default(py, outputs)?,
         frequencies_hz: freqs.read(py, "freqs")?,
         options: HarmonicOptions {
             amplitude_m: amplitude,
