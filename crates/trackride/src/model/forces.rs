@@ -205,6 +205,34 @@ pub struct NonlinearModel {
     gravity: Vec<f64>,
     elements: Vec<Compiled>,
     contact_points: Vec<f64>,
+    /// The switching functions of [`NonlinearModel::switching`], in its order.
+    switches: Vec<Switch>,
+}
+
+/// One switching function: an element's deflection δ or rate v (with the terrain height h
+/// under it) measured against a kink of its law.
+#[derive(Debug, Clone, Copy)]
+struct Switch {
+    element: usize,
+    kind: SwitchKind,
+}
+
+#[derive(Debug, Clone, Copy)]
+enum SwitchKind {
+    /// v − x (a break velocity, a friction band's edge).
+    RateMinus(f64),
+    /// v + x (a friction band's lower edge).
+    RatePlus(f64),
+    /// v (a damper's change of slope at rest).
+    Rate,
+    /// δ − c (a bump stop's clearance in compression).
+    DeflectionMinus(f64),
+    /// δ + c (in extension).
+    DeflectionPlus(f64),
+    /// F0 + k (δ + h): a unilateral contact's force.
+    Contact { preload: f64, rate: f64 },
+    /// h − c + min(δ, 0): a track segment's engagement.
+    Segment { clearance: f64 },
 }
 
 impl NonlinearModel {
@@ -214,7 +242,7 @@ impl NonlinearModel {
         let mass = model.mass_matrix();
         let inv = mass.clone().try_inverse().unwrap_or_else(|| linalg::Matrix::zeros(dof, dof));
         let mass_inverse = (0..dof * dof).map(|k| inv[(k / dof, k % dof)]).collect();
-        let elements = model
+        let elements: Vec<Compiled> = model
             .elements
             .iter()
             .zip(&model.statics.element_forces)
@@ -225,6 +253,7 @@ impl NonlinearModel {
                 input: e.input,
             })
             .collect();
+        let switches = compile_switches(&laws, &elements);
         NonlinearModel {
             laws,
             dof,
@@ -233,6 +262,7 @@ impl NonlinearModel {
             gravity: model.gravity_force(),
             elements,
             contact_points: model.contact_points(),
+            switches,
         }
     }
 
@@ -371,6 +401,48 @@ impl NonlinearModel {
     }
 }
 
+/// The switching functions of `elements` under `laws`, element by element (see
+/// [`NonlinearModel::switching`]).
+fn compile_switches(laws: &ForceLaws, elements: &[Compiled]) -> Vec<Switch> {
+    let band = match laws.friction {
+        FrictionLaw::Regularized { band_m_per_s } => Some(band_m_per_s),
+        _ => None,
+    };
+    let mut out = Vec::new();
+    for (element, e) in elements.iter().enumerate() {
+        let mut push = |kind| out.push(Switch { element, kind });
+        match &e.law {
+            Law::Damper { absorber, .. } => {
+                if laws.dampers == DamperLaw::Piecewise {
+                    push(SwitchKind::RateMinus(absorber.vp1_m_per_s));
+                    push(SwitchKind::RateMinus(absorber.vp2_m_per_s));
+                    push(SwitchKind::Rate);
+                }
+                if let Some(b) = band {
+                    push(SwitchKind::RateMinus(b));
+                    push(SwitchKind::RatePlus(b));
+                }
+            }
+            Law::Friction { .. } => {
+                if let Some(b) = band {
+                    push(SwitchKind::RateMinus(b));
+                    push(SwitchKind::RatePlus(b));
+                }
+            }
+            Law::BumpStop { clearance, .. } => {
+                push(SwitchKind::DeflectionMinus(*clearance));
+                push(SwitchKind::DeflectionPlus(*clearance));
+            }
+            Law::Ground { rate } if laws.contact == Contact::Unilateral => {
+                push(SwitchKind::Contact { preload: e.preload, rate: *rate })
+            }
+            Law::Segment { clearance, .. } => push(SwitchKind::Segment { clearance: *clearance }),
+            _ => {}
+        }
+    }
+    out
+}
+
 fn compile_law(model: &RideModel, laws: &ForceLaws, kind: &ElementKind) -> Law {
     match *kind {
         ElementKind::Suspension { rate } | ElementKind::TrackSpan { rate } => Law::Spring { rate },
@@ -393,36 +465,33 @@ impl NonlinearModel {
     /// kink — damper break velocities and zero, friction band edges, bump-stop clearances,
     /// lift-off of a unilateral contact, engagement of a track segment.
     pub fn switching(&self, q: &[f64], qd: &[f64], heights: &[f64], out: &mut Vec<f64>) {
-        for e in &self.elements {
-            let d = || e.entries.iter().map(|&(j, c)| c * q[j]).sum::<f64>();
-            let v = || e.entries.iter().map(|&(j, c)| c * qd[j]).sum::<f64>();
-            let h = e.input.and_then(|i| heights.get(i).copied()).unwrap_or(0.0);
-            match &e.law {
-                Law::Damper { absorber, .. } => {
-                    let v = v();
-                    if self.laws.dampers == DamperLaw::Piecewise {
-                        out.extend([v - absorber.vp1_m_per_s, v - absorber.vp2_m_per_s, v]);
-                    }
-                    if let FrictionLaw::Regularized { band_m_per_s } = self.laws.friction {
-                        out.extend([v - band_m_per_s, v + band_m_per_s]);
-                    }
-                }
-                Law::Friction { .. } => {
-                    if let FrictionLaw::Regularized { band_m_per_s } = self.laws.friction {
-                        let v = v();
-                        out.extend([v - band_m_per_s, v + band_m_per_s]);
-                    }
-                }
-                Law::BumpStop { clearance, .. } => {
-                    let d = d();
-                    out.extend([d - clearance, d + clearance]);
-                }
-                Law::Ground { rate } if self.laws.contact == Contact::Unilateral => {
-                    out.push(e.preload + rate * (d() + h))
-                }
-                Law::Segment { clearance, .. } => out.push(h - clearance + d().min(0.0)),
-                _ => {}
-            }
+        out.extend(self.switches.iter().map(|s| self.switch_value(s, q, qd, heights)));
+    }
+
+    /// The switching functions `which` (indices into [`Self::switching`]'s values) at
+    /// (q, q̇, h), each written at its index of `out` (resized to hold them all; the others
+    /// are left as they were).
+    pub fn switching_some(&self, q: &[f64], qd: &[f64], heights: &[f64], which: &[usize], out: &mut Vec<f64>) {
+        out.resize(self.switches.len(), 0.0);
+        for &k in which {
+            out[k] = self.switch_value(&self.switches[k], q, qd, heights);
+        }
+    }
+
+    /// One switching function's value.
+    fn switch_value(&self, s: &Switch, q: &[f64], qd: &[f64], heights: &[f64]) -> f64 {
+        let e = &self.elements[s.element];
+        let d = || e.entries.iter().map(|&(j, c)| c * q[j]).sum::<f64>();
+        let v = || e.entries.iter().map(|&(j, c)| c * qd[j]).sum::<f64>();
+        let h = || e.input.and_then(|i| heights.get(i).copied()).unwrap_or(0.0);
+        match s.kind {
+            SwitchKind::RateMinus(x) => v() - x,
+            SwitchKind::RatePlus(x) => v() + x,
+            SwitchKind::Rate => v(),
+            SwitchKind::DeflectionMinus(c) => d() - c,
+            SwitchKind::DeflectionPlus(c) => d() + c,
+            SwitchKind::Contact { preload, rate } => preload + rate * (d() + h()),
+            SwitchKind::Segment { clearance } => h() - clearance + d().min(0.0),
         }
     }
 

@@ -28,6 +28,14 @@ pub trait OdeSystem {
     /// Values of the switching functions at (t, y): a sign change between two states marks
     /// a kink of the right-hand side. Default: none.
     fn switching(&self, _t: f64, _y: &[f64], _out: &mut Vec<f64>) {}
+    /// The switching functions `which` (indices into [`OdeSystem::switching`]'s values) at
+    /// (t, y), each written at its index of `out`, which is left holding at least the largest
+    /// of them (the other entries are unspecified). Event location evaluates only the
+    /// functions that changed sign. Default: every function, as [`OdeSystem::switching`].
+    fn switching_some(&self, t: f64, y: &[f64], _which: &[usize], out: &mut Vec<f64>) {
+        out.clear();
+        self.switching(t, y, out);
+    }
 }
 
 /// Which integrator, with its parameters.
@@ -286,6 +294,13 @@ struct Run<'a, S: OdeSystem> {
     /// Outputs from the dense output instead of landing on them ([`Schedule::dense`]).
     dense: bool,
     guard: Guard,
+    /// The trial step's end state and its derivative, evaluated at `f1_time`.
+    y1: Vec<f64>,
+    f1: Vec<f64>,
+    f1_time: f64,
+    /// Work space of the samples (state, derivative) and of the dense output's quartic term.
+    sample: (Vec<f64>, Vec<f64>),
+    quartic: Vec<f64>,
 }
 
 /// Enforces the [`Limits`] and calls the monitor.
@@ -372,43 +387,57 @@ impl<'a, S: OdeSystem> Run<'a, S> {
             stages: Vec::new(),
             guard: Guard::new(Limits::none(), 0.0),
             dense: false,
+            y1: vec![0.0; y0.len()],
+            f1: vec![0.0; y0.len()],
+            f1_time: f64::NAN,
+            sample: (vec![0.0; y0.len()], vec![0.0; y0.len()]),
+            quartic: vec![0.0; y0.len()],
         }
     }
 
     /// Emits every output time in (t, t1] (and t = 0 at the start) by Hermite interpolation, or
     /// on the dense output of the step just taken ([`Schedule::dense`]), then moves to
-    /// (t1, y1, f1).
-    fn advance(&mut self, t1: f64, y1: Vec<f64>, f1: Vec<f64>, observe: &mut Observer) -> Result<(), Halt> {
-        if y1.iter().any(|v| !v.is_finite() || v.abs() > self.limit) {
+    /// (t1, y1, f1) (the trial step's end, `self.y1` and `self.f1`).
+    fn advance(&mut self, t1: f64, observe: &mut Observer) -> Result<(), Halt> {
+        if self.y1.iter().any(|v| !v.is_finite() || v.abs() > self.limit) {
             return Err(Halt::Diverged { time: t1 });
         }
-        let n = self.y.len();
-        let mut y = vec![0.0; n];
-        let mut dy = vec![0.0; n];
-        let mut quartic: Option<Vec<f64>> = None;
+        let (mut y, mut dy) = std::mem::take(&mut self.sample);
+        let mut quartic_ready = false;
         while self.next_output < self.outputs.len() && self.outputs[self.next_output] <= t1 + 1e-12 * t1.abs().max(1.0)
         {
             let to = self.outputs[self.next_output];
+            self.next_output += 1;
             if self.dense && self.stages.len() == 7 {
-                let r5 = quartic.get_or_insert_with(|| self.quartic_term(t1 - self.t));
-                self.dense_output(t1 - self.t, (&y1, r5), (to - self.t) / (t1 - self.t), &mut y);
+                if !quartic_ready {
+                    self.fill_quartic_term(t1 - self.t);
+                    quartic_ready = true;
+                }
+                self.dense_output(t1 - self.t, (to - self.t) / (t1 - self.t), &mut y);
+            } else if to == t1 && t1 == self.f1_time {
+                // A sample on the step's end: the interpolant is the end state there, and its
+                // derivative is the one the step evaluated at that very time.
+                observe(to, &self.y1, &self.f1);
+                continue;
             } else {
-                hermite(Knot { t: self.t, y: &self.y, f: &self.f }, Knot { t: t1, y: &y1, f: &f1 }, to, &mut y);
+                let (a, b) = (Knot { t: self.t, y: &self.y, f: &self.f }, Knot { t: t1, y: &self.y1, f: &self.f1 });
+                hermite(a, b, to, &mut y);
             }
             self.sys.rhs(to, &y, &mut dy);
             observe(to, &y, &dy);
-            self.next_output += 1;
         }
+        self.sample = (y, dy);
         self.t = t1;
-        self.y = y1;
-        self.f = f1;
+        std::mem::swap(&mut self.y, &mut self.y1);
+        std::mem::swap(&mut self.f, &mut self.f1);
+        self.f1_time = f64::NAN;
         self.stats.steps += 1;
         Ok(())
     }
 
     /// h Σ d_i k_i, the quartic term of the dense output over the last step of size h
-    /// (Hairer's `contd5` coefficients).
-    fn quartic_term(&self, h: f64) -> Vec<f64> {
+    /// (Hairer's `contd5` coefficients), into `self.quartic`.
+    fn fill_quartic_term(&mut self, h: f64) {
         const D: [f64; 7] = [
             -12715105075.0 / 11282082432.0,
             0.0,
@@ -419,13 +448,16 @@ impl<'a, S: OdeSystem> Run<'a, S> {
             69997945.0 / 29380423.0,
         ];
         let k = &self.stages;
-        (0..self.y.len()).map(|i| h * (0..7).map(|j| D[j] * k[j][i]).sum::<f64>()).collect()
+        for (i, r5) in self.quartic.iter_mut().enumerate() {
+            *r5 = h * (0..7).map(|j| D[j] * k[j][i]).sum::<f64>();
+        }
     }
 
     /// The state at θ ∈ [0, 1] of the last step of size h from (t, y) to y1:
     /// y + θ(Δ + (1 − θ)(h f₀ − Δ + θ(Δ − h f₁ − (h f₀ − Δ) + (1 − θ) r5))), Δ = y1 − y.
-    fn dense_output(&self, h: f64, (y1, r5): (&[f64], &[f64]), theta: f64, out: &mut [f64]) {
+    fn dense_output(&self, h: f64, theta: f64, out: &mut [f64]) {
         let (f0, f1) = (&self.stages[0], &self.stages[6]);
+        let (y1, r5) = (&self.y1, &self.quartic);
         for i in 0..out.len() {
             let diff = y1[i] - self.y[i];
             let bspl = h * f0[i] - diff;
@@ -449,12 +481,13 @@ impl<'a, S: OdeSystem> Run<'a, S> {
             self.sys.rhs(t + h / 2.0, &tmp, &mut k3);
             axpy(&self.y, h, &k3, &mut tmp);
             self.sys.rhs(t + h, &tmp, &mut k4);
-            let y1: Vec<f64> =
-                (0..n).map(|i| self.y[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])).collect();
-            let mut f1 = vec![0.0; n];
-            self.sys.rhs(t + h, &y1, &mut f1);
+            for i in 0..n {
+                self.y1[i] = self.y[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+            }
+            self.sys.rhs(t + h, &self.y1, &mut self.f1);
+            self.f1_time = t + h;
             self.stats.rhs_evaluations += 4;
-            self.advance(t + h, y1, f1, observe)?;
+            self.advance(t + h, observe)?;
             // RK4's steps are fixed in advance: only the monitor and the wall clock apply.
             self.guard.attempt(self.t, self.stats.steps, false, monitor)?;
         }
@@ -488,7 +521,10 @@ impl<'a, S: OdeSystem> Run<'a, S> {
         let mut next_stop = 0;
         let mut h = (1e-4_f64).min(max_step);
         let mut just_rejected = false;
+        // The switching functions at the current state (valid while `g0_current`) and at a
+        // trial step's end: an accepted step's end values serve as the next step's start.
         let (mut g0, mut g1) = (Vec::new(), Vec::new());
+        let mut g0_current = false;
         while self.t < t_end {
             while stops[next_stop] <= self.t + 1e-14 * t_end {
                 next_stop += 1;
@@ -496,20 +532,25 @@ impl<'a, S: OdeSystem> Run<'a, S> {
             let to_stop = stops[next_stop] - self.t;
             let landing = h >= to_stop;
             let step = if landing { to_stop } else { h };
-            let (y1, f1, err) = self.dopri_step(step);
-            if events && err.is_finite() {
+            let err = self.dopri_step(step);
+            let located = events && err.is_finite();
+            if located {
                 // A kink inside the trial step: end the step at the kink instead (before
                 // judging the error, which the kink itself would inflate).
-                g0.clear();
+                if !g0_current {
+                    g0.clear();
+                    self.sys.switching(self.t, &self.y, &mut g0);
+                    g0_current = true;
+                }
                 g1.clear();
-                self.sys.switching(self.t, &self.y, &mut g0);
-                self.sys.switching(self.t + step, &y1, &mut g1);
-                if let Some(te) = self.first_crossing(step, &y1, &f1, &g0, &g1) {
+                self.sys.switching(self.t + step, &self.y1, &mut g1);
+                if let Some(te) = self.first_crossing(step, &g0, &g1) {
                     let short = te - self.t;
-                    let (ys, fs, err_s) = self.dopri_step(short);
+                    let err_s = self.dopri_step(short);
                     if err_s <= 1.0 {
                         self.stats.events += 1;
-                        self.advance(self.t + short, ys, fs, observe)?;
+                        self.advance(self.t + short, observe)?;
+                        g0_current = false;
                         h = step;
                     } else {
                         self.stats.rejected += 1;
@@ -537,7 +578,13 @@ impl<'a, S: OdeSystem> Run<'a, S> {
             just_rejected = false;
             let factor = if err > 0.0 { (0.9 * err.powf(-0.2)).clamp(0.2, growth) } else { growth };
             let t1 = if landing { stops[next_stop] } else { self.t + step };
-            self.advance(t1, y1, f1, observe)?;
+            // The end's switching values are the next start's if it is the same time.
+            let same_time = t1 == self.t + step;
+            self.advance(t1, observe)?;
+            g0_current = located && same_time;
+            if g0_current {
+                std::mem::swap(&mut g0, &mut g1);
+            }
             self.guard.attempt(self.t, self.stats.steps, !landing, monitor)?;
             h = (step * factor).min(max_step);
         }
@@ -562,7 +609,7 @@ impl<'a, S: OdeSystem> Run<'a, S> {
     /// Hermite interpolant by bisection (to 2e-10 of the step) or, with the dense output, by
     /// [`earliest_root`] (to 1.5e-5 of it: the step ends that little after the kink); `None` if
     /// none changes sign.
-    fn first_crossing(&self, step: f64, y1: &[f64], f1: &[f64], g0: &[f64], g1: &[f64]) -> Option<f64> {
+    fn first_crossing(&self, step: f64, g0: &[f64], g1: &[f64]) -> Option<f64> {
         let changed: Vec<usize> = (0..g0.len().min(g1.len())).filter(|&k| g0[k] * g1[k] < 0.0).collect();
         if changed.is_empty() {
             return None;
@@ -571,9 +618,8 @@ impl<'a, S: OdeSystem> Run<'a, S> {
         let mut y = vec![0.0; self.y.len()];
         let mut g = Vec::new();
         let mut at = |t: f64, g: &mut Vec<f64>| {
-            hermite(Knot { t: t0, y: &self.y, f: &self.f }, Knot { t: t1, y: y1, f: f1 }, t, &mut y);
-            g.clear();
-            self.sys.switching(t, &y, g);
+            hermite(Knot { t: t0, y: &self.y, f: &self.f }, Knot { t: t1, y: &self.y1, f: &self.f1 }, t, &mut y);
+            self.sys.switching_some(t, &y, &changed, g);
         };
         let earliest = if self.dense {
             earliest_root(&changed, (t0, t1), (g0, g1), 1.5e-5 * step, &mut at)
@@ -600,8 +646,9 @@ impl<'a, S: OdeSystem> Run<'a, S> {
         (earliest - t0 > 1e-3 * step && earliest < t1 - 1e-9 * step).then_some(earliest)
     }
 
-    /// One Dormand–Prince step of size h from the current state: (y1, f(t + h, y1), error norm).
-    fn dopri_step(&mut self, h: f64) -> (Vec<f64>, Vec<f64>, f64) {
+    /// One Dormand–Prince step of size h from the current state: y1 and f(t + h, y1) into
+    /// `self.y1` and `self.f1`; returns the error norm.
+    fn dopri_step(&mut self, h: f64) -> f64 {
         const A: [[f64; 6]; 6] = [
             [1.0 / 5.0, 0.0, 0.0, 0.0, 0.0, 0.0],
             [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0, 0.0],
@@ -617,7 +664,7 @@ impl<'a, S: OdeSystem> Run<'a, S> {
         let mut k = std::mem::take(&mut self.stages);
         k.resize_with(7, || vec![0.0; n]);
         k[0].copy_from_slice(&self.f);
-        let mut tmp = vec![0.0; n];
+        let mut tmp = std::mem::take(&mut self.y1);
         for (s, row) in A.iter().enumerate() {
             for i in 0..n {
                 tmp[i] = self.y[i] + h * (0..=s).map(|j| row[j] * k[j][i]).sum::<f64>();
@@ -634,9 +681,11 @@ impl<'a, S: OdeSystem> Run<'a, S> {
                 (e / scale).powi(2)
             })
             .sum::<f64>();
-        let f1 = k[6].clone();
+        self.f1.copy_from_slice(&k[6]);
+        self.f1_time = self.t + C[5] * h;
+        self.y1 = y1;
         self.stages = k;
-        (y1, f1, (err / n as f64).sqrt())
+        (err / n as f64).sqrt()
     }
 }
 

@@ -380,6 +380,14 @@ impl OdeSystem for Motion<'_> {
         let n = self.model.dof();
         self.model.switching(&y[..n], &y[n..], &self.heights(t), out);
     }
+
+    fn switching_some(&self, t: f64, y: &[f64], which: &[usize], out: &mut Vec<f64>) {
+        let n = self.model.dof();
+        let mut buffer = [0.0; crate::model::forces::MAX_DOF];
+        let heights = &mut buffer[..self.model.contact_points().len()];
+        self.fill_heights(t, heights);
+        self.model.switching_some(&y[..n], &y[n..], heights, which, out);
+    }
 }
 
 /// Largest stable RK4 step for `model` under `laws`, s: 2.5 / ρ, with ρ the spectral radius of
@@ -602,10 +610,11 @@ fn run(
     // Only the full record reads the terrain and the element forces; the accelerations are
     // the integrator's y' at the sample.
     let reads_forces = options.record == Record::All;
+    let mut heights = vec![0.0; if reads_forces { nonlinear.contact_points().len() } else { 0 }];
+    let mut acc = vec![0.0; n];
     let mut observe = |t: f64, y: &[f64], dy: &[f64]| {
-        let heights = if reads_forces { motion.heights(t) } else { Vec::new() };
         if reads_forces {
-            let mut acc = vec![0.0; n];
+            motion.fill_heights(t, &mut heights);
             motion.accelerations(t, y.split_at(n), &heights, &mut acc, Some(&mut forces));
         }
         let sample = Sample { q: &y[..n], qd: &y[n..], qdd: &dy[n..], heights: &heights, forces: &forces };
