@@ -361,11 +361,6 @@ fn failure(e: thesis::ThesisError) -> Error {
     Error::Failed(e.to_string())
 }
 
-/// A library error as the report's failure.
-fn failed(e: impl std::fmt::Display) -> Error {
-    Error::Failed(e.to_string())
-}
-
 /// The transients over the thesis's obstacles, the thesis's conclusions on them and the time
 /// history of [`HISTORY_CASE`].
 fn transient_sections() -> Result<(Section, Section, Figure, Vec<TransientCase>), Error> {
@@ -492,38 +487,8 @@ fn shock_exposure_section(point_cases: &[TransientCase], contact_cases: &[thesis
 /// 14): the ride-limited speed over pasture scaled in roughness and the shock-limited speed over
 /// half-rounds of 6, 8, 12 and 16 inches, rolling wheels (the envelope) for both.
 fn mobility_section() -> Result<Section, Error> {
-    use trackride::mobility::shock::{ShockOptions, shock_limit_curve};
-    use trackride::ride::limit::{DEFAULT_BAND_HZ, DEFAULT_LIMIT_W, PowerLimit, ride_limit_curve};
-    use trackride::terrain::contact::ContactModel;
-    const SCALES: [f64; 3] = [0.5, 1.0, 2.0];
-    // Half-rounds of 6, 8, 12 and 16 inches.
-    const HEIGHTS_M: [f64; 4] = [0.1524, 0.2032, 0.3048, 0.4064];
-    let speeds: Vec<f64> = (1..=10).map(|k| 6.0 * k as f64).collect();
-    let pasture = trackride::terrain::spectrum::TerrainSpectrum::named("pasture").map_err(failed)?;
-    let random = trackride::random_response::RandomOptions {
-        linearization: trackride::random_response::RandomLinearization::Statistical,
-        contact_model: ContactModel::Envelope,
-        ..trackride::random_response::RandomOptions::default()
-    };
-    let shock = ShockOptions { speeds_kmh: speeds.clone(), ..ShockOptions::default() };
-    let obstacles: Vec<trackride::terrain::Terrain> =
-        HEIGHTS_M.iter().map(|&h| trackride::terrain::Terrain::Semicircle { height_m: h }).collect();
-    let combos: Vec<(&str, ModelKind)> = ["m113a1", "m113a2", "m113a1half"]
-        .into_iter()
-        .flat_map(|v| [ModelKind::II, ModelKind::IV].map(move |m| (v, m)))
-        .collect();
-    let bar = progress(combos.len() as u64, "mobility");
-    let criterion = PowerLimit { limit_w: DEFAULT_LIMIT_W, band_hz: DEFAULT_BAND_HZ };
-    let curves: Vec<_> = combos
-        .par_iter()
-        .map(|&(v, m)| -> Result<_, Error> {
-            let model = RideModel::new(&Vehicle::load(v).map_err(failed)?, m).map_err(failed)?;
-            let ride = ride_limit_curve(&model, &pasture, &random, &criterion, &speeds, &SCALES).map_err(failed)?;
-            let shocks = shock_limit_curve(&model, &obstacles, &shock).map_err(failed)?;
-            bar.inc(1);
-            Ok((v, m, ride, shocks))
-        })
-        .collect::<Result<_, _>>()?;
+    let bar = progress(thesis::mobility_pair_count() as u64, "mobility");
+    let curves = thesis::mobility_survey(&|| bar.inc(1)).map_err(failure)?;
     bar.finish_and_clear();
     let mut table = TextTable::new(&[
         "vehicle",
@@ -539,8 +504,9 @@ fn mobility_section() -> Result<Section, Error> {
         (Some(_), true) => "<=6".into(),
         (None, _) => "-".into(),
     };
-    for (v, m, ride, shocks) in &curves {
-        for p in ride {
+    for c in &curves {
+        let (v, m) = (c.vehicle, c.model);
+        for p in &c.ride {
             table.push(vec![
                 v.to_string(),
                 m.to_string(),
@@ -551,7 +517,7 @@ fn mobility_section() -> Result<Section, Error> {
                 p.limit.windows_text(),
             ]);
         }
-        for p in shocks {
+        for p in &c.shocks {
             table.push(vec![
                 v.to_string(),
                 m.to_string(),
@@ -644,6 +610,10 @@ fn findings_section(findings: &[Finding]) -> Section {
         notes: vec![
             "Each claim is tested on every pair of cases it speaks of; the verdict counts the pairs where it holds."
                 .into(),
+            format!(
+                "Two peaks within {} % of each other are a tie, neither larger nor smaller: the integrator resolves peaks to about 0.02 % (over the 12.7 cm block the peak is the step's own, the same at both speeds).",
+                100.0 * thesis::TIE_TOLERANCE
+            ),
         ],
         table,
         statuses: Vec::new(),

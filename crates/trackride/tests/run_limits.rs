@@ -129,7 +129,8 @@ fn a_wall_clock_limit_stops_a_long_run_with_progress_reported() {
 
 /// The standard case: the limits change nothing in a run that finishes. Counters recorded
 /// before the limits existed: A1, Model IV, 20.32 cm semicircle, 15 km/h, every nonlinearity,
-/// adaptive (steps 5847, rejected 113, rhs 42985, events 1153; driver's peak 20.2920 m/s²).
+/// adaptive, a step landing on every sample (steps 5847, rejected 113, rhs 42985, events 1153;
+/// driver's peak 20.2920 m/s²).
 #[test]
 fn normal_runs_are_unchanged() {
     let m = model_with(&[]);
@@ -140,7 +141,7 @@ fn normal_runs_are_unchanged() {
         15.0 / 3.6,
         3.0,
     );
-    let base = TransientOptions { duration_s, ..TransientOptions::default() };
+    let base = TransientOptions { duration_s, dense_output: false, ..TransientOptions::default() };
     let limited = simulate(&m, &ex, &base).unwrap();
     let free = simulate(&m, &ex, &TransientOptions { limits: Limits::none(), ..base }).unwrap();
     assert_eq!(limited, free);

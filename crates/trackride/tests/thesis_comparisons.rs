@@ -82,7 +82,7 @@ fn transient_findings_over_every_pair() {
         got,
         [
             ("(a) semicircles", 11, 24, DoesNotHold),
-            ("(a) blocks", 2, 24, DoesNotHold),
+            ("(a) blocks", 1, 24, DoesNotHold),
             ("(b)", 46, 48, MostlyHolds),
             ("(c)", 32, 48, MostlyHolds),
             ("(d) bounce", 6, 6, Holds),

@@ -27,6 +27,7 @@ mod deviations;
 mod error;
 mod frequencies;
 mod linearization_check;
+mod mobility;
 mod studies;
 pub mod tables;
 mod transients;
@@ -45,11 +46,15 @@ pub use linearization_check::{
     FIG_4_18_BOUNDS, FIG_4_18_OUTPUTS, LinearizationCheck, LinearizationCheckCurve, LinearizationCheckRow,
     linearization_check,
 };
+pub use mobility::{
+    MOBILITY_HEIGHTS_M, MOBILITY_ROUGHNESS_SCALES, MobilityCurves, mobility_pair_count, mobility_speeds_kmh,
+    mobility_survey,
+};
 pub use studies::STUDIES;
 pub use transients::{
-    ContactCase, Expectation, Finding, FindingPair, FindingVerdict, SAME_RESPONSE_TOLERANCE, TRANSIENT_SPEEDS_KMH,
-    TransientCase, TransientCaseKey, TransientCases, contact_model_case_count, contact_model_cases,
-    transient_case_count, transient_cases, transient_findings,
+    ContactCase, Expectation, Finding, FindingPair, FindingVerdict, SAME_RESPONSE_TOLERANCE, TIE_TOLERANCE,
+    TRANSIENT_SPEEDS_KMH, TransientCase, TransientCaseKey, TransientCases, contact_model_case_count,
+    contact_model_cases, transient_case_count, transient_cases, transient_findings,
 };
 pub use transmissibility::{
     PEAK_TABLES, PeakTable, TransmissibilityCurves, peak_comparisons, peak_table, peak_tables, transmissibility_curves,

@@ -27,6 +27,14 @@ pub const TRANSIENT_SPEEDS_KMH: [f64; 2] = [15.0, 25.0];
 /// relative difference below this fraction (10 %).
 pub const SAME_RESPONSE_TOLERANCE: f64 = 0.10;
 
+/// How far apart two peaks must be for one to be larger (or smaller) than the other, as a
+/// fraction of the larger: a closer pair is a tie. The default integrator's peaks lie within
+/// 0.021 % of a reference at rtol 1e-10 over the 96 crossings (docs/performance.md), so a
+/// closer pair cannot be told apart; two of the pairs of §6.2.2 (a) are exact ties (over the
+/// 12.7 cm block the peak is the step's own, the same at 15 and 25 km/h), which rounding
+/// alone would otherwise decide.
+pub const TIE_TOLERANCE: f64 = 2.5e-4;
+
 /// Names one transient case.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct TransientCaseKey<'a> {
@@ -205,9 +213,9 @@ pub fn contact_model_cases(done: &(dyn Fn() + Sync)) -> Result<Vec<ContactCase>,
 /// What a claim expects of each pair (first, second).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub enum Expectation {
-    /// The first is larger.
+    /// The first is larger (by more than [`TIE_TOLERANCE`]).
     FirstLarger,
-    /// The first is smaller.
+    /// The first is smaller (by more than [`TIE_TOLERANCE`]).
     FirstSmaller,
     /// The two differ by less than this fraction of the second.
     WithinRelative(f64),
@@ -217,8 +225,8 @@ impl Expectation {
     /// Whether the pair (a, b) meets the expectation.
     pub fn holds(self, a: f64, b: f64) -> bool {
         match self {
-            Expectation::FirstLarger => a > b,
-            Expectation::FirstSmaller => a < b,
+            Expectation::FirstLarger => a - b > TIE_TOLERANCE * a.abs().max(b.abs()),
+            Expectation::FirstSmaller => b - a > TIE_TOLERANCE * a.abs().max(b.abs()),
             Expectation::WithinRelative(tolerance) => ((a - b) / b).abs() < tolerance,
         }
     }

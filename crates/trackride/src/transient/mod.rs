@@ -64,7 +64,12 @@ pub struct TransientOptions {
     pub contact_length_m: f64,
     /// The adaptive integrator samples the record on its steps' dense output instead of
     /// landing on every output time ([`integrate::Schedule::dense`]; false by default: the
-    /// samples are step ends).
+    /// samples are step ends). Over the thesis's 96 crossings the dense output takes 30 % fewer
+    /// steps with peaks, rms and VDV as close to a 1e-10 reference as landing's (within
+    /// 0.09 %), but its sampled record is pointwise some twenty times less accurate (the
+    /// driver's acceleration record 2.9e-3 against 1.3e-4 relative rms error, Model I over the
+    /// 20.32 cm semicircle; docs/performance.md#transient-accuracy): for summaries, not for
+    /// exported histories.
     pub dense_output: bool,
 }
 
