@@ -693,7 +693,7 @@ impl<'a, S: OdeSystem> Run<'a, S> {
 /// `g0` at t0 and `g1` at t1 differ) has changed sign, to within `tolerance` after it: the
 /// Illinois variant of regula falsi on the function whose root the chords put first; where
 /// another changed function has changed sign by the root found, the search repeats for it on
-/// the shorter interval. `at(t, g)` evaluates every function at t.
+/// the shorter interval. `at(t, g)` evaluates (at least) the `changed` functions at t.
 fn earliest_root(
     changed: &[usize],
     (t0, t1): (f64, f64),

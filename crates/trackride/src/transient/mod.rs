@@ -325,12 +325,6 @@ struct Motion<'a> {
 }
 
 impl Motion<'_> {
-    fn heights(&self, t: f64) -> Vec<f64> {
-        let mut h = vec![0.0; self.model.contact_points().len()];
-        self.fill_heights(t, &mut h);
-        h
-    }
-
     /// The terrain inputs at the contact points at time `t` (m, up positive).
     fn fill_heights(&self, t: f64, out: &mut [f64]) {
         let points = self.model.contact_points();
@@ -383,7 +377,10 @@ impl OdeSystem for Motion<'_> {
 
     fn switching(&self, t: f64, y: &[f64], out: &mut Vec<f64>) {
         let n = self.model.dof();
-        self.model.switching(&y[..n], &y[n..], &self.heights(t), out);
+        let mut buffer = [0.0; crate::model::forces::MAX_DOF];
+        let heights = &mut buffer[..self.model.contact_points().len()];
+        self.fill_heights(t, heights);
+        self.model.switching(&y[..n], &y[n..], heights, out);
     }
 
     fn switching_some(&self, t: f64, y: &[f64], which: &[usize], out: &mut Vec<f64>) {
