@@ -338,6 +338,15 @@ impl Motion<'_> {
         }
     }
 
+    /// `read` of the terrain inputs at time `t` (held on the stack: no allocation in the
+    /// right-hand side and the switching functions).
+    fn with_heights<R>(&self, t: f64, read: impl FnOnce(&[f64]) -> R) -> R {
+        let mut buffer = [0.0; crate::model::forces::MAX_DOF];
+        let heights = &mut buffer[..self.model.contact_points().len()];
+        self.fill_heights(t, heights);
+        read(heights)
+    }
+
     /// Accelerations at time `t` (the band's forces with the elements'); returns the vertical
     /// force the terrain carries under the band's spans, N.
     fn accelerations(
@@ -367,28 +376,20 @@ impl OdeSystem for Motion<'_> {
 
     fn rhs(&self, t: f64, y: &[f64], dy: &mut [f64]) {
         let n = self.model.dof();
-        let points = self.model.contact_points();
-        let mut buffer = [0.0; crate::model::forces::MAX_DOF];
-        let heights = &mut buffer[..points.len()];
-        self.fill_heights(t, heights);
         dy[..n].copy_from_slice(&y[n..]);
-        self.accelerations(t, y.split_at(n), heights, &mut dy[n..], None);
+        self.with_heights(t, |heights| {
+            self.accelerations(t, y.split_at(n), heights, &mut dy[n..], None);
+        });
     }
 
     fn switching(&self, t: f64, y: &[f64], out: &mut Vec<f64>) {
         let n = self.model.dof();
-        let mut buffer = [0.0; crate::model::forces::MAX_DOF];
-        let heights = &mut buffer[..self.model.contact_points().len()];
-        self.fill_heights(t, heights);
-        self.model.switching(&y[..n], &y[n..], heights, out);
+        self.with_heights(t, |heights| self.model.switching(&y[..n], &y[n..], heights, out));
     }
 
     fn switching_some(&self, t: f64, y: &[f64], which: &[usize], out: &mut Vec<f64>) {
         let n = self.model.dof();
-        let mut buffer = [0.0; crate::model::forces::MAX_DOF];
-        let heights = &mut buffer[..self.model.contact_points().len()];
-        self.fill_heights(t, heights);
-        self.model.switching_some(&y[..n], &y[n..], heights, which, out);
+        self.with_heights(t, |heights| self.model.switching_some(&y[..n], &y[n..], heights, which, out));
     }
 }
 
