@@ -17,7 +17,14 @@ fn bench_sections(c: &mut Criterion) {
     group.bench_function("fig 4.18 linearization check", |b| b.iter(|| thesis::linearization_check().expect("check")));
     group.bench_function("96 transient cases", |b| b.iter(|| thesis::transient_cases(None, &|| {}).expect("cases")));
     group.bench_function("48 contact-model cases", |b| b.iter(|| thesis::contact_model_cases(&|| {}).expect("cases")));
-    group.bench_function("mobility survey", |b| b.iter(|| thesis::mobility_survey(&|| {}).expect("survey")));
+    // Each iteration as a fresh process computes it: the envelope's power gains kept by the
+    // previous one are dropped first.
+    group.bench_function("mobility survey", |b| {
+        b.iter(|| {
+            trackride::terrain::envelope_spectrum::forget_kept_gains();
+            thesis::mobility_survey(&|| {}).expect("survey")
+        })
+    });
     group.finish();
 }
 

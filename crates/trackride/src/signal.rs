@@ -89,13 +89,29 @@ pub fn rfft(x: &[f64]) -> Result<Vec<C64>, SignalError> {
 }
 
 /// The transform of length `n` (a power of two) in `direction`, planned by rustfft's scalar
-/// planner: no SIMD, so the rounding, and the result, are the same on every machine.
+/// planner: no SIMD, so the rounding, and the result, are the same on every machine. Plans up
+/// to [`CACHED_PLAN_LEN`] are kept for the process's life (planning computes the twiddle
+/// factors, one sine and cosine per sample: as long as the transform itself), larger ones are
+/// planned afresh (their twiddles would hold 16 bytes a sample). A kept plan is the plan a fresh
+/// planner makes, so the results are the same either way.
 fn plan(n: usize, direction: FftDirection) -> Result<Arc<dyn Fft<f64>>, SignalError> {
+    type Plans = std::collections::HashMap<(usize, bool), Arc<dyn Fft<f64>>>;
+    static PLANS: std::sync::Mutex<Option<Plans>> = std::sync::Mutex::new(None);
     if !n.is_power_of_two() {
         return Err(SignalError::NotPowerOfTwo { len: n });
     }
-    Ok(FftPlannerScalar::new().plan_fft(n, direction))
+    let fresh = || FftPlannerScalar::new().plan_fft(n, direction);
+    if n > CACHED_PLAN_LEN {
+        return Ok(fresh());
+    }
+    let key = (n, direction == FftDirection::Forward);
+    // A poisoned lock only means another thread panicked while holding it: the map is still whole.
+    let mut plans = PLANS.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+    Ok(plans.get_or_insert_with(Plans::new).entry(key).or_insert_with(fresh).clone())
 }
+
+/// Longest transform whose plan [`plan`] keeps (2^18 samples: 4 MB of twiddle factors).
+const CACHED_PLAN_LEN: usize = 1 << 18;
 
 /// The periodic Hann window of length n: w_k = ½(1 − cos(2πk/n)).
 pub fn hann(n: usize) -> Vec<f64> {

@@ -108,17 +108,47 @@ pub fn envelope_height(terrain: &Terrain, radius_m: f64, x: f64) -> f64 {
 
 /// The highest point of h(s) + √(r² − (s − x)²) over the segment from (s0, h0) to (s1, h1)
 /// clipped to |s − x| ≤ r, or `None` when the segment lies outside that window.
-pub(crate) fn segment_top(((s0, h0), (s1, h1)): ((f64, f64), (f64, f64)), r: f64, x: f64) -> Option<f64> {
-    let (lo, hi) = (s0.max(x - r), s1.min(x + r));
-    if lo > hi {
-        return None;
+pub(crate) fn segment_top(segment: ((f64, f64), (f64, f64)), r: f64, x: f64) -> Option<f64> {
+    Segment::new(segment, r).top(r, x)
+}
+
+/// A straight segment of ground prepared for [`segment_top`] at many wheel positions: the
+/// parts that do not depend on the wheel's position computed once.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Segment {
+    /// Its ends' distances s0 ≤ s1, m.
+    pub s0: f64,
+    /// See `s0`.
+    pub s1: f64,
+    /// Its height at s0, m.
+    pub h0: f64,
+    /// Its slope (0 for a segment of no length).
+    pub slope: f64,
+    /// Where along it, relative to the wheel's centre, the wheel touches it if the window
+    /// does not clip: slope · r / √(1 + slope²), m.
+    pub lean: f64,
+}
+
+impl Segment {
+    /// The segment from (s0, h0) to (s1, h1) for a wheel of radius `r` (m).
+    pub fn new(((s0, h0), (s1, h1)): ((f64, f64), (f64, f64)), r: f64) -> Self {
+        let slope = if s1 > s0 { (h1 - h0) / (s1 - s0) } else { 0.0 };
+        Segment { s0, s1, h0, slope, lean: slope * r / (1.0 + slope * slope).sqrt() }
     }
-    let slope = if s1 > s0 { (h1 - h0) / (s1 - s0) } else { 0.0 };
-    // The sum of a line and a concave circle is concave: its maximum is where the circle's
-    // slope −(s − x)/√(r² − (s − x)²) equals −slope, clipped to the window.
-    let best = (x + slope * r / (1.0 + slope * slope).sqrt()).clamp(lo, hi);
-    let line = h0 + slope * (best - s0);
-    Some(line + (r * r - (best - x) * (best - x)).max(0.0).sqrt())
+
+    /// [`segment_top`] of this segment for the wheel's centre at `x` (m).
+    #[inline]
+    pub fn top(&self, r: f64, x: f64) -> Option<f64> {
+        let (lo, hi) = (self.s0.max(x - r), self.s1.min(x + r));
+        if lo > hi {
+            return None;
+        }
+        // The sum of a line and a concave circle is concave: its maximum is where the circle's
+        // slope −(s − x)/√(r² − (s − x)²) equals −slope, clipped to the window.
+        let best = (x + self.lean).clamp(lo, hi);
+        let line = self.h0 + self.slope * (best - self.s0);
+        Some(line + (r * r - (best - x) * (best - x)).max(0.0).sqrt())
+    }
 }
 
 /// A profile's envelope at `x`: over its segments, and the flat ground beyond its ends at the

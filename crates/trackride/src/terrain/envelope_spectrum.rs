@@ -49,7 +49,75 @@ pub const ENVELOPE_GAIN_MAX_SAMPLES: usize = 1 << 22;
 /// `step_hz` (Hz) centred at `frequencies_hz` (Hz, increasing): dimensionless, 1 for a radius of
 /// zero (module docs). An error when the realization cannot be synthesized (a band outside
 /// the spectrum, too many samples).
+///
+/// The last [`CACHED_GAINS`] gains computed in the process are kept and returned again for the
+/// same arguments (to the bit): a study asks for one gain many times over (each model of a
+/// vehicle, each vehicle with wheels of one size, at the speeds of one scan), and each costs a
+/// realization of some 10⁵ samples.
 pub fn envelope_power_gain(
+    spectrum: &TerrainSpectrum,
+    radius_m: f64,
+    speed_m_per_s: f64,
+    frequencies_hz: &[f64],
+    step_hz: f64,
+) -> Result<Vec<f64>, SynthesisError> {
+    let key = GainKey {
+        spectrum: spectrum.clone(),
+        scalars: [radius_m, speed_m_per_s, step_hz].map(f64::to_bits),
+        frequencies: frequencies_hz.iter().map(|f| f.to_bits()).collect(),
+    };
+    if let Some(gain) = cached_gain(&key) {
+        return Ok(gain.to_vec());
+    }
+    let gain = compute_envelope_power_gain(spectrum, radius_m, speed_m_per_s, frequencies_hz, step_hz)?;
+    keep_gain(key, &gain);
+    Ok(gain)
+}
+
+/// How many gains [`envelope_power_gain`] keeps.
+pub const CACHED_GAINS: usize = 256;
+
+/// Drops the gains [`envelope_power_gain`] keeps (their memory; or to time the computation
+/// afresh).
+pub fn forget_kept_gains() {
+    gains().clear();
+}
+
+/// The arguments of one gain, the numbers by their bits.
+#[derive(PartialEq)]
+struct GainKey {
+    spectrum: TerrainSpectrum,
+    scalars: [u64; 3],
+    frequencies: Vec<u64>,
+}
+
+type Gains = std::collections::VecDeque<(GainKey, std::sync::Arc<[f64]>)>;
+
+/// The kept gains, oldest first.
+static GAINS: std::sync::Mutex<Gains> = std::sync::Mutex::new(Gains::new());
+
+fn gains() -> std::sync::MutexGuard<'static, Gains> {
+    // A poisoned lock only means another thread panicked while holding it: the list is whole.
+    GAINS.lock().unwrap_or_else(std::sync::PoisonError::into_inner)
+}
+
+fn cached_gain(key: &GainKey) -> Option<std::sync::Arc<[f64]>> {
+    gains().iter().find(|(k, _)| k == key).map(|(_, g)| g.clone())
+}
+
+fn keep_gain(key: GainKey, gain: &[f64]) {
+    let mut gains = gains();
+    if gains.iter().any(|(k, _)| *k == key) {
+        return;
+    }
+    if gains.len() == CACHED_GAINS {
+        gains.pop_front();
+    }
+    gains.push_back((key, gain.into()));
+}
+
+/// [`envelope_power_gain`] computed afresh.
+fn compute_envelope_power_gain(
     spectrum: &TerrainSpectrum,
     radius_m: f64,
     speed_m_per_s: f64,
@@ -151,50 +219,53 @@ pub fn envelope_sinusoid_gain(amplitude_m: f64, wavelength_m: f64, radius_m: f64
     first_harmonic / a
 }
 
-/// Samples per block of the envelope's search: a block whose highest sample and the circle's
-/// height at its nearest point cannot beat the best found is skipped.
-const BLOCK: usize = 16;
-
 /// The envelope (m) at each sample of one period of a periodic profile sampled every
 /// `spacing` m, for a wheel of radius `radius_m`: exact over the straight segments between
 /// the samples (`contact::segment_top`), the period extended by its own ends by more than the
-/// radius each side. Blocks of [`BLOCK`] segments are searched outward from the wheel, each
-/// skipped when its highest point plus the circle's height at its nearest distance cannot beat
-/// the best found (the bound is exact, so the result is that of the full search).
+/// radius each side.
+///
+/// The segments are searched outward from the wheel's centre, and a segment is only evaluated
+/// where it could beat the best found: the circle's height at a distance d is at most
+/// r − d²/(2r) (√(1 − u) ≤ 1 − u/2), so a segment whose higher end plus that bound at its
+/// nearest point is below the best cannot win, and the search stops once the highest sample
+/// within reach plus that bound is (both with a rounding allowance of 1e-12 of the scale). The
+/// skipped segments cannot hold the maximum, so the result is the full search's to the bit.
 fn periodic_envelope(heights: &[f64], spacing: f64, radius_m: f64) -> Result<Vec<f64>, SynthesisError> {
+    use super::contact::Segment;
     use crate::numeric::parallel::*;
     let (n, r) = (heights.len() as isize, radius_m);
     let margin = (r / spacing).ceil() as isize + 2;
     // Sample k of the extension is sample k − margin of the periodic profile.
     let h: Vec<f64> = (-margin..n + margin).map(|i| heights[i.rem_euclid(n) as usize]).collect();
-    let top: Vec<f64> = h.chunks(BLOCK).map(|c| c.iter().copied().fold(f64::NEG_INFINITY, f64::max)).collect();
     let at = |k: usize| ((k as isize - margin) as f64 * spacing, h[k]);
+    // Segment k joins samples k and k + 1.
+    let segments: Vec<Segment> = (0..h.len() - 1).map(|k| Segment::new((at(k), at(k + 1)), r)).collect();
+    let within_reach = window_max(&h, margin as usize);
+    let slack = 1e-12 * (r + h.iter().fold(0.0_f64, |a, b| a.max(b.abs())));
+    // The d-th segments out from the centre (either side) have their nearest ends d spacings
+    // from it, less the rounding of the positions; the most the circle adds there.
+    let rounding = 1e-15 * h.len() as f64 * spacing;
+    let m = margin as usize;
+    let reach: Vec<f64> = (0..m)
+        .map(|d| {
+            let near = (d as f64 * spacing - rounding).max(0.0);
+            (r - near * near * (0.5 / r)).max(0.0) + slack
+        })
+        .collect();
     let envelope = |i: isize| {
-        let x = i as f64 * spacing;
-        let mut best = f64::NEG_INFINITY;
-        // Segment k joins samples k and k + 1 (the last block's last sample has none).
-        let search = |b: usize, best: &mut f64| {
-            let (first, last) = (b * BLOCK, ((b + 1) * BLOCK).min(h.len() - 1));
-            let near = (x - at(last).0).max(at(first).0 - x).max(0.0);
-            if near > r || top[b].max(h[last]) + (r * r - near * near).sqrt() <= *best {
-                return near <= r;
+        let j = (i + margin) as usize;
+        let x = at(j).0;
+        let top = |k: usize| segments[k].top(r, x).unwrap_or(f64::NEG_INFINITY);
+        // The two segments meeting at the centre's own sample.
+        let mut best = top(j - 1).max(top(j));
+        for (d, &reach) in reach.iter().enumerate().skip(1) {
+            if within_reach[j] + reach <= best {
+                break;
             }
-            for k in first..last {
-                if let Some(t) = super::contact::segment_top((at(k), at(k + 1)), r, x) {
-                    *best = best.max(t);
+            for k in [j - 1 - d, j + d] {
+                if h[k].max(h[k + 1]) + reach > best {
+                    best = best.max(top(k));
                 }
-            }
-            true
-        };
-        let home = ((i + margin) as usize) / BLOCK;
-        search(home, &mut best);
-        let (mut left, mut right) = (home.checked_sub(1), home + 1);
-        while left.is_some() || right < top.len() {
-            if let Some(b) = left {
-                left = if search(b, &mut best) { b.checked_sub(1) } else { None };
-            }
-            if right < top.len() {
-                right = if search(right, &mut best) { right + 1 } else { top.len() };
             }
         }
         best - r
@@ -202,9 +273,103 @@ fn periodic_envelope(heights: &[f64], spacing: f64, radius_m: f64) -> Result<Vec
     Ok((0..n).into_par_iter().map(envelope).collect())
 }
 
+/// The largest of `values[j − half ..= j + half]` (clipped to the slice) at each j: one pass
+/// with a queue of the candidates' indices, their values decreasing.
+fn window_max(values: &[f64], half: usize) -> Vec<f64> {
+    let mut queue = std::collections::VecDeque::with_capacity(2 * half + 2);
+    let mut out = Vec::with_capacity(values.len());
+    let push = |queue: &mut std::collections::VecDeque<usize>, k: usize| {
+        while queue.back().is_some_and(|&b| values[b] <= values[k]) {
+            queue.pop_back();
+        }
+        queue.push_back(k);
+    };
+    for k in 0..half.min(values.len()) {
+        push(&mut queue, k);
+    }
+    for j in 0..values.len() {
+        if j + half < values.len() {
+            push(&mut queue, j + half);
+        }
+        while queue.front().is_some_and(|&f| f + half < j) {
+            queue.pop_front();
+        }
+        out.push(queue.front().map_or(f64::NEG_INFINITY, |&f| values[f]));
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The envelope by the full search: every segment within the radius of every sample.
+    fn full_envelope(heights: &[f64], spacing: f64, r: f64) -> Vec<f64> {
+        let n = heights.len() as isize;
+        let margin = (r / spacing).ceil() as isize + 2;
+        let point = |k: isize| (k as f64 * spacing, heights[k.rem_euclid(n) as usize]);
+        (0..n)
+            .map(|i| {
+                let x = i as f64 * spacing;
+                (i - margin..i + margin)
+                    .filter_map(|k| super::super::contact::segment_top((point(k), point(k + 1)), r, x))
+                    .fold(f64::NEG_INFINITY, f64::max)
+                    - r
+            })
+            .collect()
+    }
+
+    /// A kept gain is the gain computed afresh, and a new argument is not served a kept one.
+    #[test]
+    fn a_kept_gain_is_the_computed_one() {
+        let bins = bins();
+        let first = envelope_power_gain(&pasture(), 0.305, 4.0, &bins, 0.1).unwrap();
+        let again = envelope_power_gain(&pasture(), 0.305, 4.0, &bins, 0.1).unwrap();
+        let fresh = compute_envelope_power_gain(&pasture(), 0.305, 4.0, &bins, 0.1).unwrap();
+        assert_eq!(first, fresh);
+        assert_eq!(again, fresh);
+        let other = envelope_power_gain(&pasture(), 0.305, 4.5, &bins, 0.1).unwrap();
+        assert_eq!(other, compute_envelope_power_gain(&pasture(), 0.305, 4.5, &bins, 0.1).unwrap());
+        assert_ne!(other, first);
+    }
+
+    /// The pruned search gives the full search's envelope to the bit, on rough and smooth
+    /// profiles, wheels larger and smaller than the sample spacing.
+    #[test]
+    fn the_pruned_envelope_is_the_full_search() {
+        let mut rng = crate::numeric::rng::SplitMix64::new(7);
+        for (scale, spacing, r) in [(0.05, 0.01, 0.305), (0.001, 0.02, 0.3), (0.3, 0.05, 0.2), (0.02, 0.5, 0.3)] {
+            let mut walk = 0.0;
+            let heights: Vec<f64> = (0..700)
+                .map(|_| {
+                    walk += scale * (rng.next_f64() - 0.5);
+                    walk + 0.3 * scale * (rng.next_f64() - 0.5)
+                })
+                .collect();
+            let pruned = periodic_envelope(&heights, spacing, r).unwrap();
+            let full = full_envelope(&heights, spacing, r);
+            assert!(
+                pruned.iter().zip(&full).all(|(a, b)| a.to_bits() == b.to_bits()),
+                "scale {scale} spacing {spacing}"
+            );
+        }
+    }
+
+    #[test]
+    fn the_window_maximum_is_the_slice_maximum() {
+        let values = [3.0, 1.0, 4.0, 1.0, 5.0, 9.0, 2.0, 6.0, 5.0, 3.0, 5.0];
+        for half in 0..5 {
+            let expected: Vec<f64> = (0..values.len())
+                .map(|j| {
+                    values[j.saturating_sub(half)..=(j + half).min(values.len() - 1)]
+                        .iter()
+                        .copied()
+                        .fold(f64::NEG_INFINITY, f64::max)
+                })
+                .collect();
+            assert_eq!(window_max(&values, half), expected, "half {half}");
+        }
+    }
 
     fn pasture() -> TerrainSpectrum {
         TerrainSpectrum::named("pasture").unwrap()
