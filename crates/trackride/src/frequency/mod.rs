@@ -284,9 +284,14 @@ impl<const N: usize> SmallSystem<N> {
             for row in col + 1..n {
                 let (a_re, a_im) = (self.re[row][col], self.im[row][col]);
                 let (f_re, f_im) = (a_re * inv_re - a_im * inv_im, a_re * inv_im + a_im * inv_re);
-                for j in col..n {
-                    self.re[row][j] -= f_re * top_re[j] - f_im * top_im[j];
-                    self.im[row][j] -= f_re * top_im[j] + f_im * top_re[j];
+                // Over the whole width N: the columns before `col` are no longer read, and those
+                // past n stay zero (the top row is zero there), so the live entries get exactly
+                // the operations of a loop over col..n, in a loop of fixed length the compiler
+                // unrolls and vectorizes.
+                let (row_re, row_im) = (&mut self.re[row], &mut self.im[row]);
+                for j in 0..N {
+                    row_re[j] -= f_re * top_re[j] - f_im * top_im[j];
+                    row_im[j] -= f_re * top_im[j] + f_im * top_re[j];
                 }
                 self.b_re[row] -= f_re * top_b_re - f_im * top_b_im;
                 self.b_im[row] -= f_re * top_b_im + f_im * top_b_re;
