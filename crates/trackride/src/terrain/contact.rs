@@ -149,6 +149,18 @@ impl Segment {
         let line = self.h0 + self.slope * (best - self.s0);
         Some(line + (r * r - (best - x) * (best - x)).max(0.0).sqrt())
     }
+
+    /// [`Segment::top`], −∞ for `None`, computed without branching on the window (for the
+    /// envelope's inner loop, where which segments reach the wheel is not predictable): the
+    /// clamp as a max and a min, the same numbers where the window is not empty.
+    #[inline]
+    pub fn top_or_below(&self, r: f64, x: f64) -> f64 {
+        let (lo, hi) = (self.s0.max(x - r), self.s1.min(x + r));
+        let best = (x + self.lean).max(lo).min(hi);
+        let line = self.h0 + self.slope * (best - self.s0);
+        let top = line + (r * r - (best - x) * (best - x)).max(0.0).sqrt();
+        if lo > hi { f64::NEG_INFINITY } else { top }
+    }
 }
 
 /// A profile's envelope at `x`: over its segments, and the flat ground beyond its ends at the

@@ -224,12 +224,12 @@ pub fn envelope_sinusoid_gain(amplitude_m: f64, wavelength_m: f64, radius_m: f64
 /// the samples (`contact::segment_top`), the period extended by its own ends by more than the
 /// radius each side.
 ///
-/// The segments are searched outward from the wheel's centre, and a segment is only evaluated
-/// where it could beat the best found: the circle's height at a distance d is at most
-/// r − d²/(2r) (√(1 − u) ≤ 1 − u/2), so a segment whose higher end plus that bound at its
-/// nearest point is below the best cannot win, and the search stops once the highest sample
-/// within reach plus that bound is (both with a rounding allowance of 1e-12 of the scale). The
-/// skipped segments cannot hold the maximum, so the result is the full search's to the bit.
+/// The segments are searched outward from the wheel's centre, two at a time (one each side),
+/// until none further out could beat the best found: the circle's height at a distance d is at
+/// most r − d²/(2r) (√(1 − u) ≤ 1 − u/2), so once the highest sample within reach plus that
+/// bound at the next segments' distance is below the best (with a rounding allowance of 1e-12
+/// of the scale), the rest cannot win. The skipped segments cannot hold the maximum, so the
+/// result is the full search's to the bit.
 fn periodic_envelope(heights: &[f64], spacing: f64, radius_m: f64) -> Result<Vec<f64>, SynthesisError> {
     use super::contact::Segment;
     use crate::numeric::parallel::*;
@@ -255,18 +255,16 @@ fn periodic_envelope(heights: &[f64], spacing: f64, radius_m: f64) -> Result<Vec
     let envelope = |i: isize| {
         let j = (i + margin) as usize;
         let x = at(j).0;
-        let top = |k: usize| segments[k].top(r, x).unwrap_or(f64::NEG_INFINITY);
+        let top = |k: usize| segments[k].top_or_below(r, x);
         // The two segments meeting at the centre's own sample.
         let mut best = top(j - 1).max(top(j));
         for (d, &reach) in reach.iter().enumerate().skip(1) {
             if within_reach[j] + reach <= best {
                 break;
             }
-            for k in [j - 1 - d, j + d] {
-                if h[k].max(h[k + 1]) + reach > best {
-                    best = best.max(top(k));
-                }
-            }
+            // Both evaluated outright: a test of each against its own bound mispredicts
+            // more often than it saves a square root.
+            best = best.max(top(j - 1 - d)).max(top(j + d));
         }
         best - r
     };
