@@ -110,7 +110,8 @@ fn plan(n: usize, direction: FftDirection) -> Result<Arc<dyn Fft<f64>>, SignalEr
     Ok(plans.get_or_insert_with(Plans::new).entry(key).or_insert_with(fresh).clone())
 }
 
-/// Longest transform whose plan [`plan`] keeps (2^18 samples: 4 MB of twiddle factors).
+/// Longest transform whose plan [`plan`] keeps (2^18 samples: up to 4 MB of twiddle factors; all
+/// the kept lengths and both directions together hold at most about 16 MB).
 const CACHED_PLAN_LEN: usize = 1 << 18;
 
 /// The periodic Hann window of length n: w_k = ½(1 − cos(2πk/n)).

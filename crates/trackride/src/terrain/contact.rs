@@ -122,7 +122,7 @@ pub(crate) struct Segment {
     pub s1: f64,
     /// Its height at s0, m.
     pub h0: f64,
-    /// Its slope (0 for a segment of no length).
+    /// Its slope, m/m (0 for a segment of no length).
     pub slope: f64,
     /// Where along it, relative to the wheel's centre, the wheel touches it if the window
     /// does not clip: slope · r / √(1 + slope²), m.
@@ -136,7 +136,8 @@ impl Segment {
         Segment { s0, s1, h0, slope, lean: slope * r / (1.0 + slope * slope).sqrt() }
     }
 
-    /// [`segment_top`] of this segment for the wheel's centre at `x` (m).
+    /// [`segment_top`] of this segment for a wheel of radius `r` (m) with its centre above `x`
+    /// (m): the height of the centre of the wheel resting on it, m.
     #[inline]
     pub fn top(&self, r: f64, x: f64) -> Option<f64> {
         let (lo, hi) = (self.s0.max(x - r), self.s1.min(x + r));
@@ -152,7 +153,8 @@ impl Segment {
 
     /// [`Segment::top`], −∞ for `None`, computed without branching on the window (for the
     /// envelope's inner loop, where which segments reach the wheel is not predictable): the
-    /// clamp as a max and a min, the same numbers where the window is not empty.
+    /// clamp as a max and a min, the same numbers where the window is not empty and the slope
+    /// and radius are finite.
     #[inline]
     pub fn top_or_below(&self, r: f64, x: f64) -> f64 {
         let (lo, hi) = (self.s0.max(x - r), self.s1.min(x + r));

@@ -53,7 +53,8 @@ pub const ENVELOPE_GAIN_MAX_SAMPLES: usize = 1 << 22;
 /// The last [`CACHED_GAINS`] gains computed in the process are kept and returned again for the
 /// same arguments (to the bit): a study asks for one gain many times over (each model of a
 /// vehicle, each vehicle with wheels of one size, at the speeds of one scan), and each costs a
-/// realization of some 10⁵ samples.
+/// realization of some 10⁵ samples. Gains over tables of more than [`CACHED_TABLE_POINTS`]
+/// points are not kept (each kept gain holds its own copy of the spectrum).
 pub fn envelope_power_gain(
     spectrum: &TerrainSpectrum,
     radius_m: f64,
@@ -61,15 +62,24 @@ pub fn envelope_power_gain(
     frequencies_hz: &[f64],
     step_hz: f64,
 ) -> Result<Vec<f64>, SynthesisError> {
+    let compute = || compute_envelope_power_gain(spectrum, radius_m, speed_m_per_s, frequencies_hz, step_hz);
+    let small = match spectrum {
+        TerrainSpectrum::PowerLaw(_) => true,
+        TerrainSpectrum::Tabulated(t) => t.len() <= CACHED_TABLE_POINTS,
+    };
+    // The trivial gains cost nothing: not worth a place.
+    if !small || frequencies_hz.is_empty() || radius_m <= 0.0 {
+        return compute();
+    }
     let key = GainKey {
-        spectrum: spectrum.clone(),
         scalars: [radius_m, speed_m_per_s, step_hz].map(f64::to_bits),
         frequencies: frequencies_hz.iter().map(|f| f.to_bits()).collect(),
+        spectrum: spectrum.clone(),
     };
     if let Some(gain) = cached_gain(&key) {
         return Ok(gain.to_vec());
     }
-    let gain = compute_envelope_power_gain(spectrum, radius_m, speed_m_per_s, frequencies_hz, step_hz)?;
+    let gain = compute()?;
     keep_gain(key, &gain);
     Ok(gain)
 }
@@ -77,18 +87,22 @@ pub fn envelope_power_gain(
 /// How many gains [`envelope_power_gain`] keeps.
 pub const CACHED_GAINS: usize = 256;
 
+/// Largest tabulated spectrum (points) whose gains [`envelope_power_gain`] keeps.
+pub const CACHED_TABLE_POINTS: usize = 4096;
+
 /// Drops the gains [`envelope_power_gain`] keeps (their memory; or to time the computation
 /// afresh).
 pub fn forget_kept_gains() {
     gains().clear();
 }
 
-/// The arguments of one gain, the numbers by their bits.
+/// The arguments of one gain, the numbers by their bits; compared field by field in this order,
+/// the cheap ones first.
 #[derive(PartialEq)]
 struct GainKey {
-    spectrum: TerrainSpectrum,
     scalars: [u64; 3],
     frequencies: Vec<u64>,
+    spectrum: TerrainSpectrum,
 }
 
 type Gains = std::collections::VecDeque<(GainKey, std::sync::Arc<[f64]>)>;
@@ -129,6 +143,11 @@ fn compute_envelope_power_gain(
     };
     if radius_m <= 0.0 {
         return Ok(vec![1.0; frequencies_hz.len()]);
+    }
+    for (field, value) in [("speed", speed_m_per_s), ("bin width", step_hz), ("wheel radius", radius_m)] {
+        if !(value.is_finite() && value > 0.0) {
+            return Err(SynthesisError::Parameter { field, value, reason: "must be positive and finite".into() });
+        }
     }
     let v = speed_m_per_s;
     let (f_lo, f_hi) = ((first - 0.5 * step_hz).max(0.5 * step_hz), last + 0.5 * step_hz);
@@ -272,7 +291,8 @@ fn periodic_envelope(heights: &[f64], spacing: f64, radius_m: f64) -> Result<Vec
 }
 
 /// The largest of `values[j − half ..= j + half]` (clipped to the slice) at each j: one pass
-/// with a queue of the candidates' indices, their values decreasing.
+/// with a queue of the candidates' indices, their values decreasing. The values must not be NaN
+/// (the synthesized heights are finite).
 fn window_max(values: &[f64], half: usize) -> Vec<f64> {
     let mut queue = std::collections::VecDeque::with_capacity(2 * half + 2);
     let mut out = Vec::with_capacity(values.len());
@@ -329,6 +349,9 @@ mod tests {
         let other = envelope_power_gain(&pasture(), 0.305, 4.5, &bins, 0.1).unwrap();
         assert_eq!(other, compute_envelope_power_gain(&pasture(), 0.305, 4.5, &bins, 0.1).unwrap());
         assert_ne!(other, first);
+        // A speed of zero is refused, not planned into an impossible realization.
+        let stopped = envelope_power_gain(&pasture(), 0.305, 0.0, &bins, 0.1);
+        assert!(matches!(stopped, Err(SynthesisError::Parameter { field: "speed", .. })), "{stopped:?}");
     }
 
     /// The pruned search gives the full search's envelope to the bit, on rough and smooth

@@ -339,6 +339,16 @@ impl TabulatedSpectrum {
         (self.frequencies[0], self.frequencies[self.frequencies.len() - 1])
     }
 
+    /// Number of tabulated points.
+    pub fn len(&self) -> usize {
+        self.frequencies.len()
+    }
+
+    /// Whether the table has no points (never, for a table built by [`TabulatedSpectrum::new`]).
+    pub fn is_empty(&self) -> bool {
+        self.frequencies.is_empty()
+    }
+
     /// The points (cycles/m, m³).
     pub fn points(&self) -> Vec<(f64, f64)> {
         self.frequencies.iter().copied().zip(self.psd.iter().copied()).collect()
