@@ -96,7 +96,7 @@ pub fn rfft(x: &[f64]) -> Result<Vec<C64>, SignalError> {
 /// planner makes, so the results are the same either way.
 fn plan(n: usize, direction: FftDirection) -> Result<Arc<dyn Fft<f64>>, SignalError> {
     type Plans = std::collections::HashMap<(usize, bool), Arc<dyn Fft<f64>>>;
-    static PLANS: std::sync::Mutex<Option<Plans>> = std::sync::Mutex::new(None);
+    static PLANS: std::sync::LazyLock<std::sync::Mutex<Plans>> = std::sync::LazyLock::new(Default::default);
     if !n.is_power_of_two() {
         return Err(SignalError::NotPowerOfTwo { len: n });
     }
@@ -107,7 +107,7 @@ fn plan(n: usize, direction: FftDirection) -> Result<Arc<dyn Fft<f64>>, SignalEr
     let key = (n, direction == FftDirection::Forward);
     // A poisoned lock only means another thread panicked while holding it: the map is still whole.
     let mut plans = PLANS.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
-    Ok(plans.get_or_insert_with(Plans::new).entry(key).or_insert_with(fresh).clone())
+    Ok(plans.entry(key).or_insert_with(fresh).clone())
 }
 
 /// Longest transform whose plan [`plan`] keeps (2^18 samples: up to 4 MB of twiddle factors; all

@@ -146,9 +146,14 @@ impl Segment {
         }
         // The sum of a line and a concave circle is concave: its maximum is where the circle's
         // slope −(s − x)/√(r² − (s − x)²) equals −slope, clipped to the window.
-        let best = (x + self.lean).clamp(lo, hi);
+        Some(self.resting_height(r, x, (x + self.lean).clamp(lo, hi)))
+    }
+
+    /// h(s) + √(r² − (s − x)²) at the point s = `best` of the segment, m.
+    #[inline]
+    fn resting_height(&self, r: f64, x: f64, best: f64) -> f64 {
         let line = self.h0 + self.slope * (best - self.s0);
-        Some(line + (r * r - (best - x) * (best - x)).max(0.0).sqrt())
+        line + (r * r - (best - x) * (best - x)).max(0.0).sqrt()
     }
 
     /// [`Segment::top`], −∞ for `None`, computed without branching on the window (for the
@@ -158,9 +163,7 @@ impl Segment {
     #[inline]
     pub fn top_or_below(&self, r: f64, x: f64) -> f64 {
         let (lo, hi) = (self.s0.max(x - r), self.s1.min(x + r));
-        let best = (x + self.lean).max(lo).min(hi);
-        let line = self.h0 + self.slope * (best - self.s0);
-        let top = line + (r * r - (best - x) * (best - x)).max(0.0).sqrt();
+        let top = self.resting_height(r, x, (x + self.lean).max(lo).min(hi));
         if lo > hi { f64::NEG_INFINITY } else { top }
     }
 }
