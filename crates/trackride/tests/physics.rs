@@ -1098,3 +1098,35 @@ fn segment_contact_points_lie_between_their_guide_wheel_and_outer_road_wheel() {
         }
     }
 }
+
+/// The grid solver (`frequency::coordinate_responses`: the model's matrices laid out once for
+/// every frequency) gives the single-frequency solver's responses bit for bit, for the moving
+/// vehicle's input, in both capacities of the stack solver: the M113 A1 in Models I–IV (order
+/// 3 + wheels ≤ 8) and the seven-wheel tank in Model II (order 9).
+#[test]
+fn the_grid_solver_is_the_single_frequency_solver() {
+    use trackride::frequency::{self, InputPattern};
+    let a1 = Vehicle::load("m113a1").unwrap();
+    let cases = [
+        (a1.clone(), ModelKind::I),
+        (a1.clone(), ModelKind::II),
+        (a1.clone(), ModelKind::III),
+        (a1, ModelKind::IV),
+        (tank(true), ModelKind::II),
+    ];
+    let bits = |q: &[frequency::C64]| q.iter().map(|z| (z.re.to_bits(), z.im.to_bits())).collect::<Vec<_>>();
+    for (vehicle, kind) in cases {
+        let model = RideModel::new(&vehicle, kind).unwrap();
+        let lin = model.linear(LinearDamping::Nominal);
+        let wheels = model.contact_points()[..model.station_count()].to_vec();
+        let pattern = |f: f64| frequency::input_vector(InputPattern::Moving { speed_m_per_s: 4.2 }, &wheels, f);
+        let grid = frequency::thesis_grid();
+        let on_grid = frequency::coordinate_responses(&lin, &grid, pattern).unwrap();
+        assert_eq!(on_grid.len(), grid.len());
+        for (&f, q) in grid.iter().zip(&on_grid) {
+            let single = frequency::coordinate_response(&lin, f, &pattern(f)).unwrap();
+            assert_eq!(q.len(), model.dof());
+            assert_eq!(bits(q), bits(&single), "{} Model {kind} at {f} Hz", vehicle.name);
+        }
+    }
+}

@@ -21,7 +21,7 @@
 //! iteration stops when every coefficient changes by less than `tolerance` (relative) or after
 //! `max_iterations`, which is then reported as not converged.
 
-use super::{C64, InputPattern, SMALL, SmallSystem, SolveError, coordinate_response, input_vector, output};
+use super::{C64, DenseModel, InputPattern, SMALL, SolveError, coordinate_response, input_vector, output};
 use crate::model::element::ElementKind;
 use crate::model::{LinearDamping, RideModel};
 use crate::numeric::anderson::{ANDERSON_DEPTH, Anderson};
@@ -284,8 +284,37 @@ pub struct Linearizer {
     mass: Matrix,
     stiffness: Matrix,
     input: Matrix,
+    /// The fixed matrices laid out for the stack solver once (every solve of every iteration
+    /// starts from them).
+    layout: Layout,
     elements: Vec<Nonlinear>,
     options: LinearizationOptions,
+}
+
+/// A [`Linearizer`]'s fixed matrices (K and M of the undamped model, K_f) laid out for the stack
+/// solver of its order, or none above [`SMALL`] (the general solver then takes the assembled
+/// model).
+#[derive(Debug, Clone)]
+enum Layout {
+    /// Order ≤ 8.
+    Small(Box<DenseModel<8>>),
+    /// Order 9 to [`SMALL`].
+    Medium(Box<DenseModel<SMALL>>),
+    /// Larger: [`Linearizer::assemble`] and [`coordinate_response`].
+    General,
+}
+
+impl Layout {
+    fn new(stiffness: &Matrix, mass: &Matrix, input: &Matrix) -> Self {
+        let small = || DenseModel::<8>::new(stiffness, mass, None, input).map(|d| Layout::Small(Box::new(d)));
+        let medium = || DenseModel::<SMALL>::new(stiffness, mass, None, input).map(|d| Layout::Medium(Box::new(d)));
+        match mass.nrows() {
+            0..=8 => small(),
+            9..=SMALL => medium(),
+            _ => None,
+        }
+        .unwrap_or(Layout::General)
+    }
 }
 
 impl Linearizer {
@@ -320,7 +349,8 @@ impl Linearizer {
             }
         }
         let wheels = model.contact_points()[..model.station_count()].to_vec();
-        Linearizer { wheels, mass: lin.mass, stiffness: lin.stiffness, input: lin.input, elements, options }
+        let layout = Layout::new(&lin.stiffness, &lin.mass, &lin.input);
+        Linearizer { wheels, mass: lin.mass, stiffness: lin.stiffness, input: lin.input, layout, elements, options }
     }
 
     /// Initial coefficient of each element (damping N·s/m or stiffness N/m): the low-velocity
@@ -376,23 +406,23 @@ impl Linearizer {
     /// pattern `u` at `frequency_hz`: as [`coordinate_response`] of [`Linearizer::assemble`], but
     /// built and solved on the stack (the inner loop of every linearization).
     fn response(&self, coeffs: &[f64], frequency_hz: f64, u: &[C64]) -> Result<Vec<C64>, SolveError> {
-        match self.mass.nrows() {
-            0..=8 => self.response_in::<8>(coeffs, frequency_hz, u),
-            9..=SMALL => self.response_in::<SMALL>(coeffs, frequency_hz, u),
-            _ => coordinate_response(&self.assemble(coeffs), frequency_hz, u),
+        match &self.layout {
+            Layout::Small(dense) => self.response_in(dense, coeffs, frequency_hz, u),
+            Layout::Medium(dense) => self.response_in(dense, coeffs, frequency_hz, u),
+            Layout::General => coordinate_response(&self.assemble(coeffs), frequency_hz, u),
         }
     }
 
-    /// [`Linearizer::response`] in a [`SmallSystem`] of capacity N.
+    /// [`Linearizer::response`] in a [`SmallSystem`] of capacity N loaded from `dense`.
     fn response_in<const N: usize>(
         &self,
+        dense: &DenseModel<N>,
         coeffs: &[f64],
         frequency_hz: f64,
         u: &[C64],
     ) -> Result<Vec<C64>, SolveError> {
         let w = std::f64::consts::TAU * frequency_hz;
-        let mut system = SmallSystem::<N>::new(self.mass.nrows());
-        system.set_base(&self.stiffness, &self.mass, &self.input, w, u);
+        let mut system = dense.system(frequency_hz, u);
         for (e, &x) in self.elements.iter().zip(coeffs) {
             // A bump stop adds stiffness (real part), every other element damping (jω c).
             let (target, factor) =

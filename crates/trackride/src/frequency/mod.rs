@@ -159,6 +159,97 @@ pub fn coordinate_response(model: &LinearModel, frequency_hz: f64, u: &[C64]) ->
     }
 }
 
+/// [`coordinate_response`] at each of `frequencies` (Hz), with the input pattern `pattern(f)` at
+/// frequency f: the same responses, bit for bit, with the model's matrices laid out once for
+/// the whole grid (as stack arrays) rather than read entry by entry at every frequency. The error
+/// of the first frequency (in order) that cannot be solved ([`SolveError`]).
+pub fn coordinate_responses(
+    model: &LinearModel,
+    frequencies: &[f64],
+    pattern: impl Fn(f64) -> Vec<C64>,
+) -> Result<Vec<Vec<C64>>, SolveError> {
+    let damping = Some(&model.damping);
+    let single = |f: f64, u: &[C64]| coordinate_response(model, f, u);
+    match model.mass.nrows() {
+        0..=8 => match DenseModel::<8>::new(&model.stiffness, &model.mass, damping, &model.input) {
+            Some(dense) => on_grid(frequencies, &pattern, |f, u| dense.solve(f, u)),
+            None => on_grid(frequencies, &pattern, single),
+        },
+        9..=SMALL => match DenseModel::<SMALL>::new(&model.stiffness, &model.mass, damping, &model.input) {
+            Some(dense) => on_grid(frequencies, &pattern, |f, u| dense.solve(f, u)),
+            None => on_grid(frequencies, &pattern, single),
+        },
+        _ => on_grid(frequencies, &pattern, single),
+    }
+}
+
+/// `solve(f, pattern(f))` at each frequency in order; the first error.
+fn on_grid(
+    frequencies: &[f64],
+    pattern: impl Fn(f64) -> Vec<C64>,
+    solve: impl Fn(f64, &[C64]) -> Result<Vec<C64>, SolveError>,
+) -> Result<Vec<Vec<C64>>, SolveError> {
+    frequencies.iter().map(|&f| solve(f, &pattern(f))).collect()
+}
+
+/// The matrices K, M, C and K_f of a linear(ized) model copied into stack arrays of capacity N
+/// (zero beyond the model's order and its number of wheels), so that the system at each
+/// frequency is formed by whole-row arithmetic ([`SmallSystem::load`]) instead of one indexed
+/// matrix read per entry. Built once for many frequencies (a grid, or a linearization's
+/// iterations).
+#[derive(Debug, Clone)]
+pub(crate) struct DenseModel<const N: usize> {
+    /// Order of the model.
+    n: usize,
+    /// K, N/m (or N·m/rad).
+    stiffness: [[f64; N]; N],
+    /// M, kg (or kg·m²).
+    mass: [[f64; N]; N],
+    /// C, N·s/m; `None`: no damping matrix (the imaginary part starts from zero).
+    damping: Option<[[f64; N]; N]>,
+    /// K_f, one column per road wheel.
+    input: [[f64; N]; N],
+}
+
+impl<const N: usize> DenseModel<N> {
+    /// The model's matrices laid out; `None` when its order or its number of wheels exceeds N.
+    pub fn new(stiffness: &Matrix, mass: &Matrix, damping: Option<&Matrix>, input: &Matrix) -> Option<Self> {
+        let n = mass.nrows();
+        if n > N || input.ncols() > N || input.nrows() != n {
+            return None;
+        }
+        let copy = |m: &Matrix| {
+            let mut a = [[0.0; N]; N];
+            for (i, row) in a.iter_mut().enumerate().take(m.nrows()) {
+                for (j, x) in row.iter_mut().enumerate().take(m.ncols()) {
+                    *x = m[(i, j)];
+                }
+            }
+            a
+        };
+        Some(DenseModel {
+            n,
+            stiffness: copy(stiffness),
+            mass: copy(mass),
+            damping: damping.map(copy),
+            input: copy(input),
+        })
+    }
+
+    /// The system (K − ω²M + jωC) q = K_f u at `frequency_hz` (Hz), loaded into a fresh
+    /// [`SmallSystem`].
+    pub fn system(&self, frequency_hz: f64, u: &[C64]) -> SmallSystem<N> {
+        let mut system = SmallSystem::<N>::new(self.n);
+        system.load(self, std::f64::consts::TAU * frequency_hz, u);
+        system
+    }
+
+    /// [`coordinate_response`] of this model at `frequency_hz` (Hz) for the input pattern `u`.
+    pub fn solve(&self, frequency_hz: f64, u: &[C64]) -> Result<Vec<C64>, SolveError> {
+        self.system(frequency_hz, u).solve().map_err(|cause| cause.at(frequency_hz))
+    }
+}
+
 /// [`coordinate_response`] solved on the stack in a [`SmallSystem`] of capacity N.
 fn coordinate_response_in<const N: usize>(
     model: &LinearModel,
@@ -213,6 +304,33 @@ impl<const N: usize> SmallSystem<N> {
         }
     }
 
+    /// Re A = K − ω²M, Im A = ωC (zero without a damping matrix) and b = K_f u at the angular
+    /// frequency `w` (rad/s), from the laid-out matrices of `model`: the same values, bit for bit,
+    /// as [`SmallSystem::set_base`] and the damping added entry by entry (the entries beyond the
+    /// order are the layout's zeros, so whole rows are computed).
+    pub fn load(&mut self, model: &DenseModel<N>, w: f64, u: &[C64]) {
+        let w2 = w * w;
+        for i in 0..self.n {
+            for j in 0..N {
+                self.re[i][j] = model.stiffness[i][j] - w2 * model.mass[i][j];
+            }
+            match &model.damping {
+                Some(c) => {
+                    for (x, cij) in self.im[i].iter_mut().zip(&c[i]) {
+                        *x = w * cij;
+                    }
+                }
+                None => self.im[i] = [0.0; N],
+            }
+            // Summed from zero in wheel order, as `Iterator::sum` does in `set_base`.
+            let mut b = C64::new(0.0, 0.0);
+            for (uk, input) in u.iter().zip(&model.input[i]) {
+                b += uk * *input;
+            }
+            (self.b_re[i], self.b_im[i]) = (b.re, b.im);
+        }
+    }
+
     /// Gaussian elimination with partial pivoting (squared moduli in the pivot search: no
     /// square roots); the solution x, or the cause of the failure: A singular to working
     /// precision, or a non-finite entry in A, b or x. A system whose entries are so large (or so
@@ -234,7 +352,13 @@ impl<const N: usize> SmallSystem<N> {
                 if !(re <= f64::MAX && im <= f64::MAX) {
                     return Err(SolveCause::NonFinite);
                 }
-                m = m.max(re).max(im);
+                // Both finite here: a plain comparison (no NaN case to handle) gives f64::max.
+                if re > m {
+                    m = re;
+                }
+                if im > m {
+                    m = im;
+                }
             }
             if !(self.b_re[i].is_finite() && self.b_im[i].is_finite()) {
                 return Err(SolveCause::NonFinite);

@@ -374,10 +374,7 @@ pub fn random_response(
     match options.linearization {
         RandomLinearization::Linear(damping) => {
             let lin = model.linear(damping);
-            out.responses = frequencies
-                .iter()
-                .map(|&f| frequency::coordinate_response(&lin, f, &pattern(f)))
-                .collect::<Result<_, _>>()?;
+            out.responses = frequency::coordinate_responses(&lin, &frequencies, pattern)?;
             out.converged = vec![true; frequencies.len()];
         }
         RandomLinearization::Thesis | RandomLinearization::Harmonic { .. } => {

@@ -1,7 +1,7 @@
 //! Ride quality of a vehicle over a random terrain at the driver's seat: absorbed power
 //! vertical and fore-aft (thesis Chapter 5) per band, and ISO 2631-1 weighted rms.
 
-use super::absorbed_power::{Axis, average_power};
+use super::absorbed_power::{AbsorbedPower, Axis, average_power};
 use super::iso2631::{Weighting, weighted_rms_from_psd};
 use super::{RideError, UniformPsd};
 use crate::model::{OutputKind, RideModel};
@@ -119,18 +119,28 @@ pub fn ride_quality(
     let step = response.step_hz;
     let start = response.frequencies[0];
     let (pv, ph) = (UniformPsd::new(start, step, &sv)?, UniformPsd::new(start, step, &sh)?);
-    let mut out_bands = Vec::new();
-    for &(lo, hi) in bands {
-        let v = average_power(Axis::Vertical, &pv, lo, hi)?.total_w;
-        let h = average_power(Axis::Horizontal, &ph, lo, hi)?.total_w;
-        out_bands.push(BandPower { low_hz: lo, high_hz: hi, vertical_w: v, horizontal_w: h, total_w: v + h });
-    }
+    // Each band's bins first: a band the grid cannot give is the error, as it always was.
+    let band_bins = bands.iter().map(|&(lo, hi)| pv.bins_in(lo, hi)).collect::<Result<Vec<_>, _>>()?;
     let (lo, hi) = (start, *response.frequencies.last().unwrap_or(&start));
     let (widest_lo, widest_hi) =
         bands.iter().copied().fold((f64::INFINITY, 0.0_f64), |(a, b), (l, h)| (a.min(l), b.max(h)));
     let (wl, wh) = if bands.is_empty() { (lo, hi) } else { (widest_lo, widest_hi) };
     let all_v = average_power(Axis::Vertical, &pv, wl, wh)?;
     let all_h = average_power(Axis::Horizontal, &ph, wl, wh)?;
+    // A band's power is the sum of its bins' contributions, which the widest band (holding every
+    // band's bins) has computed already: the same terms summed in the same order.
+    let widest_first = *pv.bins_in(wl, wh)?.start();
+    let band_sum = |all: &AbsorbedPower, bins: &std::ops::RangeInclusive<usize>| -> f64 {
+        all.contributions_w[bins.start() - widest_first..=bins.end() - widest_first].iter().sum()
+    };
+    let out_bands = bands
+        .iter()
+        .zip(&band_bins)
+        .map(|(&(lo, hi), bins)| {
+            let (v, h) = (band_sum(&all_v, bins), band_sum(&all_h, bins));
+            BandPower { low_hz: lo, high_hz: hi, vertical_w: v, horizontal_w: h, total_w: v + h }
+        })
+        .collect();
     let rms = |s: &[f64]| (s.iter().sum::<f64>() * step).sqrt();
     let quality = RideQuality {
         speed_kmh: speed.kmh(),
