@@ -21,7 +21,7 @@
 //! iteration stops when every coefficient changes by less than `tolerance` (relative) or after
 //! `max_iterations`, which is then reported as not converged.
 
-use super::{C64, DenseModel, InputPattern, SMALL, SolveError, coordinate_response, input_vector, output};
+use super::{C64, DenseModel, InputPattern, Layout, SolveError, coordinate_response, input_vector, output};
 use crate::model::element::ElementKind;
 use crate::model::{LinearDamping, RideModel};
 use crate::numeric::anderson::{ANDERSON_DEPTH, Anderson};
@@ -284,37 +284,11 @@ pub struct Linearizer {
     mass: Matrix,
     stiffness: Matrix,
     input: Matrix,
-    /// The fixed matrices laid out for the stack solver once (every solve of every iteration
-    /// starts from them).
+    /// The fixed matrices (K and M of the undamped model, K_f) laid out for the stack solver once:
+    /// every solve of every iteration starts from them.
     layout: Layout,
     elements: Vec<Nonlinear>,
     options: LinearizationOptions,
-}
-
-/// A [`Linearizer`]'s fixed matrices (K and M of the undamped model, K_f) laid out for the stack
-/// solver of its order, or none above [`SMALL`] (the general solver then takes the assembled
-/// model).
-#[derive(Debug, Clone)]
-enum Layout {
-    /// Order ≤ 8.
-    Small(Box<DenseModel<8>>),
-    /// Order 9 to [`SMALL`].
-    Medium(Box<DenseModel<SMALL>>),
-    /// Larger: [`Linearizer::assemble`] and [`coordinate_response`].
-    General,
-}
-
-impl Layout {
-    fn new(stiffness: &Matrix, mass: &Matrix, input: &Matrix) -> Self {
-        let small = || DenseModel::<8>::new(stiffness, mass, None, input).map(|d| Layout::Small(Box::new(d)));
-        let medium = || DenseModel::<SMALL>::new(stiffness, mass, None, input).map(|d| Layout::Medium(Box::new(d)));
-        match mass.nrows() {
-            0..=8 => small(),
-            9..=SMALL => medium(),
-            _ => None,
-        }
-        .unwrap_or(Layout::General)
-    }
 }
 
 impl Linearizer {
@@ -349,7 +323,7 @@ impl Linearizer {
             }
         }
         let wheels = model.contact_points()[..model.station_count()].to_vec();
-        let layout = Layout::new(&lin.stiffness, &lin.mass, &lin.input);
+        let layout = Layout::new(&lin.stiffness, &lin.mass, None, &lin.input);
         Linearizer { wheels, mass: lin.mass, stiffness: lin.stiffness, input: lin.input, layout, elements, options }
     }
 

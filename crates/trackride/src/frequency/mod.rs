@@ -149,47 +149,63 @@ pub fn input_vector(pattern: InputPattern, wheel_positions: &[f64], frequency_hz
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 pub fn coordinate_response(model: &LinearModel, frequency_hz: f64, u: &[C64]) -> Result<Vec<C64>, SolveError> {
-    match model.mass.nrows() {
-        0..=8 => coordinate_response_in::<8>(model, frequency_hz, u),
-        9..=SMALL => coordinate_response_in::<SMALL>(model, frequency_hz, u),
-        _ => {
-            let h = response_matrix(model, frequency_hz)?;
-            Ok((0..h.nrows()).map(|i| (0..h.ncols()).map(|j| h[(i, j)] * u[j]).sum()).collect())
-        }
-    }
+    Layout::of(model).coordinate_response(model, frequency_hz, u)
 }
 
 /// [`coordinate_response`] at each of `frequencies` (Hz), with the input pattern `pattern(f)` at
 /// frequency f: the same responses, bit for bit, with the model's matrices laid out once for
-/// the whole grid (as stack arrays) rather than read entry by entry at every frequency. The error
-/// of the first frequency (in order) that cannot be solved ([`SolveError`]).
+/// the whole grid (as stack arrays) rather than at every frequency. The error of the first
+/// frequency (in order) that cannot be solved ([`SolveError`]).
 pub fn coordinate_responses(
     model: &LinearModel,
     frequencies: &[f64],
     pattern: impl Fn(f64) -> Vec<C64>,
 ) -> Result<Vec<Vec<C64>>, SolveError> {
-    let damping = Some(&model.damping);
-    let single = |f: f64, u: &[C64]| coordinate_response(model, f, u);
-    match model.mass.nrows() {
-        0..=8 => match DenseModel::<8>::new(&model.stiffness, &model.mass, damping, &model.input) {
-            Some(dense) => on_grid(frequencies, &pattern, |f, u| dense.solve(f, u)),
-            None => on_grid(frequencies, &pattern, single),
-        },
-        9..=SMALL => match DenseModel::<SMALL>::new(&model.stiffness, &model.mass, damping, &model.input) {
-            Some(dense) => on_grid(frequencies, &pattern, |f, u| dense.solve(f, u)),
-            None => on_grid(frequencies, &pattern, single),
-        },
-        _ => on_grid(frequencies, &pattern, single),
-    }
+    let layout = Layout::of(model);
+    frequencies.iter().map(|&f| layout.coordinate_response(model, f, &pattern(f))).collect()
 }
 
-/// `solve(f, pattern(f))` at each frequency in order; the first error.
-fn on_grid(
-    frequencies: &[f64],
-    pattern: impl Fn(f64) -> Vec<C64>,
-    solve: impl Fn(f64, &[C64]) -> Result<Vec<C64>, SolveError>,
-) -> Result<Vec<Vec<C64>>, SolveError> {
-    frequencies.iter().map(|&f| solve(f, &pattern(f))).collect()
+/// A model's fixed matrices laid out for the stack solver of its order ([`DenseModel`] of
+/// capacity 8 or [`SMALL`]), or none above [`SMALL`], where the general solver takes the model.
+#[derive(Debug, Clone)]
+pub(crate) enum Layout {
+    /// Order ≤ 8.
+    Small(Box<DenseModel<8>>),
+    /// Order 9 to [`SMALL`].
+    Medium(Box<DenseModel<SMALL>>),
+    /// Larger: the general solver.
+    General,
+}
+
+impl Layout {
+    /// K, M, C (`None`: no damping matrix) and K_f laid out for the capacity the order needs.
+    pub fn new(stiffness: &Matrix, mass: &Matrix, damping: Option<&Matrix>, input: &Matrix) -> Self {
+        let small = || DenseModel::<8>::new(stiffness, mass, damping, input).map(|d| Layout::Small(Box::new(d)));
+        let medium = || DenseModel::<SMALL>::new(stiffness, mass, damping, input).map(|d| Layout::Medium(Box::new(d)));
+        match mass.nrows() {
+            0..=8 => small(),
+            9..=SMALL => medium(),
+            _ => None,
+        }
+        .unwrap_or(Layout::General)
+    }
+
+    /// The linear model's matrices laid out.
+    fn of(model: &LinearModel) -> Self {
+        Layout::new(&model.stiffness, &model.mass, Some(&model.damping), &model.input)
+    }
+
+    /// [`coordinate_response`] of `model`, whose matrices this layout holds.
+    fn coordinate_response(&self, model: &LinearModel, frequency_hz: f64, u: &[C64]) -> Result<Vec<C64>, SolveError> {
+        match self {
+            Layout::Small(dense) => dense.solve(frequency_hz, u),
+            Layout::Medium(dense) => dense.solve(frequency_hz, u),
+            Layout::General => {
+                let h = response_matrix(model, frequency_hz)?;
+                Ok((0..h.nrows()).map(|i| (0..h.ncols()).map(|j| h[(i, j)] * u[j]).sum()).collect())
+            }
+        }
+    }
 }
 
 /// The matrices K, M, C and K_f of a linear(ized) model copied into stack arrays of capacity N
@@ -250,23 +266,6 @@ impl<const N: usize> DenseModel<N> {
     }
 }
 
-/// [`coordinate_response`] solved on the stack in a [`SmallSystem`] of capacity N.
-fn coordinate_response_in<const N: usize>(
-    model: &LinearModel,
-    frequency_hz: f64,
-    u: &[C64],
-) -> Result<Vec<C64>, SolveError> {
-    let w = std::f64::consts::TAU * frequency_hz;
-    let mut system = SmallSystem::<N>::new(model.mass.nrows());
-    system.set_base(&model.stiffness, &model.mass, &model.input, w, u);
-    for i in 0..system.n {
-        for j in 0..system.n {
-            system.im[i][j] = w * model.damping[(i, j)];
-        }
-    }
-    system.solve().map_err(|cause| cause.at(frequency_hz))
-}
-
 /// Largest system solved on the stack.
 pub(crate) const SMALL: usize = 16;
 
@@ -293,21 +292,9 @@ impl<const N: usize> SmallSystem<N> {
         SmallSystem { n, re: [[0.0; N]; N], im: [[0.0; N]; N], b_re: [0.0; N], b_im: [0.0; N] }
     }
 
-    /// Re A = K − ω²M and b = K_f u (the parts that do not depend on the damping).
-    pub fn set_base(&mut self, stiffness: &Matrix, mass: &Matrix, input: &Matrix, w: f64, u: &[C64]) {
-        for i in 0..self.n {
-            for j in 0..self.n {
-                self.re[i][j] = stiffness[(i, j)] - w * w * mass[(i, j)];
-            }
-            let b: C64 = u.iter().enumerate().map(|(k, uk)| uk * input[(i, k)]).sum();
-            (self.b_re[i], self.b_im[i]) = (b.re, b.im);
-        }
-    }
-
     /// Re A = K − ω²M, Im A = ωC (zero without a damping matrix) and b = K_f u at the angular
-    /// frequency `w` (rad/s), from the laid-out matrices of `model`: the same values, bit for bit,
-    /// as [`SmallSystem::set_base`] and the damping added entry by entry (the entries beyond the
-    /// order are the layout's zeros, so whole rows are computed).
+    /// frequency `w` (rad/s), from the laid-out matrices of `model` (the entries beyond the order
+    /// are the layout's zeros, so whole rows are computed).
     pub fn load(&mut self, model: &DenseModel<N>, w: f64, u: &[C64]) {
         let w2 = w * w;
         for i in 0..self.n {
@@ -322,7 +309,7 @@ impl<const N: usize> SmallSystem<N> {
                 }
                 None => self.im[i] = [0.0; N],
             }
-            // Summed from zero in wheel order, as `Iterator::sum` does in `set_base`.
+            // Summed from zero in wheel order.
             let mut b = C64::new(0.0, 0.0);
             for (uk, input) in u.iter().zip(&model.input[i]) {
                 b += uk * *input;

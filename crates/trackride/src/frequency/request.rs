@@ -19,7 +19,7 @@
 //! ```
 
 use super::linearize::{LinearizationError, LinearizationOptions, LinearizedPoint, Linearizer};
-use super::{C64, InputPattern, SolveError, coordinate_response, input_vector, log_grid, low_high_peaks, output};
+use super::{C64, InputPattern, SolveError, coordinate_responses, input_vector, log_grid, low_high_peaks, output};
 use crate::model::{LinearDamping, LinearModel, OutputKind, RideModel};
 use crate::numbers::compact;
 use crate::numeric::parallel::*;
@@ -395,13 +395,14 @@ impl FrequencyRequest {
             Treatment::Linear(damping) => {
                 let lin = finite_linear_model(model, damping)?;
                 // The linear model at its small-amplitude limit: the envelope reads the profile.
-                let solved = grid
-                    .iter()
-                    .map(|&f| {
+                let solved = coordinate_responses(&lin, &grid, u)?
+                    .into_iter()
+                    .zip(&grid)
+                    .map(|(q, &f)| {
                         let g = gain.as_ref().map_or(1.0, |gain| gain.at(f, 0.0));
-                        coordinate_response(&lin, f, &u(f)).map(|q| q.into_iter().map(|z| z * g).collect())
+                        q.into_iter().map(|z| z * g).collect()
                     })
-                    .collect::<Result<_, _>>()?;
+                    .collect();
                 (solved, None)
             }
         };

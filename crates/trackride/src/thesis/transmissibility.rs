@@ -154,7 +154,7 @@ fn in_phase_responses(
             .collect())
     } else {
         let lin = m.linear(damping);
-        grid.iter().map(|&f| frequency::coordinate_response(&lin, f, &u(f)).computing(case)).collect()
+        frequency::coordinate_responses(&lin, &grid, u).computing(case)
     }
 }
 
