@@ -21,6 +21,67 @@ pub fn solve(a: &Matrix, b: &[f64]) -> Option<Vec<f64>> {
     x.iter().all(|v| v.is_finite()).then(|| x.iter().copied().collect())
 }
 
+/// Solves the k×k system A x = b held in the leading block of stack arrays (k ≤ N), in place:
+/// `b` becomes x; `false` where [`solve`] gives `None` (A singular, or x not finite). It does
+/// nalgebra's LU with partial pivoting operation for operation, in the same order (pivot: the
+/// first largest |a| of the column; multipliers by the pivot's reciprocal; rows updated as
+/// y − u·l; forward substitution with a unit diagonal; back substitution dividing by the
+/// pivots), so its x is [`solve`]'s bit for bit, without the heap matrices (the Anderson
+/// accelerator's 4×4 least squares at every step of every linearization).
+pub fn solve_in_place<const N: usize>(a: &mut [[f64; N]; N], b: &mut [f64; N], k: usize) -> bool {
+    assert!(k <= N, "a system of order {k} in arrays of {N}");
+    let mut swaps = [(0_usize, 0_usize); N];
+    let mut swap_count = 0;
+    for i in 0..k {
+        let mut pivot = i;
+        for r in i + 1..k {
+            if a[r][i].abs() > a[pivot][i].abs() {
+                pivot = r;
+            }
+        }
+        let diagonal = a[pivot][i];
+        if diagonal == 0.0 {
+            // A zero column: nalgebra leaves it, and the back substitution reports it.
+            continue;
+        }
+        if pivot != i {
+            swaps[swap_count] = (i, pivot);
+            swap_count += 1;
+            a.swap(i, pivot);
+        }
+        let inverse = 1.0 / diagonal;
+        for r in i + 1..k {
+            a[r][i] *= inverse;
+        }
+        for c in i + 1..k {
+            let u = a[i][c];
+            for r in i + 1..k {
+                a[r][c] -= u * a[r][i];
+            }
+        }
+    }
+    for &(i, j) in &swaps[..swap_count] {
+        b.swap(i, j);
+    }
+    for i in 0..k.saturating_sub(1) {
+        let coefficient = b[i];
+        for r in i + 1..k {
+            b[r] -= coefficient * a[r][i];
+        }
+    }
+    for i in (0..k).rev() {
+        if a[i][i] == 0.0 {
+            return false;
+        }
+        let x = b[i] / a[i][i];
+        b[i] = x;
+        for r in 0..i {
+            b[r] -= x * a[r][i];
+        }
+    }
+    b[..k].iter().all(|v| v.is_finite())
+}
+
 /// Largest |A − Aᵀ| relative to the largest |A|.
 pub fn asymmetry(a: &Matrix) -> f64 {
     let scale = a.amax().max(f64::MIN_POSITIVE);
@@ -96,4 +157,62 @@ pub fn eigenspace(a: &Matrix, lambda: C64, dimension: usize) -> Option<Vec<Vec<C
 /// Solves the complex system A X = B (B with several columns); `None` if A is singular.
 pub fn solve_complex(a: &CMatrix, b: &CMatrix) -> Option<CMatrix> {
     a.clone().lu().solve(b)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::numeric::rng::SplitMix64;
+
+    /// Entries with the special cases of pivoting: zeros, ties in magnitude and widely scaled
+    /// values.
+    fn entry(rng: &mut SplitMix64) -> f64 {
+        let u = rng.next_f64();
+        match rng.next_u64() % 8 {
+            0 => 0.0,
+            1 => 1.0,
+            2 => -1.0,
+            3 => (u - 0.5) * 1e12,
+            _ => u - 0.5,
+        }
+    }
+
+    #[test]
+    fn the_stack_solve_is_nalgebras_bit_for_bit() {
+        let mut rng = SplitMix64::new(7);
+        let (mut solved, mut singular) = (0, 0);
+        for trial in 0..4000 {
+            let k = 1 + trial % 6;
+            let mut a = [[0.0; 6]; 6];
+            let mut b = [0.0; 6];
+            for i in 0..k {
+                for j in 0..k {
+                    a[i][j] = entry(&mut rng);
+                }
+                b[i] = entry(&mut rng);
+            }
+            match trial % 7 {
+                // A zero column: singular.
+                0 => (0..k).for_each(|i| a[i][trial % k] = 0.0),
+                // Two equal rows: singular, or nearly so after rounding.
+                1 if k > 1 => a[k - 1] = a[0],
+                _ => {}
+            }
+            let reference = solve(&Matrix::from_fn(k, k, |i, j| a[i][j]), &b[..k]);
+            let ok = solve_in_place(&mut a, &mut b, k);
+            match reference {
+                Some(x) => {
+                    assert!(ok, "trial {trial}: nalgebra solved it, the stack solve did not");
+                    assert!(x.iter().zip(&b).all(|(p, q)| p.to_bits() == q.to_bits()), "trial {trial}: {x:?} vs {b:?}");
+                    solved += 1;
+                }
+                None => {
+                    assert!(!ok, "trial {trial}: nalgebra found it singular, the stack solve gave {b:?}");
+                    singular += 1;
+                }
+            }
+        }
+        // Both outcomes exercised.
+        assert!(solved > 1000 && singular > 500, "solved {solved}, singular {singular}");
+    }
 }
