@@ -165,6 +165,14 @@ pub fn bump_stop_force(clearance: f64, rate: f64, deflection: f64) -> f64 {
 /// model handles: 2 + [`crate::vehicle::MAX_STATIONS`].
 pub const MAX_DOF: usize = 2 + crate::vehicle::MAX_STATIONS;
 
+/// Runs `work` on a zeroed slice of length `n` (≤ [`MAX_DOF`]) on the stack: a short array for
+/// the usual orders, so that the right-hand side does not clear a [`MAX_DOF`]-long buffer (half
+/// a kilobyte) at every call; the long one for the rest.
+pub(crate) fn with_scratch<R>(n: usize, work: impl FnOnce(&mut [f64]) -> R) -> R {
+    const SHORT: usize = 16;
+    if n <= SHORT { work(&mut [0.0; SHORT][..n]) } else { work(&mut [0.0; MAX_DOF][..n]) }
+}
+
 /// One element compiled for fast evaluation: sparse row and its law.
 #[derive(Debug, Clone)]
 struct Compiled {
@@ -307,46 +315,46 @@ impl NonlinearModel {
         record: Option<&mut ElementForces>,
     ) {
         let n = self.dof;
-        let mut buffer = [0.0_f64; MAX_DOF];
-        let generalized = &mut buffer[..n];
-        generalized.copy_from_slice(&self.gravity);
-        if let Some(load) = load {
-            generalized.iter_mut().zip(load).for_each(|(g, l)| *g += l);
-        }
-        let mut record = record;
-        if let Some(r) = record.as_deref_mut() {
-            r.force.resize(self.elements.len(), 0.0);
-            r.damper_friction.resize(self.elements.len(), 0.0);
-        }
-        for (k, e) in self.elements.iter().enumerate() {
-            let (f, friction) = self.element_force(e, q, qd, heights);
-            if let Some(r) = record.as_deref_mut() {
-                r.force[k] = f;
-                r.damper_friction[k] = friction;
+        with_scratch(n, |generalized| {
+            generalized.copy_from_slice(&self.gravity);
+            if let Some(load) = load {
+                generalized.iter_mut().zip(load).for_each(|(g, l)| *g += l);
             }
-            let total = f + friction;
-            if total != 0.0 {
-                for &(j, c) in &e.entries {
-                    generalized[j] -= total * c;
+            let mut record = record;
+            if let Some(r) = record.as_deref_mut() {
+                r.force.resize(self.elements.len(), 0.0);
+                r.damper_friction.resize(self.elements.len(), 0.0);
+            }
+            for (k, e) in self.elements.iter().enumerate() {
+                let (f, friction) = self.element_force(e, q, qd, heights);
+                if let Some(r) = record.as_deref_mut() {
+                    r.force[k] = f;
+                    r.damper_friction[k] = friction;
+                }
+                let total = f + friction;
+                if total != 0.0 {
+                    for &(j, c) in &e.entries {
+                        generalized[j] -= total * c;
+                    }
                 }
             }
-        }
-        for (i, a) in acc.iter_mut().enumerate().take(n) {
-            let row = &self.mass_inverse[i * n..(i + 1) * n];
-            *a = row.iter().zip(generalized.iter()).map(|(m, g)| m * g).sum();
-        }
+            for (i, a) in acc.iter_mut().enumerate().take(n) {
+                let row = &self.mass_inverse[i * n..(i + 1) * n];
+                *a = row.iter().zip(generalized.iter()).map(|(m, g)| m * g).sum();
+            }
+        })
     }
 
     /// (element force, damper friction) of one element, N.
     fn element_force(&self, e: &Compiled, q: &[f64], qd: &[f64], heights: &[f64]) -> (f64, f64) {
         let deflection = || e.entries.iter().map(|&(j, c)| c * q[j]).sum::<f64>();
         let rate = || e.entries.iter().map(|&(j, c)| c * qd[j]).sum::<f64>();
-        let height = e.input.and_then(|i| heights.get(i).copied()).unwrap_or(0.0);
+        let height = || e.input.and_then(|i| heights.get(i).copied()).unwrap_or(0.0);
         match &e.law {
             Law::Spring { rate: k } => (e.preload + k * deflection(), 0.0),
             Law::Ground { rate: k } => {
                 // Compression y_w − y_ground with the ground moving down by −h.
-                let f = e.preload + k * (deflection() + height);
+                let f = e.preload + k * (deflection() + height());
                 (if self.laws.contact == Contact::Unilateral { f.max(0.0) } else { f }, 0.0)
             }
             Law::BumpStop { clearance, rate: k } => (bump_stop_force(*clearance, *k, deflection()), 0.0),
@@ -361,11 +369,8 @@ impl NonlinearModel {
             }
             Law::Friction { magnitude } => (friction_force(self.laws.friction, *magnitude, rate()), 0.0),
             Law::Segment { rate: k, clearance } => {
-                if height > *clearance {
-                    (k * (height - clearance + deflection()).max(0.0), 0.0)
-                } else {
-                    (0.0, 0.0)
-                }
+                let height = height();
+                if height > *clearance { (k * (height - clearance + deflection()).max(0.0), 0.0) } else { (0.0, 0.0) }
             }
             Law::Constant => (e.preload, 0.0),
             Law::Inactive => (0.0, 0.0),

@@ -1,7 +1,6 @@
 //! Anderson acceleration of a fixed-point iteration on positive coefficients (the equivalent
 //! linearization's c = g(c)).
 
-use super::linalg::Matrix;
 use std::collections::VecDeque;
 
 /// Depth of the Anderson acceleration.
@@ -112,6 +111,7 @@ impl Anderson {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::numeric::linalg::Matrix;
 
     /// The accelerator as first written (every difference and dot product formed again at each
     /// call), kept as the reference the incremental one must reproduce bit for bit.

@@ -50,13 +50,13 @@ pub fn solve_in_place<const N: usize>(a: &mut [[f64; N]; N], b: &mut [f64; N], k
             a.swap(i, pivot);
         }
         let inverse = 1.0 / diagonal;
-        for r in i + 1..k {
-            a[r][i] *= inverse;
+        for row in &mut a[i + 1..k] {
+            row[i] *= inverse;
         }
         for c in i + 1..k {
             let u = a[i][c];
-            for r in i + 1..k {
-                a[r][c] -= u * a[r][i];
+            for row in &mut a[i + 1..k] {
+                row[c] -= u * row[i];
             }
         }
     }
@@ -185,11 +185,11 @@ mod tests {
             let k = 1 + trial % 6;
             let mut a = [[0.0; 6]; 6];
             let mut b = [0.0; 6];
-            for i in 0..k {
-                for j in 0..k {
-                    a[i][j] = entry(&mut rng);
+            for (row, bi) in a.iter_mut().zip(&mut b).take(k) {
+                for x in &mut row[..k] {
+                    *x = entry(&mut rng);
                 }
-                b[i] = entry(&mut rng);
+                *bi = entry(&mut rng);
             }
             match trial % 7 {
                 // A zero column: singular.

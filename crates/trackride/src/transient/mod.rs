@@ -341,10 +341,10 @@ impl Motion<'_> {
     /// `read` of the terrain inputs at time `t` (held on the stack: no allocation in the
     /// right-hand side and the switching functions).
     fn with_heights<R>(&self, t: f64, read: impl FnOnce(&[f64]) -> R) -> R {
-        let mut buffer = [0.0; crate::model::forces::MAX_DOF];
-        let heights = &mut buffer[..self.model.contact_points().len()];
-        self.fill_heights(t, heights);
-        read(heights)
+        crate::model::forces::with_scratch(self.model.contact_points().len(), |heights| {
+            self.fill_heights(t, heights);
+            read(heights)
+        })
     }
 
     /// Accelerations at time `t` (the band's forces with the elements'); returns the vertical
@@ -361,11 +361,11 @@ impl Motion<'_> {
             self.model.accelerations(q, qd, heights, acc, record);
             return 0.0;
         };
-        let mut buffer = [0.0; crate::model::forces::MAX_DOF];
-        let load = &mut buffer[..q.len()];
-        let carried = band.add_forces(q, s, heights, load);
-        self.model.accelerations_loaded(q, qd, heights, Some(load), acc, record);
-        carried
+        crate::model::forces::with_scratch(q.len(), |load| {
+            let carried = band.add_forces(q, s, heights, load);
+            self.model.accelerations_loaded(q, qd, heights, Some(load), acc, record);
+            carried
+        })
     }
 }
 
