@@ -149,7 +149,26 @@ pub fn input_vector(pattern: InputPattern, wheel_positions: &[f64], frequency_hz
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 pub fn coordinate_response(model: &LinearModel, frequency_hz: f64, u: &[C64]) -> Result<Vec<C64>, SolveError> {
-    Layout::of(model).coordinate_response(model, frequency_hz, u)
+    // One frequency: the system formed from the model's matrices where they are (a grid's or a
+    // linearizer's layout would be a copy made for a single use).
+    let in_place = InPlace(model);
+    by_capacity(
+        model.mass.nrows(),
+        || in_place.solve::<8>(frequency_hz, u),
+        || in_place.solve::<SMALL>(frequency_hz, u),
+    )
+    .unwrap_or_else(|| Layout::General.coordinate_response(model, frequency_hz, u))
+}
+
+/// The result of the stack solver of the capacity a model of `order` coordinates needs:
+/// `small()` (capacity 8) up to order 8, `medium()` ([`SMALL`]) up to [`SMALL`], `None` above
+/// (the general solver) or where the chosen one gives `None`.
+fn by_capacity<R>(order: usize, small: impl FnOnce() -> Option<R>, medium: impl FnOnce() -> Option<R>) -> Option<R> {
+    match order {
+        0..=8 => small(),
+        9..=SMALL => medium(),
+        _ => None,
+    }
 }
 
 /// [`coordinate_response`] at each of `frequencies` (Hz), with the input pattern `pattern(f)` at
@@ -182,12 +201,7 @@ impl Layout {
     pub fn new(stiffness: &Matrix, mass: &Matrix, damping: Option<&Matrix>, input: &Matrix) -> Self {
         let small = || DenseModel::<8>::new(stiffness, mass, damping, input).map(|d| Layout::Small(Box::new(d)));
         let medium = || DenseModel::<SMALL>::new(stiffness, mass, damping, input).map(|d| Layout::Medium(Box::new(d)));
-        match mass.nrows() {
-            0..=8 => small(),
-            9..=SMALL => medium(),
-            _ => None,
-        }
-        .unwrap_or(Layout::General)
+        by_capacity(mass.nrows(), small, medium).unwrap_or(Layout::General)
     }
 
     /// The linear model's matrices laid out.
@@ -231,7 +245,7 @@ impl<const N: usize> DenseModel<N> {
     /// The model's matrices laid out; `None` when its order or its number of wheels exceeds N.
     pub fn new(stiffness: &Matrix, mass: &Matrix, damping: Option<&Matrix>, input: &Matrix) -> Option<Self> {
         let n = mass.nrows();
-        if n > N || input.ncols() > N || input.nrows() != n {
+        if !fits::<N>(mass, input) {
             return None;
         }
         let copy = |m: &Matrix| {
@@ -266,6 +280,93 @@ impl<const N: usize> DenseModel<N> {
     }
 }
 
+/// Whether a model with mass matrix `mass` and input matrix `input` fits a stack system of
+/// capacity N (its order and its number of wheels at most N).
+fn fits<const N: usize>(mass: &Matrix, input: &Matrix) -> bool {
+    mass.nrows() <= N && input.ncols() <= N && input.nrows() == mass.nrows()
+}
+
+/// The entries of K, M, C and K_f a system is formed from, zero past the model's order and its
+/// wheels: the laid-out arrays of a [`DenseModel`], or a [`LinearModel`]'s matrices read where
+/// they are ([`InPlace`]). One formation ([`SmallSystem::load`]) serves both, so a single
+/// frequency's response is a grid's bit for bit.
+pub(crate) trait Entries<const N: usize> {
+    /// Order of the model.
+    fn order(&self) -> usize;
+    /// K\[i\]\[j\] (j < N).
+    fn stiffness(&self, i: usize, j: usize) -> f64;
+    /// M\[i\]\[j\] (j < N).
+    fn mass(&self, i: usize, j: usize) -> f64;
+    /// Whether there is a damping matrix (without one the imaginary part is zero).
+    fn damped(&self) -> bool;
+    /// C\[i\]\[j\] (j < N).
+    fn damping(&self, i: usize, j: usize) -> f64;
+    /// K_f\[i\]\[k\] (k < N).
+    fn input(&self, i: usize, k: usize) -> f64;
+}
+
+impl<const N: usize> Entries<N> for DenseModel<N> {
+    fn order(&self) -> usize {
+        self.n
+    }
+    fn stiffness(&self, i: usize, j: usize) -> f64 {
+        self.stiffness[i][j]
+    }
+    fn mass(&self, i: usize, j: usize) -> f64 {
+        self.mass[i][j]
+    }
+    fn damped(&self) -> bool {
+        self.damping.is_some()
+    }
+    fn damping(&self, i: usize, j: usize) -> f64 {
+        self.damping.as_ref().map_or(0.0, |c| c[i][j])
+    }
+    fn input(&self, i: usize, k: usize) -> f64 {
+        self.input[i][k]
+    }
+}
+
+/// A linear model's matrices read in place for one frequency's system.
+struct InPlace<'a>(&'a LinearModel);
+
+impl InPlace<'_> {
+    /// Entry (i, j) of `m`, zero past its columns (as a [`DenseModel`]'s layout pads).
+    fn entry(m: &Matrix, i: usize, j: usize) -> f64 {
+        if j < m.ncols() { m[(i, j)] } else { 0.0 }
+    }
+
+    /// [`coordinate_response`] in a system of capacity N; `None` where the model does not fit.
+    fn solve<const N: usize>(&self, frequency_hz: f64, u: &[C64]) -> Option<Result<Vec<C64>, SolveError>> {
+        if !fits::<N>(&self.0.mass, &self.0.input) {
+            return None;
+        }
+        let mut system = SmallSystem::<N>::new(self.0.mass.nrows());
+        system.load(self, std::f64::consts::TAU * frequency_hz, u);
+        Some(system.solve().map_err(|cause| cause.at(frequency_hz)))
+    }
+}
+
+impl<const N: usize> Entries<N> for InPlace<'_> {
+    fn order(&self) -> usize {
+        self.0.mass.nrows()
+    }
+    fn stiffness(&self, i: usize, j: usize) -> f64 {
+        Self::entry(&self.0.stiffness, i, j)
+    }
+    fn mass(&self, i: usize, j: usize) -> f64 {
+        Self::entry(&self.0.mass, i, j)
+    }
+    fn damped(&self) -> bool {
+        true
+    }
+    fn damping(&self, i: usize, j: usize) -> f64 {
+        Self::entry(&self.0.damping, i, j)
+    }
+    fn input(&self, i: usize, k: usize) -> f64 {
+        Self::entry(&self.0.input, i, k)
+    }
+}
+
 /// Largest system solved on the stack.
 pub(crate) const SMALL: usize = 16;
 
@@ -293,26 +394,26 @@ impl<const N: usize> SmallSystem<N> {
     }
 
     /// Re A = K − ω²M, Im A = ωC (zero without a damping matrix) and b = K_f u at the angular
-    /// frequency `w` (rad/s), from the laid-out matrices of `model` (the entries beyond the order
-    /// are the layout's zeros, so whole rows are computed).
-    pub fn load(&mut self, model: &DenseModel<N>, w: f64, u: &[C64]) {
+    /// frequency `w` (rad/s), from the entries of `model` (zero past the order, so whole rows
+    /// are computed).
+    pub fn load(&mut self, model: &impl Entries<N>, w: f64, u: &[C64]) {
+        debug_assert_eq!(model.order(), self.n);
         let w2 = w * w;
         for i in 0..self.n {
             for j in 0..N {
-                self.re[i][j] = model.stiffness[i][j] - w2 * model.mass[i][j];
+                self.re[i][j] = model.stiffness(i, j) - w2 * model.mass(i, j);
             }
-            match &model.damping {
-                Some(c) => {
-                    for (x, cij) in self.im[i].iter_mut().zip(&c[i]) {
-                        *x = w * cij;
-                    }
+            if model.damped() {
+                for (j, x) in self.im[i].iter_mut().enumerate() {
+                    *x = w * model.damping(i, j);
                 }
-                None => self.im[i] = [0.0; N],
+            } else {
+                self.im[i] = [0.0; N];
             }
             // Summed from zero in wheel order.
             let mut b = C64::new(0.0, 0.0);
-            for (uk, input) in u.iter().zip(&model.input[i]) {
-                b += uk * *input;
+            for (k, uk) in u.iter().enumerate().take(N) {
+                b += uk * model.input(i, k);
             }
             (self.b_re[i], self.b_im[i]) = (b.re, b.im);
         }
