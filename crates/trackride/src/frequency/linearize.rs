@@ -241,9 +241,20 @@ impl LinearizationOptions {
 #[derive(Debug, Clone)]
 struct Nonlinear {
     row: Vec<f64>,
+    /// The row's non-zero entries (coordinate, coefficient), in coordinate order.
+    entries: Vec<(usize, f64)>,
     /// Non-zero products row[a]·row[b] (a, b, product): where the coefficient enters the matrices.
     pairs: Vec<(usize, usize, f64)>,
     law: Equivalent,
+}
+
+impl Nonlinear {
+    /// The element's relative displacement in the response `q`: [`output`] of its row, summed
+    /// over the non-zero entries only (the zero ones add exact zeros to a sum that starts from
+    /// zero, so the result is the same to the bit; `q` is finite, as the solver returns it).
+    fn output(&self, q: &[C64]) -> C64 {
+        self.entries.iter().map(|&(j, r)| q[j] * r).sum()
+    }
 }
 
 #[derive(Debug, Clone, Copy)]
@@ -319,7 +330,7 @@ impl Linearizer {
             if let Some(law) = law {
                 let nz: Vec<(usize, f64)> = e.row.iter().copied().enumerate().filter(|(_, r)| *r != 0.0).collect();
                 let pairs = nz.iter().flat_map(|&(a, ra)| nz.iter().map(move |&(b, rb)| (a, b, ra * rb))).collect();
-                elements.push(Nonlinear { row: e.row.clone(), pairs, law });
+                elements.push(Nonlinear { row: e.row.clone(), entries: nz, pairs, law });
             }
         }
         let wheels = model.contact_points()[..model.station_count()].to_vec();
@@ -415,7 +426,7 @@ impl Linearizer {
         self.elements
             .iter()
             .map(|e| {
-                let y = output(&e.row, q).norm() * y0;
+                let y = e.output(q).norm() * y0;
                 let v = w * y;
                 match e.law {
                     Equivalent::Damper { c1, c2, v_p, friction } => {
@@ -491,7 +502,7 @@ impl Linearizer {
         let mut beyond_break = Vec::new();
         let mut bump_contact = Vec::new();
         for (e, c) in self.elements.iter().zip(&coeffs) {
-            let y = output(&e.row, &q).norm() * y0;
+            let y = e.output(&q).norm() * y0;
             match e.law {
                 Equivalent::Damper { v_p, .. } => {
                     damper_coefficients.push(0.5 * c);
@@ -684,7 +695,7 @@ impl Linearizer {
             .map(|e| {
                 let (mut v2, mut d2) = (0.0, 0.0);
                 for ((f, q), s) in frequencies.iter().zip(responses).zip(psd) {
-                    let y2 = output(&e.row, q).norm_sqr() * s * step_hz;
+                    let y2 = e.output(q).norm_sqr() * s * step_hz;
                     d2 += y2;
                     v2 += y2 * (std::f64::consts::TAU * f).powi(2);
                 }
