@@ -216,7 +216,14 @@ impl Layout {
             Layout::Medium(dense) => dense.solve(frequency_hz, u),
             Layout::General => {
                 let h = response_matrix(model, frequency_hz)?;
-                Ok((0..h.nrows()).map(|i| (0..h.ncols()).map(|j| h[(i, j)] * u[j]).sum()).collect())
+                let q: Vec<C64> = (0..h.nrows()).map(|i| (0..h.ncols()).map(|j| h[(i, j)] * u[j]).sum()).collect();
+                // As on the stack: a non-finite input pattern (or an overflow) is an error, not a
+                // response.
+                if q.iter().all(|z| z.re.is_finite() && z.im.is_finite()) {
+                    Ok(q)
+                } else {
+                    Err(SolveCause::NonFinite.at(frequency_hz))
+                }
             }
         }
     }
@@ -592,6 +599,28 @@ pub fn low_high_peaks(frequencies: &[f64], values: &[f64]) -> (Option<Peak>, Opt
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A model of order 17, past the stack solver's capacity: n independent unit oscillators,
+    /// one road wheel driving them all.
+    fn general_order_model() -> LinearModel {
+        let n = SMALL + 1;
+        LinearModel {
+            mass: Matrix::identity(n, n),
+            damping: Matrix::identity(n, n) * 0.1,
+            stiffness: Matrix::identity(n, n) * 4.0,
+            input: Matrix::from_element(n, 1, 4.0),
+        }
+    }
+
+    #[test]
+    fn the_general_solver_reports_a_non_finite_input_as_the_stack_one_does() {
+        let model = general_order_model();
+        let q = coordinate_response(&model, 0.01, &[C64::new(1.0, 0.0)]).expect("solvable");
+        // Far below resonance every oscillator follows the input: K⁻¹ K_f u = 1.
+        assert!(q.iter().all(|z| (z - C64::new(1.0, 0.0)).norm() < 1e-2), "{q:?}");
+        let e = coordinate_response(&model, 0.01, &[C64::new(f64::NAN, 0.0)]).expect_err("a NaN input");
+        assert_eq!(e.cause, SolveCause::NonFinite, "{e}");
+    }
 
     #[test]
     fn a_curve_falling_through_the_window_has_no_peak_there() {
