@@ -83,12 +83,16 @@ impl SolveCause {
 pub fn response_matrix(model: &LinearModel, frequency_hz: f64) -> Result<CMatrix, SolveError> {
     let kf = CMatrix::from_fn(model.input.nrows(), model.input.ncols(), |i, j| C64::new(model.input[(i, j)], 0.0));
     let a = dynamic_stiffness(model, frequency_hz);
-    let finite = |m: &CMatrix| m.iter().all(|z| z.re.is_finite() && z.im.is_finite());
-    if !(finite(&a) && finite(&kf)) {
+    if !(all_finite(a.as_slice()) && all_finite(kf.as_slice())) {
         return Err(SolveCause::NonFinite.at(frequency_hz));
     }
     let h = linalg::solve_complex(&a, &kf).ok_or(SolveCause::Singular.at(frequency_hz))?;
-    if finite(&h) { Ok(h) } else { Err(SolveCause::NonFinite.at(frequency_hz)) }
+    if all_finite(h.as_slice()) { Ok(h) } else { Err(SolveCause::NonFinite.at(frequency_hz)) }
+}
+
+/// Whether every value has a finite real and imaginary part.
+fn all_finite(values: &[C64]) -> bool {
+    values.iter().all(|z| z.re.is_finite() && z.im.is_finite())
 }
 
 /// Response of the coordinates to a unit input at every wheel in phase (the thesis's
@@ -219,11 +223,7 @@ impl Layout {
                 let q: Vec<C64> = (0..h.nrows()).map(|i| (0..h.ncols()).map(|j| h[(i, j)] * u[j]).sum()).collect();
                 // As on the stack: a non-finite input pattern (or an overflow) is an error, not a
                 // response.
-                if q.iter().all(|z| z.re.is_finite() && z.im.is_finite()) {
-                    Ok(q)
-                } else {
-                    Err(SolveCause::NonFinite.at(frequency_hz))
-                }
+                if all_finite(&q) { Ok(q) } else { Err(SolveCause::NonFinite.at(frequency_hz)) }
             }
         }
     }
@@ -524,7 +524,7 @@ impl<const N: usize> SmallSystem<N> {
             }
             x[row] = v / C64::new(self.re[row][row], self.im[row][row]);
         }
-        if x.iter().all(|z| z.re.is_finite() && z.im.is_finite()) { Ok(x) } else { Err(SolveCause::NonFinite) }
+        if all_finite(&x) { Ok(x) } else { Err(SolveCause::NonFinite) }
     }
 }
 
