@@ -1,6 +1,7 @@
 //! Anderson acceleration of a fixed-point iteration on positive coefficients (the equivalent
 //! linearization's c = g(c)).
 
+use super::linalg::{dot, solve_in_place};
 use std::collections::VecDeque;
 
 /// Depth of the Anderson acceleration.
@@ -26,14 +27,15 @@ pub(crate) struct Anderson {
     last: Option<(Vec<f64>, Vec<f64>)>,
     /// (ΔX_j, ΔF_j) of the last `depth` steps, oldest first.
     differences: VecDeque<(Vec<f64>, Vec<f64>)>,
-    /// gram[i][j] = ΔF_i · ΔF_j (summed over the coefficients in order), for `differences`.
-    gram: Vec<Vec<f64>>,
+    /// gram[i][j] = ΔF_i · ΔF_j (summed over the coefficients in order), for `differences`
+    /// (the leading block; the rest unused).
+    gram: [[f64; MAX_DEPTH]; MAX_DEPTH],
 }
 
 impl Anderson {
     pub(crate) fn new(depth: usize) -> Self {
         assert!(depth <= MAX_DEPTH, "an Anderson depth of {depth}, at most {MAX_DEPTH}");
-        Anderson { depth, last: None, differences: VecDeque::with_capacity(depth), gram: vec![vec![0.0; depth]; depth] }
+        Anderson { depth, last: None, differences: VecDeque::with_capacity(depth), gram: [[0.0; MAX_DEPTH]; MAX_DEPTH] }
     }
 
     /// Next iterate from the current `x` and `g = g(x)`; `relaxation` damps the step.
@@ -48,14 +50,13 @@ impl Anderson {
         let mut step: Vec<f64> = lx.iter().zip(&f).map(|(x, f)| x + beta * f).collect();
         if k > 0 {
             // Least squares ΔF γ ≈ f (normal equations, k ≤ depth), on the stack.
-            let mut a = [[0.0; MAX_DEPTH]; MAX_DEPTH];
+            let mut a = self.gram;
             let mut gamma = [0.0; MAX_DEPTH];
             for (i, (_, df)) in self.differences.iter().enumerate() {
-                gamma[i] = df.iter().zip(&f).map(|(d, v)| d * v).sum();
-                a[i][..k].copy_from_slice(&self.gram[i][..k]);
+                gamma[i] = dot(df, &f);
                 a[i][i] = a[i][i] * (1.0 + 1e-10) + 1e-300;
             }
-            if crate::numeric::linalg::solve_in_place(&mut a, &mut gamma, k) {
+            if solve_in_place(&mut a, &mut gamma, k) {
                 for (m, s) in step.iter_mut().enumerate() {
                     *s -= self
                         .differences
@@ -85,9 +86,10 @@ impl Anderson {
         if self.differences.len() == self.depth {
             self.differences.pop_front();
             // The oldest difference's row and column leave the matrix.
-            self.gram.rotate_left(1);
-            for row in &mut self.gram {
-                row.rotate_left(1);
+            let depth = self.depth;
+            self.gram[..depth].rotate_left(1);
+            for row in &mut self.gram[..depth] {
+                row[..depth].rotate_left(1);
             }
         }
         for (d, new) in previous_x.iter_mut().zip(lx) {
@@ -101,9 +103,9 @@ impl Anderson {
         let newest = &self.differences[k].1;
         for (i, (_, df)) in self.differences.iter().enumerate() {
             // ΔF_i · ΔF_k: products commute, so one sum serves both halves of the matrix.
-            let dot: f64 = df.iter().zip(newest).map(|(a, b)| a * b).sum();
-            self.gram[i][k] = dot;
-            self.gram[k][i] = dot;
+            let product = dot(df, newest);
+            self.gram[i][k] = product;
+            self.gram[k][i] = product;
         }
     }
 }
