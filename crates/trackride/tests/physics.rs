@@ -1130,3 +1130,53 @@ fn the_grid_solver_is_the_single_frequency_solver() {
         }
     }
 }
+
+/// The transient right-hand side's summed form (`NonlinearModel::accelerations` without a
+/// record: the linear elements' forces as matrix products, the others on padded rows) gives the
+/// element-by-element accelerations (the form with a record) to rounding: every preset in
+/// Models I–IV and the seven-wheel tank in Model II (order 9, the 16-wide form), under the
+/// default, the thesis's, the linear and the ideal-friction force laws, at seeded random states
+/// (coordinates ± 5 cm or rad/20, rates ± 1 m/s, terrain ± 0.15 m) and with an external load.
+#[test]
+fn the_summed_right_hand_side_is_the_element_by_element_one() {
+    use trackride::model::forces::{ElementForces, ForceLaws, FrictionLaw, NonlinearModel};
+    use trackride::numeric::rng::SplitMix64;
+    let mut rng = SplitMix64::new(11);
+    let mut uniform = |half: f64| (2.0 * rng.next_f64() - 1.0) * half;
+    let mut cases: Vec<(Vehicle, ModelKind)> = Vec::new();
+    for preset in ["m113a1", "m113a2", "m113a1half"] {
+        let v = Vehicle::load(preset).unwrap();
+        cases.extend([ModelKind::I, ModelKind::II, ModelKind::III, ModelKind::IV].map(|k| (v.clone(), k)));
+    }
+    cases.push((tank(true), ModelKind::II));
+    let ideal = ForceLaws { friction: FrictionLaw::Ideal, ..ForceLaws::default() };
+    let mut worst = 0.0_f64;
+    for (vehicle, kind) in &cases {
+        let model = RideModel::new(vehicle, *kind).unwrap();
+        for laws in [ForceLaws::default(), ForceLaws::thesis(), ForceLaws::linear(), ideal] {
+            let nl = NonlinearModel::new(&model, laws);
+            let n = nl.dof();
+            let points = nl.contact_points().len();
+            for trial in 0..50 {
+                let q: Vec<f64> = (0..n).map(|_| uniform(0.05)).collect();
+                let qd: Vec<f64> = (0..n).map(|_| uniform(1.0)).collect();
+                let heights: Vec<f64> = (0..points).map(|_| uniform(0.15)).collect();
+                let (mut summed, mut by_element) = (vec![0.0; n], vec![0.0; n]);
+                let load: Vec<f64> = (0..n).map(|_| uniform(2.0e4)).collect();
+                let load = (trial % 2 == 1).then_some(load.as_slice());
+                nl.accelerations_loaded(&q, &qd, &heights, load, &mut summed, None);
+                let mut record = ElementForces::default();
+                nl.accelerations_loaded(&q, &qd, &heights, load, &mut by_element, Some(&mut record));
+                // The scale of the terms summed: gravity's 9.81 m/s² against the preloads, or
+                // the largest acceleration.
+                let scale = by_element.iter().fold(9.81_f64, |m, a| m.max(a.abs()));
+                for (a, b) in summed.iter().zip(&by_element) {
+                    assert!(a.is_finite(), "{} Model {kind} {laws}: {summed:?}", vehicle.name);
+                    worst = worst.max((a - b).abs() / scale);
+                }
+            }
+        }
+    }
+    eprintln!("largest difference: {worst:e} of the scale");
+    assert!(worst < 1e-12, "summed and element-by-element accelerations differ by {worst:e} of their scale");
+}

@@ -130,7 +130,9 @@ fn a_wall_clock_limit_stops_a_long_run_with_progress_reported() {
 /// The standard case: the limits change nothing in a run that finishes. Counters recorded
 /// before the limits existed: A1, Model IV, 20.32 cm semicircle, 15 km/h, every nonlinearity,
 /// adaptive, a step landing on every sample (steps 5847, rejected 113, rhs 42985, events 1153;
-/// driver's peak 20.2920 m/s²).
+/// driver's peak 20.2920 m/s²); re-recorded when the right-hand side's summed form changed its
+/// rounding (docs/performance.md, fifth round: steps 5853, rhs 43051, events 1158, the same
+/// rejections and peak).
 #[test]
 fn normal_runs_are_unchanged() {
     let m = model_with(&[]);
@@ -146,7 +148,7 @@ fn normal_runs_are_unchanged() {
     let free = simulate(&m, &ex, &TransientOptions { limits: Limits::none(), ..base }).unwrap();
     assert_eq!(limited, free);
     let s = limited.stats;
-    assert_eq!((s.steps, s.rejected, s.rhs_evaluations, s.events), (5847, 113, 42985, 1153), "{s:?}");
+    assert_eq!((s.steps, s.rejected, s.rhs_evaluations, s.events), (5853, 113, 43051, 1158), "{s:?}");
     let peak = limited.summary().into_iter().find(|c| c.name == "driver_vertical_acc_m_s2").unwrap().peak;
     assert!((peak - 20.29198).abs() < 1e-4, "{peak}");
     // The Monte Carlo check's time domain, over 300 m of pasture.

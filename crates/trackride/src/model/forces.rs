@@ -4,8 +4,13 @@
 //! Every element e acts along its row r_e: its deflection is δ = r_e·q (plus the terrain input
 //! for ground contacts), its rate v = r_e·q̇, and it contributes Q −= F_e r_e. Gravity adds F_g;
 //! the static preloads (forces at q = 0) balance it exactly, so q = 0, q̇ = 0 is an equilibrium
-//! on flat ground. With [`ForceLaws::linear`] the right-hand side is exactly the linear model
-//! −K q − C q̇ + K_f y_0 of [`super::RideModel::linear`] with nominal damping.
+//! on flat ground. With [`ForceLaws::linear`] the right-hand side is the linear model
+//! −K q − C q̇ + K_f y_0 of [`super::RideModel::linear`] with nominal damping (to rounding).
+//!
+//! The integrators' right-hand side (no record asked for) sums the elements whose laws are
+//! linear under the chosen laws as matrix products and evaluates the others on rows padded to
+//! a fixed width; with a record, every element is evaluated on its own and its force kept. The
+//! two agree to rounding (`tests/physics.rs`), not bit for bit.
 
 use super::RideModel;
 use super::element::ElementKind;
@@ -212,9 +217,98 @@ pub struct NonlinearModel {
     mass_inverse: Vec<f64>,
     gravity: Vec<f64>,
     elements: Vec<Compiled>,
+    /// The elements whose laws are linear, summed once into matrices.
+    linear: LinearPart,
+    /// The other elements (indices into `elements`), evaluated one by one.
+    nonlinear: Vec<usize>,
     contact_points: Vec<f64>,
     /// The switching functions of [`NonlinearModel::switching`], in its order.
     switches: Vec<Switch>,
+}
+
+/// The right-hand side's share of the elements whose laws are linear under the chosen
+/// [`ForceLaws`] (springs, bilateral ground contacts, constant pulls, linear dampers without
+/// friction), summed once at compilation: their generalized force is −F₀ − K q − C q̇ − B h,
+/// one matrix product each instead of a row gather and scatter per element. The same forces as
+/// element by element, summed in another order (equal to rounding, not bit for bit). Matrices
+/// are held column by column, each column padded with zeros to `width` (8 or 16) so that the
+/// products run over fixed-length columns the compiler vectorizes.
+#[derive(Debug, Clone)]
+struct LinearPart {
+    /// Column length: 8 for up to 8 coordinates, 16 for up to 16; 0 for larger models, which
+    /// are evaluated element by element.
+    width: usize,
+    /// Gravity minus the linear elements' preloads Σ F₀ r (N, N·m; padded to `width`).
+    constant: Vec<f64>,
+    /// Σ k r rᵀ (N/m), column j at `j·width..(j + 1)·width`.
+    stiffness: Vec<f64>,
+    /// Σ c r rᵀ of the linear dampers (N·s/m), columns as `stiffness`; `None` without any.
+    damping: Option<Vec<f64>>,
+    /// The bilateral ground contacts' terrain terms k r_j h: (contact point, coordinate j,
+    /// k r_j in N/m).
+    inputs: Vec<(usize, usize, f64)>,
+    /// M⁻¹ (1/kg, 1/(kg·m²)), columns as `stiffness`.
+    mass_inverse: Vec<f64>,
+    /// The rows r_e of the other (nonlinear) elements, in the order of
+    /// [`NonlinearModel::nonlinear`], each padded to `width`.
+    rows: Vec<f64>,
+}
+
+impl LinearPart {
+    /// Generalized forces of the linear elements, gravity and `load` at (q, q̇, h):
+    /// F_g − F₀ − K q − C q̇ − B h + load (entries past the order zero).
+    fn forces<const W: usize>(&self, q: &[f64], qd: &[f64], heights: &[f64], load: Option<&[f64]>) -> [f64; W] {
+        let mut g: [f64; W] = std::array::from_fn(|i| self.constant[i]);
+        if let Some(load) = load {
+            g.iter_mut().zip(load).for_each(|(g, l)| *g += l);
+        }
+        subtract_product(&self.stiffness, q, &mut g);
+        if let Some(damping) = &self.damping {
+            subtract_product(damping, qd, &mut g);
+        }
+        for &(point, j, kc) in &self.inputs {
+            g[j] -= kc * heights.get(point).copied().unwrap_or(0.0);
+        }
+        g
+    }
+
+    /// q̈ = M⁻¹ Q, written to `acc` (summed over the coordinates in order, row by row).
+    fn accelerations<const W: usize>(&self, generalized: &[f64; W], acc: &mut [f64]) {
+        let mut out = [0.0; W];
+        for (column, gj) in self.mass_inverse.as_chunks::<W>().0.iter().zip(generalized) {
+            for (o, m) in out.iter_mut().zip(column) {
+                *o += m * gj;
+            }
+        }
+        let n = acc.len();
+        acc.copy_from_slice(&out[..n]);
+    }
+}
+
+/// `x` padded with zeros to length `W` (≥ x.len()).
+fn padded<const W: usize>(x: &[f64]) -> [f64; W] {
+    let mut out = [0.0; W];
+    out[..x.len()].copy_from_slice(x);
+    out
+}
+
+/// a · b over fixed-length arrays, in two interleaved partial sums (one vector register).
+fn dot<const W: usize>(a: &[f64; W], b: &[f64; W]) -> f64 {
+    let mut sums = [0.0; 2];
+    for (pair_a, pair_b) in a.chunks_exact(2).zip(b.chunks_exact(2)) {
+        sums[0] += pair_a[0] * pair_b[0];
+        sums[1] += pair_a[1] * pair_b[1];
+    }
+    sums[0] + sums[1]
+}
+
+/// g −= A x for A held column by column, each column `W` long.
+fn subtract_product<const W: usize>(columns: &[f64], x: &[f64], g: &mut [f64; W]) {
+    for (column, xj) in columns.as_chunks::<W>().0.iter().zip(x) {
+        for (gi, a) in g.iter_mut().zip(column) {
+            *gi -= a * xj;
+        }
+    }
 }
 
 /// One switching function: an element's deflection δ or rate v (with the terrain height h
@@ -249,7 +343,7 @@ impl NonlinearModel {
         let dof = model.dof();
         let mass = model.mass_matrix();
         let inv = mass.clone().try_inverse().unwrap_or_else(|| linalg::Matrix::zeros(dof, dof));
-        let mass_inverse = (0..dof * dof).map(|k| inv[(k / dof, k % dof)]).collect();
+        let mass_inverse: Vec<f64> = (0..dof * dof).map(|k| inv[(k / dof, k % dof)]).collect();
         let elements: Vec<Compiled> = model
             .elements
             .iter()
@@ -262,13 +356,17 @@ impl NonlinearModel {
             })
             .collect();
         let switches = compile_switches(&laws, &elements);
+        let gravity = model.gravity_force();
+        let (linear, nonlinear) = split_linear(&laws, &elements, &gravity, &mass_inverse);
         NonlinearModel {
             laws,
             dof,
             mass,
             mass_inverse,
-            gravity: model.gravity_force(),
+            gravity,
             elements,
+            linear,
+            nonlinear,
             contact_points: model.contact_points(),
             switches,
         }
@@ -314,6 +412,9 @@ impl NonlinearModel {
         acc: &mut [f64],
         record: Option<&mut ElementForces>,
     ) {
+        if record.is_none() && self.accelerations_summed(q, qd, heights, load, acc) {
+            return;
+        }
         let n = self.dof;
         with_scratch(n, |generalized| {
             generalized.copy_from_slice(&self.gravity);
@@ -338,17 +439,78 @@ impl NonlinearModel {
                     }
                 }
             }
-            for (i, a) in acc.iter_mut().enumerate().take(n) {
-                let row = &self.mass_inverse[i * n..(i + 1) * n];
-                *a = row.iter().zip(generalized.iter()).map(|(m, g)| m * g).sum();
-            }
+            self.solve_mass(generalized, acc);
         })
     }
 
+    /// As [`Self::accelerations_loaded`] without a record, the fast way: the linear elements'
+    /// forces from [`LinearPart`], the others element by element; `false` (nothing written)
+    /// for a model too large for it.
+    fn accelerations_summed(
+        &self,
+        q: &[f64],
+        qd: &[f64],
+        heights: &[f64],
+        load: Option<&[f64]>,
+        acc: &mut [f64],
+    ) -> bool {
+        match self.linear.width {
+            8 => self.accelerations_padded::<8>(q, qd, heights, load, acc),
+            16 => self.accelerations_padded::<16>(q, qd, heights, load, acc),
+            _ => return false,
+        }
+        true
+    }
+
+    fn accelerations_padded<const W: usize>(
+        &self,
+        q: &[f64],
+        qd: &[f64],
+        heights: &[f64],
+        load: Option<&[f64]>,
+        acc: &mut [f64],
+    ) {
+        let mut generalized = self.linear.forces::<W>(q, qd, heights, load);
+        let (q, qd) = (padded::<W>(q), padded::<W>(qd));
+        for (&k, row) in self.nonlinear.iter().zip(self.linear.rows.as_chunks::<W>().0) {
+            let (f, friction) = self.law_force(&self.elements[k], || dot(row, &q), || dot(row, &qd), heights);
+            let total = f + friction;
+            if total != 0.0 {
+                for (g, c) in generalized.iter_mut().zip(row) {
+                    *g -= total * c;
+                }
+            }
+        }
+        self.linear.accelerations(&generalized, &mut acc[..self.dof]);
+    }
+
+    /// q̈ = M⁻¹ Q: writes the accelerations of the generalized forces `generalized` to `acc`.
+    fn solve_mass(&self, generalized: &[f64], acc: &mut [f64]) {
+        let n = self.dof;
+        for (i, a) in acc.iter_mut().enumerate().take(n) {
+            let row = &self.mass_inverse[i * n..(i + 1) * n];
+            *a = row.iter().zip(generalized.iter()).map(|(m, g)| m * g).sum();
+        }
+    }
+
     /// (element force, damper friction) of one element, N.
+    #[inline(always)]
     fn element_force(&self, e: &Compiled, q: &[f64], qd: &[f64], heights: &[f64]) -> (f64, f64) {
         let deflection = || e.entries.iter().map(|&(j, c)| c * q[j]).sum::<f64>();
         let rate = || e.entries.iter().map(|&(j, c)| c * qd[j]).sum::<f64>();
+        self.law_force(e, deflection, rate, heights)
+    }
+
+    /// (element force, damper friction) of element `e` of deflection δ = `deflection()` and
+    /// rate v = `rate()` (each read only by the laws that use it), N.
+    #[inline(always)]
+    fn law_force(
+        &self,
+        e: &Compiled,
+        deflection: impl Fn() -> f64,
+        rate: impl Fn() -> f64,
+        heights: &[f64],
+    ) -> (f64, f64) {
         let height = || e.input.and_then(|i| heights.get(i).copied()).unwrap_or(0.0);
         match &e.law {
             Law::Spring { rate: k } => (e.preload + k * deflection(), 0.0),
@@ -446,6 +608,74 @@ fn compile_switches(laws: &ForceLaws, elements: &[Compiled]) -> Vec<Switch> {
         }
     }
     out
+}
+
+/// The elements whose laws are linear under `laws`, summed into a [`LinearPart`], and the
+/// indices of the others. Elements that exert no force under `laws` (inactive laws, friction
+/// switched off, dampers off without friction) are in neither.
+fn split_linear(
+    laws: &ForceLaws,
+    elements: &[Compiled],
+    gravity: &[f64],
+    mass_inverse: &[f64],
+) -> (LinearPart, Vec<usize>) {
+    let n = gravity.len();
+    let width = match n {
+        0..=8 => 8,
+        9..=16 => 16,
+        _ => 0,
+    };
+    let stride = width.max(n);
+    let mut constant = gravity.to_vec();
+    constant.resize(stride, 0.0);
+    let mut part = LinearPart {
+        width,
+        constant,
+        stiffness: vec![0.0; stride * n],
+        damping: None,
+        inputs: Vec::new(),
+        rows: Vec::new(),
+        // mass_inverse is row-major n × n; the columns of M⁻¹ are its rows' transposes.
+        mass_inverse: (0..stride * n)
+            .map(|k| if k % stride < n { mass_inverse[(k % stride) * n + k / stride] } else { 0.0 })
+            .collect(),
+    };
+    let mut nonlinear = Vec::new();
+    let friction_off = laws.friction == FrictionLaw::Off;
+    for (index, e) in elements.iter().enumerate() {
+        // (preload, stiffness, damping) of the law F = F₀ + k δ + c v.
+        let (preload, stiffness, damping) = match &e.law {
+            Law::Spring { rate } => (e.preload, *rate, 0.0),
+            Law::Ground { rate } if laws.contact == Contact::Bilateral => {
+                if let Some(point) = e.input {
+                    part.inputs.extend(e.entries.iter().map(|&(j, c)| (point, j, rate * c)));
+                }
+                (e.preload, *rate, 0.0)
+            }
+            Law::Constant => (e.preload, 0.0, 0.0),
+            Law::Damper { linear, .. } if friction_off && laws.dampers == DamperLaw::Linear => (0.0, 0.0, *linear),
+            Law::Damper { .. } if friction_off && laws.dampers == DamperLaw::Off => continue,
+            Law::Friction { .. } if friction_off => continue,
+            Law::Inactive => continue,
+            _ => {
+                nonlinear.push(index);
+                let start = part.rows.len();
+                part.rows.resize(start + stride, 0.0);
+                e.entries.iter().for_each(|&(j, c)| part.rows[start + j] = c);
+                continue;
+            }
+        };
+        for &(a, ca) in &e.entries {
+            part.constant[a] -= preload * ca;
+            for &(b, cb) in &e.entries {
+                part.stiffness[b * stride + a] += stiffness * ca * cb;
+                if damping != 0.0 {
+                    part.damping.get_or_insert_with(|| vec![0.0; stride * n])[b * stride + a] += damping * ca * cb;
+                }
+            }
+        }
+    }
+    (part, nonlinear)
 }
 
 fn compile_law(model: &RideModel, laws: &ForceLaws, kind: &ElementKind) -> Law {
