@@ -161,6 +161,14 @@ pub fn friction_force(law: FrictionLaw, magnitude: f64, v: f64) -> f64 {
     }
 }
 
+/// Force of a tire (or tire and pad) of preload F₀ (N) and rate k (N/m) at deflection δ (m) over
+/// terrain of height h (m): F₀ + k (δ + h), the compression y_w − y_ground with the ground moving
+/// down by −h; never a pull under unilateral contact.
+pub fn ground_force(preload: f64, rate: f64, deflection: f64, height: f64, contact: Contact) -> f64 {
+    let f = preload + rate * (deflection + height);
+    if contact == Contact::Unilateral { f.max(0.0) } else { f }
+}
+
 /// Force of a bump stop with clearance c and stiffness k at deflection δ (eq 2.4, 2.29).
 pub fn bump_stop_force(clearance: f64, rate: f64, deflection: f64) -> f64 {
     if deflection.abs() > clearance { rate * (deflection - clearance * deflection.signum()) } else { 0.0 }
@@ -217,10 +225,8 @@ pub struct NonlinearModel {
     mass_inverse: Vec<f64>,
     gravity: Vec<f64>,
     elements: Vec<Compiled>,
-    /// The elements whose laws are linear, summed once into matrices.
+    /// The elements whose laws are linear summed once into matrices, the others grouped by law.
     linear: LinearPart,
-    /// The other elements (indices into `elements`), evaluated one by one.
-    nonlinear: Vec<usize>,
     contact_points: Vec<f64>,
     /// The switching functions of [`NonlinearModel::switching`], in its order.
     switches: Vec<Switch>,
@@ -249,9 +255,58 @@ struct LinearPart {
     inputs: Vec<(usize, usize, f64)>,
     /// M⁻¹ (1/kg, 1/(kg·m²)), columns as `stiffness`.
     mass_inverse: Vec<f64>,
-    /// The rows r_e of the other (nonlinear) elements, in the order of
-    /// [`NonlinearModel::nonlinear`], each padded to `width`.
+    /// The other (nonlinear) elements, grouped by law.
+    groups: Groups,
+}
+
+/// The nonlinear elements of the summed form grouped by law (element order within a group), so
+/// that each group's loop evaluates one law without dispatch; rows padded to the form's width.
+#[derive(Debug, Clone, Default)]
+struct Groups {
+    /// Tires under unilateral contact: (preload N, rate N/m, contact point).
+    tires: Group<(f64, f64, Option<usize>)>,
+    /// Bump stops: (clearance m, rate N/m).
+    bump_stops: Group<(f64, f64)>,
+    /// Linkage frictions: magnitude, N.
+    frictions: Group<f64>,
+    /// The rest (dampers, track segments), by index into the model's elements, through the
+    /// general law evaluation.
+    others: Group<usize>,
+}
+
+/// Elements of one law: their parameters and rows (each `width` long, zero past the order).
+#[derive(Debug, Clone)]
+struct Group<P> {
+    params: Vec<P>,
     rows: Vec<f64>,
+}
+
+impl<P> Default for Group<P> {
+    fn default() -> Self {
+        Group { params: Vec::new(), rows: Vec::new() }
+    }
+}
+
+impl<P> Group<P> {
+    fn push(&mut self, params: P, entries: &[(usize, f64)], width: usize) {
+        self.params.push(params);
+        let start = self.rows.len();
+        self.rows.resize(start + width, 0.0);
+        entries.iter().for_each(|&(j, c)| self.rows[start + j] = c);
+    }
+
+    /// Adds −F_e r_e of each element to `g`, F_e = `force(parameters, row)`.
+    #[inline(always)]
+    fn apply<const W: usize>(&self, g: &mut [f64; W], force: impl Fn(&P, &[f64; W]) -> f64) {
+        for (p, row) in self.params.iter().zip(self.rows.as_chunks::<W>().0) {
+            let f = force(p, row);
+            if f != 0.0 {
+                for (gi, c) in g.iter_mut().zip(row) {
+                    *gi -= f * c;
+                }
+            }
+        }
+    }
 }
 
 impl LinearPart {
@@ -357,7 +412,7 @@ impl NonlinearModel {
             .collect();
         let switches = compile_switches(&laws, &elements);
         let gravity = model.gravity_force();
-        let (linear, nonlinear) = split_linear(&laws, &elements, &gravity, &mass_inverse);
+        let linear = split_linear(&laws, &elements, &gravity, &mass_inverse);
         NonlinearModel {
             laws,
             dof,
@@ -366,7 +421,6 @@ impl NonlinearModel {
             gravity,
             elements,
             linear,
-            nonlinear,
             contact_points: model.contact_points(),
             switches,
         }
@@ -470,18 +524,20 @@ impl NonlinearModel {
         load: Option<&[f64]>,
         acc: &mut [f64],
     ) {
-        let mut generalized = self.linear.forces::<W>(q, qd, heights, load);
+        let mut g = self.linear.forces::<W>(q, qd, heights, load);
         let (q, qd) = (padded::<W>(q), padded::<W>(qd));
-        for (&k, row) in self.nonlinear.iter().zip(self.linear.rows.as_chunks::<W>().0) {
+        let height = |point: Option<usize>| point.and_then(|i| heights.get(i).copied()).unwrap_or(0.0);
+        let groups = &self.linear.groups;
+        groups.tires.apply(&mut g, |&(preload, k, point), row| {
+            ground_force(preload, k, dot(row, &q), height(point), Contact::Unilateral)
+        });
+        groups.bump_stops.apply(&mut g, |&(clearance, k), row| bump_stop_force(clearance, k, dot(row, &q)));
+        groups.frictions.apply(&mut g, |&magnitude, row| friction_force(self.laws.friction, magnitude, dot(row, &qd)));
+        groups.others.apply(&mut g, |&k, row| {
             let (f, friction) = self.law_force(&self.elements[k], || dot(row, &q), || dot(row, &qd), heights);
-            let total = f + friction;
-            if total != 0.0 {
-                for (g, c) in generalized.iter_mut().zip(row) {
-                    *g -= total * c;
-                }
-            }
-        }
-        self.linear.accelerations(&generalized, &mut acc[..self.dof]);
+            f + friction
+        });
+        self.linear.accelerations(&g, &mut acc[..self.dof]);
     }
 
     /// q̈ = M⁻¹ Q: writes the accelerations of the generalized forces `generalized` to `acc`.
@@ -514,11 +570,7 @@ impl NonlinearModel {
         let height = || e.input.and_then(|i| heights.get(i).copied()).unwrap_or(0.0);
         match &e.law {
             Law::Spring { rate: k } => (e.preload + k * deflection(), 0.0),
-            Law::Ground { rate: k } => {
-                // Compression y_w − y_ground with the ground moving down by −h.
-                let f = e.preload + k * (deflection() + height());
-                (if self.laws.contact == Contact::Unilateral { f.max(0.0) } else { f }, 0.0)
-            }
+            Law::Ground { rate: k } => (ground_force(e.preload, *k, deflection(), height(), self.laws.contact), 0.0),
             Law::BumpStop { clearance, rate: k } => (bump_stop_force(*clearance, *k, deflection()), 0.0),
             Law::Damper { absorber, linear } => {
                 let v = rate();
@@ -610,15 +662,10 @@ fn compile_switches(laws: &ForceLaws, elements: &[Compiled]) -> Vec<Switch> {
     out
 }
 
-/// The elements whose laws are linear under `laws`, summed into a [`LinearPart`], and the
-/// indices of the others. Elements that exert no force under `laws` (inactive laws, friction
-/// switched off, dampers off without friction) are in neither.
-fn split_linear(
-    laws: &ForceLaws,
-    elements: &[Compiled],
-    gravity: &[f64],
-    mass_inverse: &[f64],
-) -> (LinearPart, Vec<usize>) {
+/// The summed form of `elements` under `laws`: the elements whose laws are linear summed into
+/// matrices, the others in their law's group. Elements that exert no force under `laws`
+/// (inactive laws, friction switched off, dampers off without friction) are in neither.
+fn split_linear(laws: &ForceLaws, elements: &[Compiled], gravity: &[f64], mass_inverse: &[f64]) -> LinearPart {
     let n = gravity.len();
     let width = match n {
         0..=8 => 8,
@@ -634,13 +681,12 @@ fn split_linear(
         stiffness: vec![0.0; stride * n],
         damping: None,
         inputs: Vec::new(),
-        rows: Vec::new(),
+        groups: Groups::default(),
         // mass_inverse is row-major n × n; the columns of M⁻¹ are its rows' transposes.
         mass_inverse: (0..stride * n)
             .map(|k| if k % stride < n { mass_inverse[(k % stride) * n + k / stride] } else { 0.0 })
             .collect(),
     };
-    let mut nonlinear = Vec::new();
     let friction_off = laws.friction == FrictionLaw::Off;
     for (index, e) in elements.iter().enumerate() {
         // (preload, stiffness, damping) of the law F = F₀ + k δ + c v.
@@ -658,10 +704,14 @@ fn split_linear(
             Law::Friction { .. } if friction_off => continue,
             Law::Inactive => continue,
             _ => {
-                nonlinear.push(index);
-                let start = part.rows.len();
-                part.rows.resize(start + stride, 0.0);
-                e.entries.iter().for_each(|&(j, c)| part.rows[start + j] = c);
+                let groups = &mut part.groups;
+                match e.law {
+                    // Bilateral tires are linear: these are unilateral.
+                    Law::Ground { rate } => groups.tires.push((e.preload, rate, e.input), &e.entries, stride),
+                    Law::BumpStop { clearance, rate } => groups.bump_stops.push((clearance, rate), &e.entries, stride),
+                    Law::Friction { magnitude } => groups.frictions.push(magnitude, &e.entries, stride),
+                    _ => groups.others.push(index, &e.entries, stride),
+                }
                 continue;
             }
         };
@@ -675,7 +725,7 @@ fn split_linear(
             }
         }
     }
-    (part, nonlinear)
+    part
 }
 
 fn compile_law(model: &RideModel, laws: &ForceLaws, kind: &ElementKind) -> Law {

@@ -607,8 +607,10 @@ fn run(
     let count = (options.duration_s / options.output_interval_s + 1e-9).floor() as usize + 1;
     let outputs: Vec<f64> = (0..count).map(|k| k as f64 * options.output_interval_s).collect();
     let probes = recorded_probes(model, options.record);
-    let mut recorder =
-        Recorder { time: Vec::with_capacity(count), values: vec![Vec::with_capacity(count); probes.len()] };
+    // One vector per channel, each with room for every sample (`vec![v; k]` would clone `v`,
+    // and a clone does not keep the capacity: the channels would grow by reallocation).
+    let values = (0..probes.len()).map(|_| Vec::with_capacity(count)).collect();
+    let mut recorder = Recorder { time: Vec::with_capacity(count), values };
     let mut forces = ElementForces::default();
     // Only the full record reads the terrain and the element forces; the accelerations are
     // the integrator's y' at the sample.
