@@ -498,8 +498,8 @@ impl NonlinearModel {
     }
 
     /// As [`Self::accelerations_loaded`] without a record, the fast way: the linear elements'
-    /// forces from [`LinearPart`], the others element by element; `false` (nothing written)
-    /// for a model too large for it.
+    /// forces from [`LinearPart`], the others by their law's group; `false` (nothing written)
+    /// for a model too large for it (more than 16 coordinates).
     fn accelerations_summed(
         &self,
         q: &[f64],
@@ -516,6 +516,7 @@ impl NonlinearModel {
         true
     }
 
+    /// The summed form over columns and rows `W` long (W ≥ the order).
     fn accelerations_padded<const W: usize>(
         &self,
         q: &[f64],
