@@ -1132,51 +1132,68 @@ fn the_grid_solver_is_the_single_frequency_solver() {
 }
 
 /// The transient right-hand side's summed form (`NonlinearModel::accelerations` without a
-/// record: the linear elements' forces as matrix products, the others on padded rows) gives the
-/// element-by-element accelerations (the form with a record) to rounding: every preset in
-/// Models I–IV and the seven-wheel tank in Model II (order 9, the 16-wide form), under the
-/// default, the thesis's, the linear and the ideal-friction force laws, at seeded random states
-/// (coordinates ± 5 cm or rad/20, rates ± 1 m/s, terrain ± 0.15 m) and with an external load.
+/// record: the linear elements' forces as matrix products, the others grouped by law on padded
+/// rows) gives the element-by-element accelerations (the form with a record) to rounding: every
+/// preset in Models I–IV, the M113 A1 with a tensioned track (its constant track pulls) and the
+/// seven-wheel tank in Model II (order 9, the 16-wide form), under all 72 combinations of the
+/// force laws, at seeded random states (coordinates ± 5 cm or rad/20, rates ± 1 m/s, terrain
+/// ± 0.15 m), with and without an external load, and with the terrain heights left out (read
+/// as flat by both forms).
 #[test]
 fn the_summed_right_hand_side_is_the_element_by_element_one() {
-    use trackride::model::forces::{ElementForces, ForceLaws, FrictionLaw, NonlinearModel};
+    use trackride::model::element::ElementKind;
+    use trackride::model::forces::{Contact, DamperLaw, ElementForces, ForceLaws, FrictionLaw, NonlinearModel};
     use trackride::numeric::rng::SplitMix64;
     let mut rng = SplitMix64::new(11);
     let mut uniform = |half: f64| (2.0 * rng.next_f64() - 1.0) * half;
     let mut cases: Vec<(Vehicle, ModelKind)> = Vec::new();
-    for preset in ["m113a1", "m113a2", "m113a1half"] {
-        let v = Vehicle::load(preset).unwrap();
+    let mut tensioned = Vehicle::load("m113a1").unwrap();
+    tensioned.track.as_mut().unwrap().static_tension_n = Some(30_000.0);
+    for v in ["m113a1", "m113a2", "m113a1half"].map(|p| Vehicle::load(p).unwrap()).into_iter().chain([tensioned]) {
         cases.extend([ModelKind::I, ModelKind::II, ModelKind::III, ModelKind::IV].map(|k| (v.clone(), k)));
     }
     cases.push((tank(true), ModelKind::II));
-    let ideal = ForceLaws { friction: FrictionLaw::Ideal, ..ForceLaws::default() };
-    let mut worst = 0.0_f64;
-    for (vehicle, kind) in &cases {
-        let model = RideModel::new(vehicle, *kind).unwrap();
-        for laws in [ForceLaws::default(), ForceLaws::thesis(), ForceLaws::linear(), ideal] {
-            let nl = NonlinearModel::new(&model, laws);
-            let n = nl.dof();
-            let points = nl.contact_points().len();
-            for trial in 0..50 {
-                let q: Vec<f64> = (0..n).map(|_| uniform(0.05)).collect();
-                let qd: Vec<f64> = (0..n).map(|_| uniform(1.0)).collect();
-                let heights: Vec<f64> = (0..points).map(|_| uniform(0.15)).collect();
-                let (mut summed, mut by_element) = (vec![0.0; n], vec![0.0; n]);
-                let load: Vec<f64> = (0..n).map(|_| uniform(2.0e4)).collect();
-                let load = (trial % 2 == 1).then_some(load.as_slice());
-                nl.accelerations_loaded(&q, &qd, &heights, load, &mut summed, None);
-                let mut record = ElementForces::default();
-                nl.accelerations_loaded(&q, &qd, &heights, load, &mut by_element, Some(&mut record));
-                // The scale of the terms summed: gravity's 9.81 m/s² against the preloads, or
-                // the largest acceleration.
-                let scale = by_element.iter().fold(9.81_f64, |m, a| m.max(a.abs()));
-                for (a, b) in summed.iter().zip(&by_element) {
-                    assert!(a.is_finite(), "{} Model {kind} {laws}: {summed:?}", vehicle.name);
-                    worst = worst.max((a - b).abs() / scale);
+    let mut all_laws = Vec::new();
+    for dampers in [DamperLaw::Piecewise, DamperLaw::Linear, DamperLaw::Off] {
+        for friction in [FrictionLaw::Off, FrictionLaw::Ideal, FrictionLaw::Regularized { band_m_per_s: 0.01 }] {
+            for (bump_stops, track_segments) in [(false, false), (false, true), (true, false), (true, true)] {
+                for contact in [Contact::Bilateral, Contact::Unilateral] {
+                    all_laws.push(ForceLaws { dampers, friction, bump_stops, contact, track_segments });
                 }
             }
         }
     }
+    let (mut worst, mut pulls) = (0.0_f64, 0);
+    for (vehicle, kind) in &cases {
+        let model = RideModel::new(vehicle, *kind).unwrap();
+        pulls += model.elements().iter().filter(|e| matches!(e.kind, ElementKind::TrackPull { .. })).count();
+        for &laws in &all_laws {
+            let nl = NonlinearModel::new(&model, laws);
+            let n = nl.dof();
+            let points = nl.contact_points().len();
+            for trial in 0..12 {
+                let q: Vec<f64> = (0..n).map(|_| uniform(0.05)).collect();
+                let qd: Vec<f64> = (0..n).map(|_| uniform(1.0)).collect();
+                let heights: Vec<f64> = (0..points).map(|_| uniform(0.15)).collect();
+                let heights = if trial % 4 == 3 { &[][..] } else { &heights[..] };
+                let (mut summed, mut by_element) = (vec![0.0; n], vec![0.0; n]);
+                let load: Vec<f64> = (0..n).map(|_| uniform(2.0e4)).collect();
+                let load = (trial % 2 == 1).then_some(load.as_slice());
+                nl.accelerations_loaded(&q, &qd, heights, load, &mut summed, None);
+                let mut record = ElementForces::default();
+                nl.accelerations_loaded(&q, &qd, heights, load, &mut by_element, Some(&mut record));
+                // The scale of the terms summed: gravity's 9.81 m/s² against the preloads, or
+                // the largest acceleration.
+                let scale = by_element.iter().fold(9.81_f64, |m, a| m.max(a.abs()));
+                for (a, b) in summed.iter().zip(&by_element) {
+                    let difference = (a - b).abs() / scale;
+                    assert!(difference.is_finite(), "{} Model {kind} {laws}: {summed:?} {by_element:?}", vehicle.name);
+                    worst = worst.max(difference);
+                }
+            }
+        }
+    }
+    assert!(pulls > 0, "no case with constant track pulls");
     eprintln!("largest difference: {worst:e} of the scale");
     assert!(worst < 1e-12, "summed and element-by-element accelerations differ by {worst:e} of their scale");
 }

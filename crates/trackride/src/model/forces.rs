@@ -234,21 +234,23 @@ pub struct NonlinearModel {
 
 /// The right-hand side's share of the elements whose laws are linear under the chosen
 /// [`ForceLaws`] (springs, bilateral ground contacts, constant pulls, linear dampers without
-/// friction), summed once at compilation: their generalized force is −F₀ − K q − C q̇ − B h,
+/// friction), summed once at compilation: their generalized force is −Σ F₀ r − K q − C q̇ − B h,
 /// one matrix product each instead of a row gather and scatter per element. The same forces as
 /// element by element, summed in another order (equal to rounding, not bit for bit). Matrices
 /// are held column by column, each column padded with zeros to `width` (8 or 16) so that the
 /// products run over fixed-length columns the compiler vectorizes.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Default)]
 struct LinearPart {
     /// Column length: 8 for up to 8 coordinates, 16 for up to 16; 0 for larger models, which
-    /// are evaluated element by element.
+    /// are evaluated element by element (and for which nothing else here is built).
     width: usize,
     /// Gravity minus the linear elements' preloads Σ F₀ r (N, N·m; padded to `width`).
     constant: Vec<f64>,
-    /// Σ k r rᵀ (N/m), column j at `j·width..(j + 1)·width`.
+    /// Σ k r rᵀ (N/m, N/rad, N·m/rad for the pitch coordinate), column j at
+    /// `j·width..(j + 1)·width`.
     stiffness: Vec<f64>,
-    /// Σ c r rᵀ of the linear dampers (N·s/m), columns as `stiffness`; `None` without any.
+    /// Σ c r rᵀ of the linear dampers (N·s/m and the pitch coordinate's N·s, N·m·s), columns as
+    /// `stiffness`; `None` without any.
     damping: Option<Vec<f64>>,
     /// The bilateral ground contacts' terrain terms k r_j h: (contact point, coordinate j,
     /// k r_j in N/m).
@@ -327,7 +329,8 @@ impl LinearPart {
         g
     }
 
-    /// q̈ = M⁻¹ Q, written to `acc` (summed over the coordinates in order, row by row).
+    /// q̈ = M⁻¹ Q, written to `acc` (accumulated column by column: each acceleration summed
+    /// over the coordinates in order).
     fn accelerations<const W: usize>(&self, generalized: &[f64; W], acc: &mut [f64]) {
         let mut out = [0.0; W];
         for (column, gj) in self.mass_inverse.as_chunks::<W>().0.iter().zip(generalized) {
@@ -508,6 +511,11 @@ impl NonlinearModel {
         load: Option<&[f64]>,
         acc: &mut [f64],
     ) -> bool {
+        // The element-by-element form handles (and reports) slices of other lengths as before.
+        let n = self.dof;
+        if q.len() != n || qd.len() != n || acc.len() < n || load.is_some_and(|l| l.len() != n) {
+            return false;
+        }
         match self.linear.width {
             8 => self.accelerations_padded::<8>(q, qd, heights, load, acc),
             16 => self.accelerations_padded::<16>(q, qd, heights, load, acc),
@@ -673,19 +681,21 @@ fn split_linear(laws: &ForceLaws, elements: &[Compiled], gravity: &[f64], mass_i
         9..=16 => 16,
         _ => 0,
     };
-    let stride = width.max(n);
+    if width == 0 {
+        return LinearPart::default();
+    }
     let mut constant = gravity.to_vec();
-    constant.resize(stride, 0.0);
+    constant.resize(width, 0.0);
     let mut part = LinearPart {
         width,
         constant,
-        stiffness: vec![0.0; stride * n],
+        stiffness: vec![0.0; width * n],
         damping: None,
         inputs: Vec::new(),
         groups: Groups::default(),
         // mass_inverse is row-major n × n; the columns of M⁻¹ are its rows' transposes.
-        mass_inverse: (0..stride * n)
-            .map(|k| if k % stride < n { mass_inverse[(k % stride) * n + k / stride] } else { 0.0 })
+        mass_inverse: (0..width * n)
+            .map(|k| if k % width < n { mass_inverse[(k % width) * n + k / width] } else { 0.0 })
             .collect(),
     };
     let friction_off = laws.friction == FrictionLaw::Off;
@@ -708,10 +718,10 @@ fn split_linear(laws: &ForceLaws, elements: &[Compiled], gravity: &[f64], mass_i
                 let groups = &mut part.groups;
                 match e.law {
                     // Bilateral tires are linear: these are unilateral.
-                    Law::Ground { rate } => groups.tires.push((e.preload, rate, e.input), &e.entries, stride),
-                    Law::BumpStop { clearance, rate } => groups.bump_stops.push((clearance, rate), &e.entries, stride),
-                    Law::Friction { magnitude } => groups.frictions.push(magnitude, &e.entries, stride),
-                    _ => groups.others.push(index, &e.entries, stride),
+                    Law::Ground { rate } => groups.tires.push((e.preload, rate, e.input), &e.entries, width),
+                    Law::BumpStop { clearance, rate } => groups.bump_stops.push((clearance, rate), &e.entries, width),
+                    Law::Friction { magnitude } => groups.frictions.push(magnitude, &e.entries, width),
+                    _ => groups.others.push(index, &e.entries, width),
                 }
                 continue;
             }
@@ -719,9 +729,9 @@ fn split_linear(laws: &ForceLaws, elements: &[Compiled], gravity: &[f64], mass_i
         for &(a, ca) in &e.entries {
             part.constant[a] -= preload * ca;
             for &(b, cb) in &e.entries {
-                part.stiffness[b * stride + a] += stiffness * ca * cb;
+                part.stiffness[b * width + a] += stiffness * ca * cb;
                 if damping != 0.0 {
-                    part.damping.get_or_insert_with(|| vec![0.0; stride * n])[b * stride + a] += damping * ca * cb;
+                    part.damping.get_or_insert_with(|| vec![0.0; width * n])[b * width + a] += damping * ca * cb;
                 }
             }
         }
