@@ -324,7 +324,7 @@ impl LinearPart {
             subtract_product(damping, qd, &mut g);
         }
         for &(point, j, kc) in &self.inputs {
-            g[j] -= kc * heights.get(point).copied().unwrap_or(0.0);
+            g[j] -= kc * height_at(heights, Some(point));
         }
         g
     }
@@ -341,6 +341,12 @@ impl LinearPart {
         let n = acc.len();
         acc.copy_from_slice(&out[..n]);
     }
+}
+
+/// The terrain height (m) at contact point `point` of `heights`: flat (0) for an element
+/// without a terrain input or a point past the heights given.
+fn height_at(heights: &[f64], point: Option<usize>) -> f64 {
+    point.and_then(|i| heights.get(i).copied()).unwrap_or(0.0)
 }
 
 /// `x` padded with zeros to length `W` (≥ x.len()).
@@ -469,10 +475,17 @@ impl NonlinearModel {
         acc: &mut [f64],
         record: Option<&mut ElementForces>,
     ) {
-        if record.is_none() && self.accelerations_summed(q, qd, heights, load, acc) {
-            return;
-        }
         let n = self.dof;
+        // The summed form for the integrators; element by element with a record, for models
+        // over 16 coordinates, and for slices of other lengths (treated as before).
+        let lengths_fit = q.len() == n && qd.len() == n && acc.len() >= n && load.is_none_or(|l| l.len() == n);
+        if record.is_none() && lengths_fit {
+            match self.linear.width {
+                8 => return self.accelerations_padded::<8>(q, qd, heights, load, acc),
+                16 => return self.accelerations_padded::<16>(q, qd, heights, load, acc),
+                _ => {}
+            }
+        }
         with_scratch(n, |generalized| {
             generalized.copy_from_slice(&self.gravity);
             if let Some(load) = load {
@@ -500,31 +513,9 @@ impl NonlinearModel {
         })
     }
 
-    /// As [`Self::accelerations_loaded`] without a record, the fast way: the linear elements'
-    /// forces from [`LinearPart`], the others by their law's group; `false` (nothing written)
-    /// for a model too large for it (more than 16 coordinates).
-    fn accelerations_summed(
-        &self,
-        q: &[f64],
-        qd: &[f64],
-        heights: &[f64],
-        load: Option<&[f64]>,
-        acc: &mut [f64],
-    ) -> bool {
-        // The element-by-element form handles (and reports) slices of other lengths as before.
-        let n = self.dof;
-        if q.len() != n || qd.len() != n || acc.len() < n || load.is_some_and(|l| l.len() != n) {
-            return false;
-        }
-        match self.linear.width {
-            8 => self.accelerations_padded::<8>(q, qd, heights, load, acc),
-            16 => self.accelerations_padded::<16>(q, qd, heights, load, acc),
-            _ => return false,
-        }
-        true
-    }
-
-    /// The summed form over columns and rows `W` long (W ≥ the order).
+    /// As [`Self::accelerations_loaded`] without a record, the fast way (the linear elements'
+    /// forces from [`LinearPart`], the others by their law's group), over columns and rows `W`
+    /// long (W ≥ the order).
     fn accelerations_padded<const W: usize>(
         &self,
         q: &[f64],
@@ -535,10 +526,9 @@ impl NonlinearModel {
     ) {
         let mut g = self.linear.forces::<W>(q, qd, heights, load);
         let (q, qd) = (padded::<W>(q), padded::<W>(qd));
-        let height = |point: Option<usize>| point.and_then(|i| heights.get(i).copied()).unwrap_or(0.0);
         let groups = &self.linear.groups;
         groups.tires.apply(&mut g, |&(preload, k, point), row| {
-            ground_force(preload, k, dot(row, &q), height(point), Contact::Unilateral)
+            ground_force(preload, k, dot(row, &q), height_at(heights, point), Contact::Unilateral)
         });
         groups.bump_stops.apply(&mut g, |&(clearance, k), row| bump_stop_force(clearance, k, dot(row, &q)));
         groups.frictions.apply(&mut g, |&magnitude, row| friction_force(self.laws.friction, magnitude, dot(row, &qd)));
@@ -576,7 +566,7 @@ impl NonlinearModel {
         rate: impl Fn() -> f64,
         heights: &[f64],
     ) -> (f64, f64) {
-        let height = || e.input.and_then(|i| heights.get(i).copied()).unwrap_or(0.0);
+        let height = || height_at(heights, e.input);
         match &e.law {
             Law::Spring { rate: k } => (e.preload + k * deflection(), 0.0),
             Law::Ground { rate: k } => (ground_force(e.preload, *k, deflection(), height(), self.laws.contact), 0.0),
@@ -714,15 +704,21 @@ fn split_linear(laws: &ForceLaws, elements: &[Compiled], gravity: &[f64], mass_i
             Law::Damper { .. } if friction_off && laws.dampers == DamperLaw::Off => continue,
             Law::Friction { .. } if friction_off => continue,
             Law::Inactive => continue,
-            _ => {
-                let groups = &mut part.groups;
-                match e.law {
-                    // Bilateral tires are linear: these are unilateral.
-                    Law::Ground { rate } => groups.tires.push((e.preload, rate, e.input), &e.entries, width),
-                    Law::BumpStop { clearance, rate } => groups.bump_stops.push((clearance, rate), &e.entries, width),
-                    Law::Friction { magnitude } => groups.frictions.push(magnitude, &e.entries, width),
-                    _ => groups.others.push(index, &e.entries, width),
-                }
+            // The nonlinear laws, each to its group. Bilateral tires are linear: these are unilateral.
+            Law::Ground { rate } => {
+                part.groups.tires.push((e.preload, *rate, e.input), &e.entries, width);
+                continue;
+            }
+            Law::BumpStop { clearance, rate } => {
+                part.groups.bump_stops.push((*clearance, *rate), &e.entries, width);
+                continue;
+            }
+            Law::Friction { magnitude } => {
+                part.groups.frictions.push(*magnitude, &e.entries, width);
+                continue;
+            }
+            Law::Damper { .. } | Law::Segment { .. } => {
+                part.groups.others.push(index, &e.entries, width);
                 continue;
             }
         };
@@ -779,7 +775,7 @@ impl NonlinearModel {
         let e = &self.elements[s.element];
         let d = || e.entries.iter().map(|&(j, c)| c * q[j]).sum::<f64>();
         let v = || e.entries.iter().map(|&(j, c)| c * qd[j]).sum::<f64>();
-        let h = || e.input.and_then(|i| heights.get(i).copied()).unwrap_or(0.0);
+        let h = || height_at(heights, e.input);
         match s.kind {
             SwitchKind::RateMinus(x) => v() - x,
             SwitchKind::RatePlus(x) => v() + x,
