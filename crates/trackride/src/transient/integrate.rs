@@ -525,12 +525,18 @@ impl<'a, S: OdeSystem> Run<'a, S> {
         // trial step's end: an accepted step's end values serve as the next step's start.
         let (mut g0, mut g1) = (Vec::new(), Vec::new());
         let mut g0_current = false;
+        // A stop within `reached` of the present time counts as passed; a step that would end
+        // within `snap` (> `reached`, so that its end rounded is still outside `reached`) short
+        // of the next stop lands on it instead. Otherwise a step could end a hair before the
+        // end time, and the next one would look for a stop past the last.
+        let (reached, snap) = (1e-14 * t_end, 1e-13 * t_end);
         while self.t < t_end {
-            while stops[next_stop] <= self.t + 1e-14 * t_end {
+            // The last stop is t_end itself, never passed while self.t < t_end.
+            while next_stop + 1 < stops.len() && stops[next_stop] <= self.t + reached {
                 next_stop += 1;
             }
             let to_stop = stops[next_stop] - self.t;
-            let landing = h >= to_stop;
+            let landing = h >= to_stop - snap;
             let step = if landing { to_stop } else { h };
             let err = self.dopri_step(step);
             let located = events && err.is_finite();
@@ -877,6 +883,40 @@ mod tests {
         let schedule = Schedule { outputs: &[0.0], stops: &[], limit: 1e3, dense: false };
         let halt = integrate(&Broken, &[0.0], 2.0, Method::Rk4 { dt: 0.1 }, &schedule, &mut |_, _, _| {});
         assert!(matches!(halt, Err(Halt::Diverged { time }) if time > 0.5 && time < 0.7), "{halt:?}");
+    }
+
+    /// y' = 0: the error estimate is zero, so the steps grow by 5 to `max_step` and accumulate
+    /// in floating point.
+    struct Still;
+    impl OdeSystem for Still {
+        fn dim(&self) -> usize {
+            1
+        }
+        fn rhs(&self, _t: f64, _y: &[f64], dy: &mut [f64]) {
+            dy[0] = 0.0;
+        }
+    }
+
+    /// A step that would end a hair (under 1e-14 of the run's length) short of the end time, or
+    /// of any stop, lands on it instead. It used to end there; the next step then counted the
+    /// end as passed and read past the list of stops (a panic, found with a 0.1 m/s friction band
+    /// sampled every 10 ms). The end times scanned here put one step's end within that hair for
+    /// some of them, whatever the accumulated rounding.
+    #[test]
+    fn a_step_ending_a_hair_before_the_end_lands_on_it() {
+        // Steps 1e-4, 5e-4, 2.5e-3, 1.25e-2, 6.25e-2 (sum 0.0781 s), then 0.1 s.
+        let base = 0.0781 + 10.0 * 0.1;
+        for dense in [false, true] {
+            for j in -300..300 {
+                let t_end = base + f64::from(j) * 1e-15;
+                let schedule = Schedule { outputs: &[0.0, t_end], stops: &[], limit: 1e3, dense };
+                let method = Method::Adaptive { rtol: 1e-6, atol: 1e-9, max_step: 0.1, events: true };
+                let mut last = f64::NAN;
+                let stats = integrate(&Still, &[1.0], t_end, method, &schedule, &mut |t, _, _| last = t);
+                assert!(stats.is_ok(), "t_end {t_end:e}: {stats:?}");
+                assert_eq!(last, t_end, "t_end {t_end:e}, dense {dense}: the end sample");
+            }
+        }
     }
 
     /// y'' = −ω² y (ω = 2π·3 rad/s) from y = 1: x = cos ωt.
