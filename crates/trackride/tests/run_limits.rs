@@ -100,6 +100,62 @@ fn a_vanishing_friction_band_stops_the_run_naming_the_friction() {
     assert!(err.to_string().contains("--friction-band"), "{err}");
 }
 
+/// The step a stopped run was down to, and its diagnosis.
+fn stopped_step(err: &TransientError) -> (f64, &trackride::transient::stiffness::Diagnosis) {
+    match err {
+        TransientError::StepTooSmall { diagnosis, step_s, .. } => (*step_s, diagnosis),
+        TransientError::TooManySteps { diagnosis, stall } => (stall.recent_s / stall.recent_steps as f64, diagnosis),
+        other => panic!("{other}"),
+    }
+}
+
+/// The ideal friction law (sgn v) makes the adaptive integrator chatter from the start, where
+/// the linkages stick at rest: its steps fall to a small fraction of what the model's stiffness
+/// allows, so the message names the law, not the stiffest element (it used to say "reduce
+/// shock_absorbers[1].c1_ns_per_m").
+#[test]
+fn the_ideal_friction_law_stalls_naming_the_law_not_an_element() {
+    let m = model_with(&[]);
+    let laws = ForceLaws { friction: FrictionLaw::Ideal, ..ForceLaws::default() };
+    let started = Instant::now();
+    let err = simulate(&m, &semicircle(&m), &TransientOptions { laws, ..short_run() }).unwrap_err();
+    assert!(started.elapsed() < PROMPT, "took {:?}", started.elapsed());
+    let (step, diagnosis) = stopped_step(&err);
+    assert_eq!(diagnosis.step_taken_s, Some(step));
+    assert!(step < 1e-3 * diagnosis.rk4_stable_step_s, "{err}");
+    let text = err.to_string();
+    for part in ["not the model's stiffness", "the ideal friction law", "--friction regularized"] {
+        assert!(text.contains(part), "`{part}` missing from: {text}");
+    }
+    assert!(!text.contains("reduce shock_absorbers"), "{text}");
+}
+
+/// At an absolute tolerance of 1e-12, with the vehicle still at rest, the step cannot get
+/// over a block's face (the tire force jumps there): the step collapses far below the
+/// stiffness limit, and the message points at the tolerances, not at a damper.
+#[test]
+fn a_step_collapsing_at_a_blocks_face_names_the_tolerances() {
+    let vehicle = Vehicle::load("m113a2").unwrap();
+    let m = RideModel::new(&vehicle, ModelKind::I).unwrap();
+    let block = Terrain::Block { height_m: 0.0668, length_m: 0.0833 };
+    let ex = Excitation::drive(block, 22.0, &m.contact_points(), 0.0662);
+    let method =
+        trackride::transient::integrate::Method::Adaptive { rtol: 1e-6, atol: 1e-12, max_step: 1e-3, events: true };
+    let err =
+        simulate(&m, &ex, &TransientOptions { duration_s: 1.0, method, ..TransientOptions::default() }).unwrap_err();
+    let (step, diagnosis) = stopped_step(&err);
+    assert!(step < 1e-3 * diagnosis.rk4_stable_step_s, "{err}");
+    let text = err.to_string();
+    for part in ["not the model's stiffness", "loosen --atol and --rtol", "--integrator rk4 (stable for --dt below"] {
+        assert!(text.contains(part), "`{part}` missing from: {text}");
+    }
+    assert!(!text.contains("reduce shock_absorbers"), "{text}");
+    // The same run at the default tolerances finishes.
+    let method =
+        trackride::transient::integrate::Method::Adaptive { rtol: 1e-6, atol: 1e-9, max_step: 1e-3, events: true };
+    assert!(simulate(&m, &ex, &TransientOptions { duration_s: 0.2, method, ..TransientOptions::default() }).is_ok());
+}
+
 #[test]
 fn a_wall_clock_limit_stops_a_long_run_with_progress_reported() {
     let m = model_with(&[]);
@@ -238,4 +294,86 @@ fn a_sweep_records_the_stalled_obstacle_case_and_goes_on() {
         error.contains("stalled") && error.contains("(shock_absorbers[1], fitted at stations 1, 5; c = C1 = 1e12"),
         "{error}"
     );
+}
+
+/// Seeded random transient options — presets, Models I–IV, semicircles and blocks of any size,
+/// speeds, lead-ins, every force law (friction bands from 1e-4 to 1 m/s), both integrators at
+/// steps and tolerances far from the defaults, contact models, output intervals, dense output —
+/// give a record (finite, in time order, up to the end) or an error, never a panic. (A 0.1 m/s
+/// band sampled every 10 ms once made the adaptive integrator index past its stops.)
+#[test]
+fn random_options_give_a_record_or_an_error_never_a_panic() {
+    use trackride::model::forces::{Contact, DamperLaw};
+    use trackride::numeric::rng::SplitMix64;
+    use trackride::terrain::contact::ContactModel;
+    use trackride::transient::Record;
+    use trackride::transient::integrate::Method;
+    let mut rng = SplitMix64::new(20261217);
+    let mut uniform = move || rng.next_f64();
+    let log = |a: f64, b: f64, u: f64| (a.ln() + u * (b / a).ln()).exp();
+    let vehicles: Vec<Vehicle> = ["m113a1", "m113a2", "m113a1half"].iter().map(|p| Vehicle::load(p).unwrap()).collect();
+    let kinds = [ModelKind::I, ModelKind::II, ModelKind::III, ModelKind::IV];
+    let (mut records, mut errors) = (0, 0);
+    for case in 0..60 {
+        let mut u = || uniform();
+        let pick = |u: f64, n: usize| ((u * n as f64) as usize).min(n - 1);
+        let m = RideModel::new(&vehicles[pick(u(), 3)], kinds[pick(u(), 4)]).unwrap();
+        let height_m = log(0.005, 0.4, u());
+        let terrain = if u() < 0.5 {
+            Terrain::Semicircle { height_m }
+        } else {
+            Terrain::Block { height_m, length_m: log(0.01, 3.0, u()) }
+        };
+        let ex = Excitation::drive(terrain, log(0.5, 25.0, u()), &m.contact_points(), log(0.01, 1.0, u()));
+        let method = if u() < 0.25 {
+            Method::Rk4 { dt: log(2e-5, 2e-3, u()) }
+        } else {
+            let (rtol, atol, max_step) = (log(1e-9, 1e-2, u()), log(1e-12, 1e-5, u()), log(1e-4, 0.2, u()));
+            Method::Adaptive { rtol, atol, max_step, events: u() < 0.6 }
+        };
+        let friction = match pick(u(), 3) {
+            0 => FrictionLaw::Off,
+            1 => FrictionLaw::Ideal,
+            _ => FrictionLaw::Regularized { band_m_per_s: log(1e-4, 1.0, u()) },
+        };
+        let laws = ForceLaws {
+            dampers: [DamperLaw::Piecewise, DamperLaw::Linear, DamperLaw::Off][pick(u(), 3)],
+            friction,
+            bump_stops: u() < 0.7,
+            contact: if u() < 0.5 { Contact::Unilateral } else { Contact::Bilateral },
+            track_segments: u() < 0.6,
+        };
+        let options = TransientOptions {
+            duration_s: log(0.05, 1.0, u()),
+            method,
+            output_interval_s: log(1e-4, 0.2, u()),
+            laws,
+            record: if u() < 0.5 { Record::All } else { Record::Accelerations },
+            contact_model: ContactModel::ALL[pick(u(), 3)],
+            contact_length_m: if u() < 0.3 { log(0.01, 1.0, u()) } else { 0.0 },
+            dense_output: u() < 0.4,
+            // Stalls found sooner (the chattering ideal friction law stalls at once).
+            limits: Limits { window_steps: 20_000, ..Limits::default() },
+        };
+        match simulate(&m, &ex, &options) {
+            Ok(r) => {
+                records += 1;
+                let t = &r.time;
+                assert!(t[0] == 0.0 && t.windows(2).all(|w| w[1] > w[0]), "case {case}: {options:?}");
+                let end = *t.last().unwrap();
+                assert!(end <= options.duration_s * (1.0 + 1e-12), "case {case}: ends at {end}");
+                assert!(end >= options.duration_s - options.output_interval_s * (1.0 + 1e-9), "case {case}: {end}");
+                for c in &r.channels {
+                    assert_eq!(c.values.len(), t.len(), "case {case}: {}", c.name);
+                    assert!(c.values.iter().all(|x| x.is_finite()), "case {case}: {} not finite", c.name);
+                }
+            }
+            Err(e) => {
+                errors += 1;
+                assert!(!e.to_string().contains("NaN"), "case {case}: {e}");
+            }
+        }
+    }
+    // Both outcomes are exercised (with this seed, 44 records and 16 errors).
+    assert!(records >= 20 && errors >= 5, "{records} records, {errors} errors");
 }

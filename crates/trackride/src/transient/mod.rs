@@ -16,7 +16,7 @@ pub mod stiffness;
 
 use crate::model::RideModel;
 use crate::model::element::ElementKind;
-use crate::model::forces::{ElementForces, ForceLaws, NonlinearModel};
+use crate::model::forces::{ElementForces, ForceLaws, FrictionLaw, NonlinearModel};
 use crate::numeric::linalg;
 use crate::speed::Speed;
 use crate::terrain::contact::{ContactModel, EnvelopeTable};
@@ -218,27 +218,36 @@ fn step_note(step_s: f64) -> String {
     }
 }
 
-/// The cause of a run of `model` under `laws` over `duration_s` that could not finish.
+/// The cause of a run of `model` under `laws` over `duration_s` that could not finish (no step
+/// known: see [`Diagnosis::step_taken_s`]).
 pub fn diagnose(model: &RideModel, laws: &ForceLaws, duration_s: f64) -> Diagnosis {
     Diagnosis {
         duration_s,
         stiffest: stiffness::stiffest_element(model, laws),
         rk4_stable_step_s: rk4_stable_step(&NonlinearModel::new(model, *laws)),
+        step_taken_s: None,
+        ideal_friction: matches!(laws.friction, FrictionLaw::Ideal),
     }
 }
 
 /// The error of an integration of `model` under `laws` over `duration_s` that stopped with `halt`.
 pub(crate) fn halt_error(halt: Halt, model: &RideModel, laws: &ForceLaws, duration_s: f64) -> TransientError {
-    let diagnosis = || Box::new(diagnose(model, laws, duration_s));
+    let diagnosis = |step: f64| {
+        let step_taken_s = (step.is_finite() && step > 0.0).then_some(step);
+        Box::new(Diagnosis { step_taken_s, ..diagnose(model, laws, duration_s) })
+    };
     match halt {
         Halt::Diverged { time } => TransientError::Diverged { time },
         Halt::StepTooSmall { time, step_s, min_step_s, steps } => {
-            TransientError::StepTooSmall { time, step_s, min_step_s, steps, diagnosis: diagnosis() }
+            TransientError::StepTooSmall { time, step_s, min_step_s, steps, diagnosis: diagnosis(step_s) }
         }
-        Halt::TooManySteps(stall) => TransientError::TooManySteps { stall, diagnosis: diagnosis() },
+        Halt::TooManySteps(stall) => {
+            let mean_step = stall.recent_s / stall.recent_steps as f64;
+            TransientError::TooManySteps { stall, diagnosis: diagnosis(mean_step) }
+        }
         Halt::Interrupted { time, steps } => TransientError::Interrupted { time, steps },
         Halt::WallClock { time, steps, limit_s, .. } => {
-            TransientError::WallClock { time, steps, limit_s, diagnosis: diagnosis() }
+            TransientError::WallClock { time, steps, limit_s, diagnosis: diagnosis(f64::NAN) }
         }
     }
 }

@@ -236,7 +236,18 @@ pub struct Diagnosis {
     pub stiffest: Option<ElementTimeConstant>,
     /// Largest stable RK4 step of the stiffest linear state ([`super::rk4_stable_step`]), s.
     pub rk4_stable_step_s: f64,
+    /// The step the run was down to when it stopped, s: the step the error control asked for
+    /// (a collapse) or the mean of the stall's last steps; `None` where there is none (a run
+    /// refused before it started, a wall-clock limit) or the error estimate was not finite.
+    pub step_taken_s: Option<f64>,
+    /// Whether the friction law is the ideal F sgn(v), discontinuous where an element sticks.
+    pub ideal_friction: bool,
 }
+
+/// Steps shorter than this fraction of the stable explicit step are not explained by the
+/// model's stiffness: an explicit integrator held by stiffness takes steps of about that step
+/// (the adaptive one within a few times it, as its error control hunts at the limit).
+const UNEXPLAINED_BELOW: f64 = 0.01;
 
 /// Most RK4 steps a transient may take (its step count is refused beyond this before the run).
 pub const RK4_MAX_STEPS: f64 = 1e8;
@@ -250,10 +261,47 @@ impl Diagnosis {
         let limit = 1.0 / super::integrate::Limits::default().max_steps_per_second;
         if 0.9 * self.rk4_stable_step_s < limit { self.to_string() } else { String::new() }
     }
+
+    /// The step the run was down to when it is far below what the model's stiffness needs
+    /// (under a hundredth of its stable explicit step): then stiffness is not the cause, and
+    /// the stiffest element must not be blamed.
+    fn unexplained_step(&self) -> Option<f64> {
+        let (taken, stable) = (self.step_taken_s?, 0.9 * self.rk4_stable_step_s);
+        (taken.is_finite() && stable.is_finite() && taken < UNEXPLAINED_BELOW * stable).then_some(taken)
+    }
+
+    /// What a run does when it stops with steps far below its stiffness limit, and what to
+    /// change.
+    fn write_not_stiffness(&self, f: &mut fmt::Formatter<'_>, taken: f64) -> fmt::Result {
+        let (limit, dt) = (short(self.rk4_stable_step_s), short_down(0.9 * self.rk4_stable_step_s));
+        write!(f, ": not the model's stiffness")?;
+        if let Some(e) = &self.stiffest {
+            write!(f, " (its stiffest element is {})", e.element)?;
+        }
+        write!(
+            f,
+            ", which allows explicit steps up to about {limit} s, where the run was down to {} s; ",
+            short(taken)
+        )?;
+        if self.ideal_friction {
+            write!(
+                f,
+                "the ideal friction law (F sgn v, discontinuous at v = 0) makes the error control chatter where a friction element sticks: use the regularized law (--friction regularized, the default; --friction-band) or the fixed-step --integrator rk4 (stable for --dt below about {dt} s; 1e-4 s by default)"
+            )
+        } else {
+            write!(
+                f,
+                "a discontinuity (an obstacle's face, a contact or bump stop engaging) the error control cannot step over at these tolerances: loosen --atol and --rtol (1e-9 and 1e-6 by default) or use the fixed-step --integrator rk4 (stable for --dt below about {dt} s; 1e-4 s by default)"
+            )
+        }
+    }
 }
 
 impl fmt::Display for Diagnosis {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if let Some(taken) = self.unexplained_step() {
+            return self.write_not_stiffness(f, taken);
+        }
         if let Some(e) = &self.stiffest {
             write!(f, ": the stiffest element is {e}; {}", e.remedy)?;
         }
