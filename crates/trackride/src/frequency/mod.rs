@@ -7,6 +7,7 @@ pub mod request;
 use crate::model::LinearModel;
 pub use crate::numeric::linalg::C64;
 use crate::numeric::linalg::{self, CMatrix, Matrix};
+use crate::numeric::simd::{Kernel, widest};
 
 /// Dynamic stiffness K − ω²M + jωC at `frequency_hz`.
 pub fn dynamic_stiffness(model: &LinearModel, frequency_hz: f64) -> CMatrix {
@@ -313,21 +314,27 @@ pub(crate) trait Entries<const N: usize> {
 }
 
 impl<const N: usize> Entries<N> for DenseModel<N> {
+    #[inline(always)]
     fn order(&self) -> usize {
         self.n
     }
+    #[inline(always)]
     fn stiffness(&self, i: usize, j: usize) -> f64 {
         self.stiffness[i][j]
     }
+    #[inline(always)]
     fn mass(&self, i: usize, j: usize) -> f64 {
         self.mass[i][j]
     }
+    #[inline(always)]
     fn damped(&self) -> bool {
         self.damping.is_some()
     }
+    #[inline(always)]
     fn damping(&self, i: usize, j: usize) -> f64 {
         self.damping.as_ref().map_or(0.0, |c| c[i][j])
     }
+    #[inline(always)]
     fn input(&self, i: usize, k: usize) -> f64 {
         self.input[i][k]
     }
@@ -338,6 +345,7 @@ struct InPlace<'a>(&'a LinearModel);
 
 impl InPlace<'_> {
     /// Entry (i, j) of `m`, zero past its columns (as a [`DenseModel`]'s layout pads).
+    #[inline(always)]
     fn entry(m: &Matrix, i: usize, j: usize) -> f64 {
         if j < m.ncols() { m[(i, j)] } else { 0.0 }
     }
@@ -354,21 +362,27 @@ impl InPlace<'_> {
 }
 
 impl<const N: usize> Entries<N> for InPlace<'_> {
+    #[inline(always)]
     fn order(&self) -> usize {
         self.0.mass.nrows()
     }
+    #[inline(always)]
     fn stiffness(&self, i: usize, j: usize) -> f64 {
         Self::entry(&self.0.stiffness, i, j)
     }
+    #[inline(always)]
     fn mass(&self, i: usize, j: usize) -> f64 {
         Self::entry(&self.0.mass, i, j)
     }
+    #[inline(always)]
     fn damped(&self) -> bool {
         true
     }
+    #[inline(always)]
     fn damping(&self, i: usize, j: usize) -> f64 {
         Self::entry(&self.0.damping, i, j)
     }
+    #[inline(always)]
     fn input(&self, i: usize, k: usize) -> f64 {
         Self::entry(&self.0.input, i, k)
     }
@@ -404,6 +418,21 @@ impl<const N: usize> SmallSystem<N> {
     /// frequency `w` (rad/s), from the entries of `model` (zero past the order, so whole rows
     /// are computed).
     pub fn load(&mut self, model: &impl Entries<N>, w: f64, u: &[C64]) {
+        /// [`SmallSystem::load_rows`] as a kernel.
+        struct Load<'a, const N: usize, E>(&'a mut SmallSystem<N>, &'a E, f64, &'a [C64]);
+        impl<const N: usize, E: Entries<N>> Kernel for Load<'_, N, E> {
+            type Output = ();
+            #[inline(always)]
+            fn run(self) {
+                self.0.load_rows(self.1, self.2, self.3);
+            }
+        }
+        widest(Load(self, model, w, u));
+    }
+
+    /// [`SmallSystem::load`]'s arithmetic, inlined into the copy [`widest`] chooses.
+    #[inline(always)]
+    fn load_rows(&mut self, model: &impl Entries<N>, w: f64, u: &[C64]) {
         debug_assert_eq!(model.order(), self.n);
         let w2 = w * w;
         for i in 0..self.n {
@@ -433,6 +462,22 @@ impl<const N: usize> SmallSystem<N> {
     /// alike, by a power of two (exact: x is unchanged; systems within 1e-140..1e140 are not
     /// touched).
     pub fn solve(mut self) -> Result<Vec<C64>, SolveCause> {
+        /// [`SmallSystem::eliminate`] as a kernel.
+        struct Eliminate<'a, const N: usize>(&'a mut SmallSystem<N>);
+        impl<const N: usize> Kernel for Eliminate<'_, N> {
+            type Output = Result<Vec<C64>, SolveCause>;
+            #[inline(always)]
+            fn run(self) -> Self::Output {
+                self.0.eliminate()
+            }
+        }
+        widest(Eliminate(&mut self))
+    }
+
+    /// [`SmallSystem::solve`]'s arithmetic (on the system in place), inlined into the copy
+    /// [`widest`] chooses.
+    #[inline(always)]
+    fn eliminate(&mut self) -> Result<Vec<C64>, SolveCause> {
         let n = self.n;
         let modulus2 = |s: &Self, i: usize, j: usize| s.re[i][j] * s.re[i][j] + s.im[i][j] * s.im[i][j];
         // One pass: every entry finite, and each row's scale (its largest |Re| or |Im|). A pivot
@@ -479,9 +524,9 @@ impl<const N: usize> SmallSystem<N> {
         // lies within √2 of its largest |Re| or |Im|).
         let mut row_scale2 = row_scale.map(|x| x * x);
         for col in 0..n {
-            let (mut pivot, mut best) = (col, modulus2(&self, col, col));
+            let (mut pivot, mut best) = (col, modulus2(self, col, col));
             for row in col + 1..n {
-                let m = modulus2(&self, row, col);
+                let m = modulus2(self, row, col);
                 if m > best {
                     (pivot, best) = (row, m);
                 }
@@ -599,6 +644,56 @@ pub fn low_high_peaks(frequencies: &[f64], values: &[f64]) -> (Option<Peak>, Opt
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A seeded model of order `n` with `wheels` inputs: entries of K, M, C and K_f spread over
+    /// twelve decades, signs mixed.
+    fn seeded_model(rng: &mut crate::numeric::rng::SplitMix64, n: usize, wheels: usize) -> LinearModel {
+        let mut entry = || (rng.next_f64() - 0.5) * 10f64.powf(12.0 * rng.next_f64() - 4.0);
+        let mut fill = |rows: usize, cols: usize| Matrix::from_fn(rows, cols, |_, _| entry());
+        LinearModel { mass: fill(n, n), damping: fill(n, n), stiffness: fill(n, n), input: fill(n, wheels) }
+    }
+
+    /// The copy of the formation and the elimination compiled for AVX2 (chosen at run time
+    /// where the processor has it) gives the baseline copy's bits: here the baseline is the
+    /// same arithmetic inlined into this test, compiled without AVX2. 2 000 seeded systems of
+    /// orders 1 to 16 at frequencies from 0 to 50 Hz. (On a processor without AVX2 both are the
+    /// baseline.)
+    #[test]
+    fn the_vector_copy_of_the_solver_gives_the_baseline_bits() {
+        let mut rng = crate::numeric::rng::SplitMix64::new(17);
+        let (mut solved, mut failed) = (0, 0);
+        for case in 0..2000 {
+            let n = 1 + case % SMALL;
+            let wheels = 1 + case % 5;
+            let model = seeded_model(&mut rng, n, wheels);
+            let u: Vec<C64> = (0..wheels).map(|_| C64::new(rng.next_f64() - 0.5, rng.next_f64() - 0.5)).collect();
+            let w = std::f64::consts::TAU * 50.0 * rng.next_f64();
+            let dense =
+                DenseModel::<SMALL>::new(&model.stiffness, &model.mass, Some(&model.damping), &model.input).unwrap();
+            let mut dispatched = SmallSystem::<SMALL>::new(n);
+            dispatched.load(&dense, w, &u);
+            let mut baseline = SmallSystem::<SMALL>::new(n);
+            baseline.load_rows(&dense, w, &u);
+            let bits = |a: &[[f64; SMALL]; SMALL]| a.iter().flatten().map(|x| x.to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(&dispatched.re), bits(&baseline.re), "case {case}: Re A");
+            assert_eq!(bits(&dispatched.im), bits(&baseline.im), "case {case}: Im A");
+            assert_eq!((dispatched.b_re, dispatched.b_im), (baseline.b_re, baseline.b_im), "case {case}: b");
+            let reference = baseline.eliminate();
+            match (dispatched.solve(), reference) {
+                (Ok(x), Ok(y)) => {
+                    solved += 1;
+                    let bits = |v: &[C64]| v.iter().flat_map(|z| [z.re.to_bits(), z.im.to_bits()]).collect::<Vec<_>>();
+                    assert_eq!(bits(&x), bits(&y), "case {case}: x");
+                }
+                (Err(a), Err(b)) => {
+                    failed += 1;
+                    assert_eq!(a, b, "case {case}");
+                }
+                (a, b) => panic!("case {case}: {a:?} against {b:?}"),
+            }
+        }
+        assert!(solved > 1500, "{solved} solved, {failed} failed");
+    }
 
     /// A model of order 17, past the stack solver's capacity: n independent unit oscillators,
     /// one road wheel driving them all.
