@@ -14,7 +14,7 @@ fn bench_frequency(c: &mut Criterion) {
     let grid = frequency::thesis_grid();
     let n = model.station_count();
     let u = |f: f64| frequency::input_vector(InputPattern::InPhase, &vec![0.0; n], f);
-    let lin = Linearizer::new(&model, LinearizationOptions::default());
+    let lin = Linearizer::new(&model, LinearizationOptions::default()).expect("default options");
     c.bench_function("Model IV linearized, 200 frequencies, one thread", |b| {
         b.iter(|| grid.iter().map(|&f| lin.at(black_box(f), &u(f))).collect::<Vec<_>>())
     });

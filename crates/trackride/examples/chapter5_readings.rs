@@ -61,7 +61,7 @@ fn powers(model: &RideModel, terrain: &TerrainSpectrum, v: f64) -> Result<[f64; 
         },
         ..LinearizationOptions::default()
     };
-    let lin = Linearizer::new(model, opts);
+    let lin = Linearizer::new(model, opts)?;
     let linear = model.linear(LinearDamping::Nominal);
     let inphase = env("PAT", "moving") == "inphase";
     let q: Vec<Vec<C64>> = freqs

@@ -87,7 +87,7 @@ fn linearized_and_linear_responses_report_the_failed_frequency() {
     let m = model(&["shock_absorbers[1].c1_ns_per_m=1e20"], ModelKind::IV);
     let n = m.station_count();
     let u = |f: f64| frequency::input_vector(InputPattern::InPhase, &vec![0.0; n], f);
-    let lin = Linearizer::new(&m, LinearizationOptions::default());
+    let lin = Linearizer::new(&m, LinearizationOptions::default()).unwrap();
     let e = lin.over(&[0.5, 1.0, 2.0], InputPattern::InPhase).unwrap_err();
     assert_eq!(e, SolveError { frequency_hz: 0.5, cause: SolveCause::Singular });
     assert!(lin.at(3.0, &u(3.0)).is_err());
@@ -272,4 +272,69 @@ fn the_per_bin_linearization_solves_at_every_bin() {
             .unwrap_or_else(|e| panic!("c1 = {c}: {e}"));
         assert!(r.responses.iter().all(|q| q.iter().any(|z| z.norm() > 0.0)), "c1 = {c}: a zero response");
     }
+}
+
+/// Linearization options outside their ranges are refused where they are used: a negative
+/// friction band made every coefficient's range empty and panicked in the iteration's clamp
+/// (through `ride_quality`, `random_response`, the sweep and `Linearizer` alike); no
+/// iterations returned no responses, and a contact length outside 0..5 m (or negative) was
+/// taken as given. The linear reading, which uses none of them, is unaffected.
+#[test]
+fn invalid_linearization_options_and_contact_lengths_are_refused() {
+    use trackride::frequency::linearize::LinearizationError;
+    let m = model(&[], ModelKind::I);
+    let pasture = TerrainSpectrum::named("pasture").unwrap();
+    let speed = Speed::from_kmh(15.0);
+    let bad = [
+        LinearizationOptions { friction_band_m_per_s: -0.01, ..LinearizationOptions::default() },
+        LinearizationOptions { max_iterations: 0, ..LinearizationOptions::default() },
+        LinearizationOptions { relaxation: 0.0, ..LinearizationOptions::default() },
+        LinearizationOptions { tolerance: f64::NAN, ..LinearizationOptions::default() },
+    ];
+    let readings = [
+        RandomLinearization::Statistical,
+        RandomLinearization::Thesis,
+        RandomLinearization::Harmonic { amplitude_m: 0.0254 },
+    ];
+    for elements in bad {
+        assert!(Linearizer::new(&m, elements).is_err(), "{elements:?}");
+        for linearization in readings {
+            let o = RandomOptions { elements, ..options(linearization) };
+            let e = ride_quality(&m, &pasture, speed, &o, &[(0.1, 10.0)]).unwrap_err();
+            assert!(e.to_string().starts_with("the linearization"), "{linearization:?} {elements:?}: {e}");
+            assert!(matches!(
+                random_response::random_response(&m, &pasture, speed, &o),
+                Err(RandomError::Linearization(_))
+            ));
+        }
+        let linear = RandomOptions { elements, ..options(RandomLinearization::Linear(LinearDamping::Nominal)) };
+        assert!(ride_quality(&m, &pasture, speed, &linear, &[(0.1, 10.0)]).is_ok());
+    }
+    let band = LinearizationOptions { friction_band_m_per_s: -0.01, ..LinearizationOptions::default() };
+    assert_eq!(Linearizer::new(&m, band).err(), Some(LinearizationError::FrictionBand { band_m_per_s: -0.01 }));
+    for contact_length_m in [-0.5, 100.0, f64::NAN] {
+        let o = RandomOptions { contact_length_m, ..options(RandomLinearization::Linear(LinearDamping::Nominal)) };
+        let e = random_response::random_response(&m, &pasture, speed, &o).unwrap_err();
+        assert!(e.to_string().starts_with("invalid contact length: must be between 0 and 5 m"), "{e}");
+    }
+}
+
+/// A statistical linearization whose update is not a number (a NaN or negative bin width here)
+/// is never "converged": the change of a NaN coefficient used to count as zero, and the run
+/// returned NaN coefficients marked converged after one iteration. Now it iterates on to its
+/// cap and says it did not converge (or a solve reports the NaN).
+#[test]
+fn a_non_finite_statistical_update_is_not_converged() {
+    let m = model(&[], ModelKind::I);
+    let lin = Linearizer::new(&m, LinearizationOptions::default()).unwrap();
+    let grid = frequency::linear_grid(0.1, 5.0, 0.1);
+    let psd = vec![1e-4; grid.len()];
+    let pattern = InputPattern::Moving { speed_m_per_s: 4.0 };
+    for step_hz in [f64::NAN, -0.1] {
+        match lin.statistical(&grid, step_hz, &psd, pattern) {
+            Err(e) => assert_eq!(e.cause, SolveCause::NonFinite, "{e}"),
+            Ok(r) => assert!(!r.converged, "step {step_hz}: converged with {:?}", r.damper_coefficients),
+        }
+    }
+    assert!(lin.statistical(&grid, 0.1, &psd, pattern).unwrap().converged);
 }

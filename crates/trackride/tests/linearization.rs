@@ -137,7 +137,7 @@ fn linearization_equals_direct_integration_in_the_linear_range() {
         linkage_friction: false,
         ..LinearizationOptions::default()
     };
-    let lin = Linearizer::new(&m, options);
+    let lin = Linearizer::new(&m, options).unwrap();
     let laws = ForceLaws {
         dampers: DamperLaw::Piecewise,
         friction: FrictionLaw::Off,
@@ -182,7 +182,7 @@ fn linearization_tracks_direct_integration_of_the_nonlinear_model() {
     for vehicle in ["m113a1", "m113a2", "m113a1half"] {
         let m = model(vehicle, ModelKind::IV);
         let options = LinearizationOptions::default();
-        let lin = Linearizer::new(&m, options);
+        let lin = Linearizer::new(&m, options).unwrap();
         let laws = ForceLaws {
             dampers: DamperLaw::Piecewise,
             friction: FrictionLaw::Regularized { band_m_per_s: 0.01 },
@@ -224,7 +224,7 @@ fn linearization_converges_everywhere_on_the_thesis_grid() {
     for vehicle in ["m113a1", "m113a2"] {
         for kind in ModelKind::ALL {
             let m = model(vehicle, kind);
-            let lin = Linearizer::new(&m, LinearizationOptions::default());
+            let lin = Linearizer::new(&m, LinearizationOptions::default()).unwrap();
             let points = lin.over(&frequency::thesis_grid(), InputPattern::InPhase).unwrap();
             let total: usize = points.iter().map(|p| p.iterations).sum();
             let worst = points.iter().map(|p| p.iterations).max().unwrap();

@@ -29,7 +29,7 @@ fn peaks(model: &str, vehicle: &str, c1: Option<f64>, c2: Option<f64>, options: 
     }
     let kind: ModelKind = model.parse().unwrap();
     let m = RideModel::new(&v, kind).unwrap();
-    let lin = Linearizer::new(&m, *options);
+    let lin = Linearizer::new(&m, *options).unwrap();
     let grid = frequency::thesis_grid();
     let points = lin.over(&grid, InputPattern::InPhase).unwrap();
     let mut out = HashMap::new();

@@ -55,7 +55,7 @@ fn response(m: &RideModel) -> Vec<f64> {
         ..LinearizationOptions::default()
     };
     let u = |f: f64| frequency::input_vector(InputPattern::InPhase, &vec![0.0; n], f);
-    let linearized = Linearizer::new(m, options).over(&grid, InputPattern::InPhase).unwrap();
+    let linearized = Linearizer::new(m, options).unwrap().over(&grid, InputPattern::InPhase).unwrap();
     for (f, p) in grid.iter().zip(&linearized) {
         let q = frequency::coordinate_response(&lin, *f, &u(*f)).unwrap();
         for row in &rows {

@@ -303,8 +303,11 @@ pub struct Linearizer {
 }
 
 impl Linearizer {
-    /// Prepares `model` (its shock absorbers' C̄1, C̄2 and v_p1, eq 4.37).
-    pub fn new(model: &RideModel, options: LinearizationOptions) -> Self {
+    /// Prepares `model` (its shock absorbers' C̄1, C̄2 and v_p1, eq 4.37) for the linearization
+    /// `options`, which must be valid ([`LinearizationOptions::validate`]: a friction band below
+    /// its minimum, say, would give each coefficient an empty range and no fixed point).
+    pub fn new(model: &RideModel, options: LinearizationOptions) -> Result<Self, LinearizationError> {
+        options.validate()?;
         let lin = model.linear(LinearDamping::Undamped);
         let mut elements = Vec::new();
         for e in &model.elements {
@@ -335,7 +338,7 @@ impl Linearizer {
         }
         let wheels = model.contact_points()[..model.station_count()].to_vec();
         let layout = Layout::new(&lin.stiffness, &lin.mass, None, &lin.input);
-        Linearizer { wheels, mass: lin.mass, stiffness: lin.stiffness, input: lin.input, layout, elements, options }
+        Ok(Linearizer { wheels, mass: lin.mass, stiffness: lin.stiffness, input: lin.input, layout, elements, options })
     }
 
     /// Initial coefficient of each element (damping N·s/m or stiffness N/m): the low-velocity
@@ -769,9 +772,13 @@ impl Linearizer {
     }
 }
 
-/// Largest relative difference between two coefficient vectors.
+/// Largest relative difference between two coefficient vectors; NaN if any is NaN (so that a
+/// non-finite update never counts as converged: `f64::max` would pass over it).
 fn max_relative_change(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).fold(0.0_f64, |m, (x, y)| m.max((x - y).abs() / x.abs().max(y.abs()).max(1e-12)))
+    a.iter().zip(b).fold(0.0_f64, |m, (x, y)| {
+        let d = (x - y).abs() / x.abs().max(y.abs()).max(1e-12);
+        if d > m || d.is_nan() { d } else { m }
+    })
 }
 
 /// Dot product helper re-exported for callers that map outputs.
@@ -795,7 +802,7 @@ mod tests {
         let pasture = TerrainSpectrum::named("pasture").expect("terrain");
         for (vehicle, kind) in [("m113a1", ModelKind::I), ("m113a2", ModelKind::IV)] {
             let model = RideModel::new(&Vehicle::load(vehicle).expect("preset"), kind).expect("model");
-            let lin = Linearizer::new(&model, LinearizationOptions::default());
+            let lin = Linearizer::new(&model, LinearizationOptions::default()).unwrap();
             let (v, step) = (15.0 / 3.6, 0.1);
             let f = linear_grid(step, 20.0, step);
             let psd: Vec<f64> = f.iter().map(|&x| pasture.temporal_psd(x, v)).collect();

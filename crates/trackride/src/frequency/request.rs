@@ -371,9 +371,8 @@ impl FrequencyRequest {
         let gain = self.profile_gain(model, pattern)?;
         let (responses, linearization): (Vec<Vec<C64>>, Option<Vec<LinearizationState>>) = match self.treatment {
             Treatment::Linearized(options) if let Some(gain) = &gain => {
-                options.validate()?;
                 // Linearized for the amplitude the wheels see, the response per metre of profile.
-                let lin = Linearizer::new(model, options);
+                let lin = Linearizer::new(model, options)?;
                 let points: Vec<_> = grid
                     .par_iter()
                     .map(|&f| {
@@ -387,8 +386,7 @@ impl FrequencyRequest {
                 (responses, Some(states))
             }
             Treatment::Linearized(options) => {
-                options.validate()?;
-                let points = Linearizer::new(model, options).over(&grid, pattern)?;
+                let points = Linearizer::new(model, options)?.over(&grid, pattern)?;
                 let (responses, states) = points.into_iter().map(LinearizationState::split).unzip();
                 (responses, Some(states))
             }

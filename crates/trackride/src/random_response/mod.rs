@@ -147,6 +147,9 @@ pub enum RandomError {
     /// never replaced by a zero response.
     #[error(transparent)]
     Solve(#[from] crate::frequency::SolveError),
+    /// Invalid linearization options ([`crate::frequency::linearize::LinearizationOptions::validate`]).
+    #[error(transparent)]
+    Linearization(#[from] crate::frequency::linearize::LinearizationError),
     /// A computed quantity is not a finite number (a spectrum or speed far beyond the
     /// physical range): refused rather than reported.
     #[error("the {what} at {} Hz is not a finite number ({}): {hint}", compact(*.frequency_hz), compact(*.value))]
@@ -333,6 +336,16 @@ pub fn random_response(
             reason: format!("must be positive, got {} m", compact(amplitude_m)),
         });
     }
+    if !crate::transient::valid_contact_length(options.contact_length_m) {
+        return Err(RandomError::Invalid {
+            option: "contact length",
+            reason: format!(
+                "must be between 0 and {} m, got {} m",
+                compact(crate::transient::MAX_CONTACT_LENGTH_M),
+                compact(options.contact_length_m)
+            ),
+        });
+    }
     if !(options.step_hz > 0.0 && options.max_hz >= options.step_hz && options.max_hz / options.step_hz < 1e6) {
         return Err(RandomError::Invalid {
             option: "frequency bins",
@@ -382,7 +395,7 @@ pub fn random_response(
                 RandomLinearization::Harmonic { amplitude_m } => amplitude_m,
                 _ => (s * options.step_hz).sqrt().max(1e-12),
             };
-            let lin = Linearizer::new(model, options.elements);
+            let lin = Linearizer::new(model, options.elements)?;
             let points: Vec<_> = frequencies
                 .par_iter()
                 .zip(&input_psd)
@@ -399,7 +412,7 @@ pub fn random_response(
             out.responses = points.into_iter().map(|p| p.response).collect();
         }
         RandomLinearization::Statistical => {
-            let lin = Linearizer::new(model, options.elements);
+            let lin = Linearizer::new(model, options.elements)?;
             let result =
                 lin.statistical(&frequencies, options.step_hz, &input_psd, InputPattern::Moving { speed_m_per_s })?;
             out.converged = vec![result.converged; frequencies.len()];

@@ -780,7 +780,7 @@ pub fn transmissibility_peaks(model: &RideModel, treatment: PeakTreatment) -> cr
     use crate::model::OutputKind;
     let grid = frequency::thesis_grid();
     let responses: Vec<Vec<frequency::C64>> = match treatment {
-        PeakTreatment::Linearized => Linearizer::new(model, LinearizationOptions::default())
+        PeakTreatment::Linearized => Linearizer::new(model, LinearizationOptions::default())?
             .over(&grid, InputPattern::InPhase)?
             .into_iter()
             .map(|p| p.response)

@@ -131,7 +131,7 @@ fn check_vehicle(
     let harmonic =
         HarmonicOptions { amplitude_m: options.amplitude_m, laws: laws(options), ..HarmonicOptions::default() };
     let direct = steady_state(&m, &outputs, grid, &harmonic).computing(&case)?;
-    let lin = Linearizer::new(&m, *options);
+    let lin = Linearizer::new(&m, *options).computing(&case)?;
     let n = m.station_count();
     let points: Vec<_> = grid
         .iter()

@@ -147,6 +147,7 @@ fn in_phase_responses(
     let u = |f: f64| frequency::input_vector(InputPattern::InPhase, &vec![0.0; n], f);
     if linearized {
         Ok(Linearizer::new(m, LinearizationOptions::default())
+            .computing(case)?
             .over(&grid, InputPattern::InPhase)
             .computing(case)?
             .into_iter()
