@@ -110,7 +110,9 @@ impl Error {
         use crate::transient::request::{HarmonicRequestError as H, TransientRequestError as T};
         match self {
             Error::Solve(e) => solve_is_bad_input(e),
-            Error::Modal(e) => matches!(e, crate::modal::ModalError::NonFinite { .. }),
+            Error::Modal(e) => {
+                matches!(e, crate::modal::ModalError::NonFinite { .. } | crate::modal::ModalError::Overflow { .. })
+            }
             Error::Transient(e) => !e.is_failed_solve(),
             Error::Random(e) => random_is_bad_input(e),
             Error::Quality(e) => quality_is_bad_input(e),

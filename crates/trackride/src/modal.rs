@@ -43,6 +43,15 @@ pub enum ModalError {
     /// The eigenvalues cannot be resolved in double precision: the matrices' entries are so
     /// far out of proportion that the round-off of the eigen-analysis swamps the slowest mode
     /// (or it gave a growing mode, ζ < 0, impossible for a passive system).
+    /// The eigenvalue problem overflowed: its reduction to standard form (through M's Cholesky
+    /// factor) left the floating-point range, so there are no frequencies to report.
+    #[error(
+        "the undamped eigenvalues leave the floating-point range: the {matrix} matrix's entries are so far out of proportion that the reduced stiffness overflows; bring the extreme {matrix} value (or the geometry that sets it) back towards the physical range"
+    )]
+    Overflow {
+        /// Which matrix is out of proportion: `mass` or `stiffness`.
+        matrix: &'static str,
+    },
     #[error("{}", ill_conditioned_message(*.damped, .matrix, *.largest, *.slowest, *.round_off, *.growing))]
     IllConditioned {
         /// Whether the damped (state-space) analysis failed, else the undamped one.
@@ -226,12 +235,25 @@ pub struct Mode {
     pub damped: Option<DampedMode>,
 }
 
+/// Which of M and K has entries further out of proportion (largest entry over smallest diagonal
+/// entry): `mass` or `stiffness`.
+fn out_of_proportion(model: &LinearModel) -> &'static str {
+    let stiff = model.stiffness.amax() / model.stiffness.diagonal().amin().max(f64::MIN_POSITIVE);
+    let heavy = model.mass.amax() / model.mass.diagonal().amin().max(f64::MIN_POSITIVE);
+    if heavy > stiff { "mass" } else { "stiffness" }
+}
+
 /// Undamped modes of M q̈ + K q = 0, in Table 4.5 order, each labelled from its own shape and
 /// (nearly) coincident wheel modes labelled as one degenerate group.
 pub fn undamped_modes(model: &LinearModel) -> Result<Vec<Mode>, ModalError> {
     check_finite(model)?;
     let (values, vectors) = linalg::symmetric_generalized_eigen(&model.stiffness, &model.mass)
         .ok_or(ModalError::MassNotPositiveDefinite)?;
+    // A mass of 1e-308 kg is finite, but L⁻¹ K L⁻ᵀ overflows: NaN eigenvalues, which the folds
+    // below would pass over (and `max(0.0)` would report as 0 Hz).
+    if values.iter().chain(vectors.iter().flatten()).any(|x| !x.is_finite()) {
+        return Err(ModalError::Overflow { matrix: out_of_proportion(model) });
+    }
     let scale = values.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
     if let Some(&worst) = values.iter().find(|&&v| v < -1e-9 * scale) {
         return Err(ModalError::Unstable { eigenvalue: worst });
@@ -240,11 +262,9 @@ pub fn undamped_modes(model: &LinearModel) -> Result<Vec<Mode>, ModalError> {
     let slowest = values.iter().fold(f64::INFINITY, |m, v| m.min(v.abs()));
     let noise = round_off(values.len(), scale);
     if !values.is_empty() && (noise.is_nan() || noise > RESOLVED_SHARE * slowest) {
-        let stiff = model.stiffness.amax() / model.stiffness.diagonal().amin().max(f64::MIN_POSITIVE);
-        let heavy = model.mass.amax() / model.mass.diagonal().amin().max(f64::MIN_POSITIVE);
         return Err(ModalError::IllConditioned {
             damped: false,
-            matrix: if heavy > stiff { "mass" } else { "stiffness" },
+            matrix: out_of_proportion(model),
             largest: scale,
             slowest,
             round_off: noise,

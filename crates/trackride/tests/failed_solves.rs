@@ -338,3 +338,21 @@ fn a_non_finite_statistical_update_is_not_converged() {
     }
     assert!(lin.statistical(&grid, 0.1, &psd, pattern).unwrap().converged);
 }
+
+/// A wheel mass of 2.2e-308 kg passes as positive and finite, but the reduction of the
+/// eigenvalue problem overflows: every frequency was NaN, reported as 0 Hz. Now an error that
+/// names the mass matrix, classed as bad input; the damped analysis refuses it too.
+#[test]
+fn an_overflowing_eigenvalue_problem_is_an_error_not_zero_hertz() {
+    for kind in [ModelKind::I, ModelKind::III] {
+        let m = model(&["stations[*].wheel_mass_kg=2.2250738585072014e-308"], kind);
+        let e = modal::undamped_modes(&m.linear(LinearDamping::Undamped)).unwrap_err();
+        assert_eq!(e, ModalError::Overflow { matrix: "mass" }, "{kind:?}");
+        assert!(e.to_string().contains("leave the floating-point range"), "{e}");
+        assert!(trackride::Error::from(e).is_bad_input());
+        match modal::modes(&m.linear(LinearDamping::Nominal)) {
+            Err(_) => {}
+            Ok(modes) => panic!("{kind:?}: {:?}", modes.iter().map(|m| m.undamped_hz).collect::<Vec<_>>()),
+        }
+    }
+}
