@@ -40,9 +40,6 @@ pub enum ModalError {
         /// The entry.
         value: f64,
     },
-    /// The eigenvalues cannot be resolved in double precision: the matrices' entries are so
-    /// far out of proportion that the round-off of the eigen-analysis swamps the slowest mode
-    /// (or it gave a growing mode, ζ < 0, impossible for a passive system).
     /// The eigenvalue problem overflowed: its reduction to standard form (through M's Cholesky
     /// factor) left the floating-point range, so there are no frequencies to report.
     #[error(
@@ -52,6 +49,9 @@ pub enum ModalError {
         /// Which matrix is out of proportion: `mass` or `stiffness`.
         matrix: &'static str,
     },
+    /// The eigenvalues cannot be resolved in double precision: the matrices' entries are so
+    /// far out of proportion that the round-off of the eigen-analysis swamps the slowest mode
+    /// (or it gave a growing mode, ζ < 0, impossible for a passive system).
     #[error("{}", ill_conditioned_message(*.damped, .matrix, *.largest, *.slowest, *.round_off, *.growing))]
     IllConditioned {
         /// Whether the damped (state-space) analysis failed, else the undamped one.
