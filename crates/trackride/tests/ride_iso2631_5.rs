@@ -198,4 +198,20 @@ mod ride {
         assert_eq!((rest.response_peaks, rest.risk_factor), (0, 0.0));
         assert_eq!(rest.daily_exposure_for_risk, [None; 3]);
     }
+
+    /// A result beyond the floating-point range is an error, not an infinite or NaN rating: the
+    /// dose goes as the sixth power of the peaks (1e60 m/s² overflows it), and a daily exposure of
+    /// f64::MAX seconds makes the repeats infinite (0 × ∞ in the daily dose of a still record).
+    #[test]
+    fn a_rating_beyond_the_floating_point_range_is_an_error() {
+        let huge = evaluate_spine(&[1e60, 0.0, 0.0, 0.0], 1000.0, &ShockExposure::default()).unwrap_err();
+        assert!(matches!(huge, RideError::SpineOverflow { what: "acceleration dose", .. }), "{huge}");
+        assert!(huge.to_string().contains("beyond the floating-point range"), "{huge}");
+        let forever = ShockExposure { daily: DailyExposure::Seconds(f64::MAX), ..ShockExposure::default() };
+        let e = evaluate_spine(&[0.0, 0.0], 1000.0, &forever).unwrap_err();
+        assert!(matches!(e, RideError::SpineOverflow { what: "daily dose", .. }), "{e}");
+        // An ordinary record still rates.
+        let bump: Vec<f64> = (0..2000).map(|i| if (500..520).contains(&i) { -30.0 } else { 0.0 }).collect();
+        assert!(evaluate_spine(&bump, 1000.0, &ShockExposure::default()).unwrap().risk_factor > 0.0);
+    }
 }

@@ -362,6 +362,15 @@ pub fn evaluate_spine(
     let daily_dose = dose * repeats.powf(1.0 / 6.0);
     let daily_stress = exposure.subject.stress_per_dose_mpa() * daily_dose;
     let r = risk_factor(daily_stress, exposure);
+    let results = [
+        ("acceleration dose", dose),
+        ("daily dose", daily_dose),
+        ("daily compressive stress", daily_stress),
+        ("risk factor", r),
+    ];
+    if let Some(&(what, _)) = results.iter().find(|(_, v)| !v.is_finite()) {
+        return Err(RideError::SpineOverflow { what, peak_m_s2: largest, repeats });
+    }
     // R grows as the sixth root of the repeats: the repeats of level R_p are (R_p/R)⁶ times these.
     let for_risk = exposure
         .subject

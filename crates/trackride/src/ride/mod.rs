@@ -122,6 +122,21 @@ pub enum RideError {
         /// The first such sample (0 for an empty record).
         index: usize,
     },
+    /// An ISO 2631-5 result beyond the floating-point range: the dose goes as the sixth power of
+    /// the response peaks (beyond about 1e51 m/s² it overflows) and the daily dose as the
+    /// sixth root of the repeats.
+    #[error(
+        "ISO 2631-5: the {what} is not a finite number (largest response peak {} m/s², {} repetitions of the record a day): an acceleration or an exposure beyond the floating-point range",
+        crate::numbers::compact(*.peak_m_s2), crate::numbers::compact(*.repeats)
+    )]
+    SpineOverflow {
+        /// Which result: `acceleration dose`, `daily dose`, `daily compressive stress` or `risk factor`.
+        what: &'static str,
+        /// The record's largest spinal response peak, m/s².
+        peak_m_s2: f64,
+        /// Repetitions of the record a day.
+        repeats: f64,
+    },
     /// A shock-exposure scenario's field that is not positive and finite (ISO 2631-5).
     #[error("shock exposure: {field} must be positive and finite, got {}", crate::numbers::compact(*.value))]
     Exposure {
