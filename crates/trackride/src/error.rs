@@ -153,7 +153,7 @@ fn frequency_is_bad_input(e: &crate::frequency::request::FrequencyRequestError) 
 /// A singular frequency response is a failed solve; a non-finite matrix comes from a value
 /// beyond the floating-point range: bad input.
 fn solve_is_bad_input(e: &crate::frequency::SolveError) -> bool {
-    e.cause == crate::frequency::SolveCause::NonFinite
+    matches!(e.cause, crate::frequency::SolveCause::NonFinite | crate::frequency::SolveCause::InputLength { .. })
 }
 
 fn random_is_bad_input(e: &crate::random_response::RandomError) -> bool {

@@ -356,3 +356,25 @@ fn an_overflowing_eigenvalue_problem_is_an_error_not_zero_hertz() {
         }
     }
 }
+
+/// An input pattern with another length than the model's road wheels is an error naming both
+/// (a short one used to leave the missing wheels without input, a long one to drop entries),
+/// from the single-frequency, grid and linearized solvers alike; classed as bad input.
+#[test]
+fn an_input_pattern_of_the_wrong_length_is_refused() {
+    let m = model(&[], ModelKind::I);
+    let wheels = m.station_count();
+    let linear = m.linear(LinearDamping::Nominal);
+    let lin = Linearizer::new(&m, LinearizationOptions::default()).unwrap();
+    for entries in [0, 1, wheels - 1, wheels + 1] {
+        let u = vec![C64::new(1.0, 0.0); entries];
+        let expected = SolveError { frequency_hz: 1.2, cause: SolveCause::InputLength { wheels, entries } };
+        assert_eq!(frequency::coordinate_response(&linear, 1.2, &u), Err(expected));
+        assert_eq!(frequency::coordinate_responses(&linear, &[1.2], |_| u.clone()), Err(expected));
+        assert_eq!(lin.at(1.2, &u).err(), Some(expected));
+        assert!(trackride::Error::from(expected).is_bad_input());
+    }
+    let e = SolveCause::InputLength { wheels: 5, entries: 4 }.at(1.2).to_string();
+    assert!(e.ends_with("the input pattern has 4 entries for the model's 5 road wheels"), "{e}");
+    assert!(frequency::coordinate_response(&linear, 1.2, &vec![C64::new(1.0, 0.0); wheels]).is_ok());
+}

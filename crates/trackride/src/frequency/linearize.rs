@@ -394,6 +394,7 @@ impl Linearizer {
     /// pattern `u` at `frequency_hz`: as [`coordinate_response`] of [`Linearizer::assemble`], but
     /// built and solved on the stack (the inner loop of every linearization).
     fn response(&self, coeffs: &[f64], frequency_hz: f64, u: &[C64]) -> Result<Vec<C64>, SolveError> {
+        super::SolveCause::check_input(self.input.ncols(), u, frequency_hz)?;
         match &self.layout {
             Layout::Small(dense) => self.response_in(dense, coeffs, frequency_hz, u),
             Layout::Medium(dense) => self.response_in(dense, coeffs, frequency_hz, u),

@@ -41,6 +41,14 @@ pub enum SolveCause {
     /// An entry (or the solution) is not a finite number: a mass, stiffness, damping or input
     /// beyond the floating-point range.
     NonFinite,
+    /// The input pattern u has another length than the model's number of road wheels (the
+    /// columns of K_f): a wheel would be left without input, or an entry ignored.
+    InputLength {
+        /// Road wheels of the model.
+        wheels: usize,
+        /// Entries of the pattern.
+        entries: usize,
+    },
 }
 
 impl std::fmt::Display for SolveCause {
@@ -56,11 +64,24 @@ impl std::fmt::Display for SolveCause {
                 "the dynamic stiffness K − ω²M + jωC or its solution is not finite (a mass, stiffness, damping \
                  or input beyond the floating-point range)"
             }
+            SolveCause::InputLength { wheels, entries } => {
+                return write!(f, "the input pattern has {entries} entries for the model's {wheels} road wheels");
+            }
         })
     }
 }
 
 impl SolveCause {
+    /// [`SolveCause::InputLength`] at `frequency_hz` unless the pattern `u` has an entry for
+    /// each of the `wheels` road wheels.
+    pub(crate) fn check_input(wheels: usize, u: &[C64], frequency_hz: f64) -> Result<(), SolveError> {
+        if u.len() == wheels {
+            Ok(())
+        } else {
+            Err(SolveCause::InputLength { wheels, entries: u.len() }.at(frequency_hz))
+        }
+    }
+
     /// This cause at `frequency_hz` (Hz).
     pub fn at(self, frequency_hz: f64) -> SolveError {
         SolveError { frequency_hz, cause: self }
@@ -156,6 +177,7 @@ pub fn input_vector(pattern: InputPattern, wheel_positions: &[f64], frequency_hz
 pub fn coordinate_response(model: &LinearModel, frequency_hz: f64, u: &[C64]) -> Result<Vec<C64>, SolveError> {
     // One frequency: the system formed from the model's matrices where they are (a grid's or a
     // linearizer's layout would be a copy made for a single use).
+    SolveCause::check_input(model.input.ncols(), u, frequency_hz)?;
     let in_place = InPlace(model);
     by_capacity(
         model.mass.nrows(),
@@ -216,6 +238,7 @@ impl Layout {
 
     /// [`coordinate_response`] of `model`, whose matrices this layout holds.
     fn coordinate_response(&self, model: &LinearModel, frequency_hz: f64, u: &[C64]) -> Result<Vec<C64>, SolveError> {
+        SolveCause::check_input(model.input.ncols(), u, frequency_hz)?;
         match self {
             Layout::Small(dense) => dense.solve(frequency_hz, u),
             Layout::Medium(dense) => dense.solve(frequency_hz, u),
