@@ -377,3 +377,26 @@ fn random_options_give_a_record_or_an_error_never_a_panic() {
     // Both outcomes are exercised (with this seed, 44 records and 16 errors).
     assert!(records >= 20 && errors >= 5, "{records} records, {errors} errors");
 }
+
+/// The harmonic steady state refuses, before integrating, a maximum step that would need more
+/// than 1e8 steps (1e-9 s used to run for hours) and output rows of another length than the
+/// model's coordinates (read short, or with entries ignored).
+#[test]
+fn the_harmonic_run_refuses_a_step_it_could_not_finish_and_rows_of_the_wrong_length() {
+    let m = model_with(&[]);
+    let row = m.output_row(OutputKind::HullBounce).unwrap();
+    let started = Instant::now();
+    let tiny = HarmonicOptions { max_step_s: 1e-9, ..HarmonicOptions::default() };
+    let e = steady_state(&m, std::slice::from_ref(&row), &[5.0], &tiny).unwrap_err();
+    assert!(matches!(e, TransientError::Invalid { option: "max step", .. }), "{e}");
+    assert!(
+        e.to_string().contains("1e-9 s needs more than 1e8 steps for the first block of whole cycles at 5 Hz (0.6 s)"),
+        "{e}"
+    );
+    assert!(started.elapsed() < Duration::from_secs(1), "{:?}", started.elapsed());
+    for len in [1, row.len() - 1, row.len() + 1] {
+        let e = steady_state(&m, &[vec![1.0; len]], &[5.0], &HarmonicOptions::default()).unwrap_err();
+        let expected = format!("row 1 has {len} entries for the model's {} coordinates", m.dof());
+        assert!(e.to_string().contains(&expected), "{e}");
+    }
+}

@@ -10,6 +10,7 @@
 
 use super::excitation::Excitation;
 use super::integrate::{self, Halt, Limits, Method};
+use super::stiffness::RK4_MAX_STEPS;
 use super::{Motion, TransientError, diagnose, halt_error, rk4_stable_step};
 use crate::frequency;
 use crate::model::forces::{ForceLaws, NonlinearModel};
@@ -126,6 +127,25 @@ pub fn steady_state_with_progress(
     }
     if let Some(f) = frequencies_hz.iter().find(|f| !(f.is_finite() && **f > 0.0)) {
         return Err(TransientError::Invalid { option: "frequency", reason: format!("must be positive, got {f} Hz") });
+    }
+    // The fixed steps of the first block of cycles, which always runs, within a transient RK4's
+    // cap (a maximum step of 1e-9 s used to run for hours, with nothing to stop it).
+    if let Some(f) = frequencies_hz.iter().find(|f| first_block_s(**f) / options.max_step_s > RK4_MAX_STEPS) {
+        return Err(TransientError::Invalid {
+            option: "max step",
+            reason: format!(
+                "{} s needs more than 1e8 steps for the first block of whole cycles at {} Hz ({} s)",
+                crate::numbers::compact(options.max_step_s),
+                crate::numbers::compact(*f),
+                crate::numbers::compact(first_block_s(*f))
+            ),
+        });
+    }
+    if let Some((k, row)) = rows.iter().enumerate().find(|(_, r)| r.len() != model.dof()) {
+        return Err(TransientError::Invalid {
+            option: "output rows",
+            reason: format!("row {} has {} entries for the model's {} coordinates", k + 1, row.len(), model.dof()),
+        });
     }
     super::check_contact(model, options.contact_model, options.contact_length_m)?;
     if let Some(f) = frequencies_hz.iter().find(|f| **f > MAX_FREQUENCY_HZ) {
