@@ -15,6 +15,7 @@
 use super::RideModel;
 use super::element::ElementKind;
 use crate::numeric::linalg;
+use crate::numeric::simd::{Kernel, Widest};
 use crate::vehicle::ShockAbsorber;
 use serde::{Deserialize, Serialize};
 
@@ -134,6 +135,7 @@ impl ForceLaws {
 }
 
 /// Piecewise-linear asymmetric damper force, N, at relative velocity v, m/s (eq 2.5).
+#[inline(always)]
 pub fn damper_force(sa: &ShockAbsorber, v: f64) -> f64 {
     if v > sa.vp1_m_per_s {
         sa.c1_ns_per_m * sa.vp1_m_per_s + sa.c2_ns_per_m * (v - sa.vp1_m_per_s)
@@ -147,6 +149,7 @@ pub fn damper_force(sa: &ShockAbsorber, v: f64) -> f64 {
 }
 
 /// Friction force of magnitude `magnitude` (N) at relative velocity v under `law`.
+#[inline(always)]
 pub fn friction_force(law: FrictionLaw, magnitude: f64, v: f64) -> f64 {
     match law {
         FrictionLaw::Off => 0.0,
@@ -164,12 +167,14 @@ pub fn friction_force(law: FrictionLaw, magnitude: f64, v: f64) -> f64 {
 /// Force of a tire (or tire and pad) of preload F₀ (N) and rate k (N/m) at deflection δ (m) over
 /// terrain of height h (m): F₀ + k (δ + h), the compression y_w − y_ground with the ground moving
 /// down by −h; never a pull under unilateral contact.
+#[inline(always)]
 pub fn ground_force(preload: f64, rate: f64, deflection: f64, height: f64, contact: Contact) -> f64 {
     let f = preload + rate * (deflection + height);
     if contact == Contact::Unilateral { f.max(0.0) } else { f }
 }
 
 /// Force of a bump stop with clearance c and stiffness k at deflection δ (eq 2.4, 2.29).
+#[inline(always)]
 pub fn bump_stop_force(clearance: f64, rate: f64, deflection: f64) -> f64 {
     if deflection.abs() > clearance { rate * (deflection - clearance * deflection.signum()) } else { 0.0 }
 }
@@ -230,6 +235,8 @@ pub struct NonlinearModel {
     contact_points: Vec<f64>,
     /// The switching functions of [`NonlinearModel::switching`], in its order.
     switches: Vec<Switch>,
+    /// The instruction set the summed right-hand side runs in.
+    widest: Widest,
 }
 
 /// The right-hand side's share of the elements whose laws are linear under the chosen
@@ -314,6 +321,7 @@ impl<P> Group<P> {
 impl LinearPart {
     /// Generalized forces of the linear elements, gravity and `load` at (q, q̇, h):
     /// F_g − F₀ − K q − C q̇ − B h + load (entries past the order zero).
+    #[inline(always)]
     fn forces<const W: usize>(&self, q: &[f64], qd: &[f64], heights: &[f64], load: Option<&[f64]>) -> [f64; W] {
         let mut g: [f64; W] = std::array::from_fn(|i| self.constant[i]);
         if let Some(load) = load {
@@ -331,6 +339,7 @@ impl LinearPart {
 
     /// q̈ = M⁻¹ Q, written to `acc` (accumulated column by column: each acceleration summed
     /// over the coordinates in order).
+    #[inline(always)]
     fn accelerations<const W: usize>(&self, generalized: &[f64; W], acc: &mut [f64]) {
         let mut out = [0.0; W];
         for (column, gj) in self.mass_inverse.as_chunks::<W>().0.iter().zip(generalized) {
@@ -345,11 +354,13 @@ impl LinearPart {
 
 /// The terrain height (m) at contact point `point` of `heights`: flat (0) for an element
 /// without a terrain input or a point past the heights given.
+#[inline(always)]
 fn height_at(heights: &[f64], point: Option<usize>) -> f64 {
     point.and_then(|i| heights.get(i).copied()).unwrap_or(0.0)
 }
 
 /// `x` padded with zeros to length `W` (≥ x.len()).
+#[inline(always)]
 fn padded<const W: usize>(x: &[f64]) -> [f64; W] {
     let mut out = [0.0; W];
     out[..x.len()].copy_from_slice(x);
@@ -357,6 +368,7 @@ fn padded<const W: usize>(x: &[f64]) -> [f64; W] {
 }
 
 /// a · b over fixed-length arrays, in two interleaved partial sums (one vector register).
+#[inline(always)]
 fn dot<const W: usize>(a: &[f64; W], b: &[f64; W]) -> f64 {
     let mut sums = [0.0; 2];
     for (pair_a, pair_b) in a.chunks_exact(2).zip(b.chunks_exact(2)) {
@@ -401,6 +413,24 @@ enum SwitchKind {
     Segment { clearance: f64 },
 }
 
+/// [`NonlinearModel::accelerations_padded`] as a kernel for [`Widest`].
+struct Padded<'a, const W: usize> {
+    model: &'a NonlinearModel,
+    q: &'a [f64],
+    qd: &'a [f64],
+    heights: &'a [f64],
+    load: Option<&'a [f64]>,
+    acc: &'a mut [f64],
+}
+
+impl<const W: usize> Kernel for Padded<'_, W> {
+    type Output = ();
+    #[inline(always)]
+    fn run(self) {
+        self.model.accelerations_padded::<W>(self.q, self.qd, self.heights, self.load, self.acc);
+    }
+}
+
 impl NonlinearModel {
     /// Compiles `model` with `laws`.
     pub fn new(model: &RideModel, laws: ForceLaws) -> Self {
@@ -432,6 +462,7 @@ impl NonlinearModel {
             linear,
             contact_points: model.contact_points(),
             switches,
+            widest: Widest::detect(),
         }
     }
 
@@ -481,8 +512,8 @@ impl NonlinearModel {
         let lengths_fit = q.len() == n && qd.len() == n && acc.len() >= n && load.is_none_or(|l| l.len() == n);
         if record.is_none() && lengths_fit {
             match self.linear.width {
-                8 => return self.accelerations_padded::<8>(q, qd, heights, load, acc),
-                16 => return self.accelerations_padded::<16>(q, qd, heights, load, acc),
+                8 => return self.widest.run(Padded::<8> { model: self, q, qd, heights, load, acc }),
+                16 => return self.widest.run(Padded::<16> { model: self, q, qd, heights, load, acc }),
                 _ => {}
             }
         }
@@ -515,7 +546,8 @@ impl NonlinearModel {
 
     /// As [`Self::accelerations_loaded`] without a record, the fast way (the linear elements'
     /// forces from [`LinearPart`], the others by their law's group), over columns and rows `W`
-    /// long (W ≥ the order).
+    /// long (W ≥ the order). Inlined into the copy [`Widest`] chooses, with what it calls.
+    #[inline(always)]
     fn accelerations_padded<const W: usize>(
         &self,
         q: &[f64],
@@ -832,5 +864,43 @@ impl NonlinearModel {
     /// The mass matrix M.
     pub fn mass(&self) -> &linalg::Matrix {
         &self.mass
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::ModelKind;
+    use crate::numeric::rng::SplitMix64;
+
+    /// The summed right-hand side's copy compiled for AVX2 (chosen at run time where the
+    /// processor has it) gives the baseline copy's bits: the baseline here is the same code
+    /// inlined into this test, compiled without AVX2. The three presets in Models I–IV, 200
+    /// seeded states each, with and without an external load. (On a processor without AVX2 both
+    /// are the baseline.)
+    #[test]
+    fn the_vector_copy_of_the_right_hand_side_gives_the_baseline_bits() {
+        let mut rng = SplitMix64::new(2026);
+        for preset in ["m113a1", "m113a2", "m113a1half"] {
+            let vehicle = crate::vehicle::Vehicle::load(preset).unwrap();
+            for kind in [ModelKind::I, ModelKind::II, ModelKind::III, ModelKind::IV] {
+                let model = RideModel::new(&vehicle, kind).unwrap();
+                let nonlinear = NonlinearModel::new(&model, ForceLaws::default());
+                let n = nonlinear.dof();
+                assert_eq!(nonlinear.linear.width, 8, "{preset} {kind:?}");
+                for case in 0..200 {
+                    let mut draw = |scale: f64| (0..n).map(|_| scale * (rng.next_f64() - 0.5)).collect::<Vec<f64>>();
+                    let (q, qd) = (draw(0.2), draw(2.0));
+                    let heights = draw(0.3).into_iter().map(f64::abs).collect::<Vec<f64>>();
+                    let load = (case % 2 == 1).then(|| draw(1e4));
+                    let (mut dispatched, mut baseline) = (vec![0.0; n], vec![0.0; n]);
+                    nonlinear.accelerations_loaded(&q, &qd, &heights, load.as_deref(), &mut dispatched, None);
+                    nonlinear.accelerations_padded::<8>(&q, &qd, &heights, load.as_deref(), &mut baseline);
+                    let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+                    assert_eq!(bits(&dispatched), bits(&baseline), "{preset} {kind:?} case {case}");
+                    assert!(baseline.iter().all(|a| a.is_finite()));
+                }
+            }
+        }
     }
 }

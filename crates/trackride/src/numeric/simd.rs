@@ -36,5 +36,23 @@ impl<K: Kernel> pulp::WithSimd for Dispatch<K> {
 /// `kernel.run()`, compiled for AVX2 where the processor has it (else the baseline copy).
 #[inline(always)]
 pub(crate) fn widest<K: Kernel>(kernel: K) -> K::Output {
-    pulp::Arch::new().dispatch(Dispatch(kernel))
+    Widest::detect().run(kernel)
+}
+
+/// The instruction set [`widest`] chooses, detected once and kept (for a kernel run millions
+/// of times, such as the transient right-hand side, where even the cached test adds up).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Widest(pulp::Arch);
+
+impl Widest {
+    /// The widest instruction set of this processor.
+    pub fn detect() -> Self {
+        Widest(pulp::Arch::new())
+    }
+
+    /// `kernel.run()` in the copy for this instruction set.
+    #[inline(always)]
+    pub fn run<K: Kernel>(self, kernel: K) -> K::Output {
+        self.0.dispatch(Dispatch(kernel))
+    }
 }
