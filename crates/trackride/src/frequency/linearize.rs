@@ -21,7 +21,10 @@
 //! iteration stops when every coefficient changes by less than `tolerance` (relative) or after
 //! `max_iterations`, which is then reported as not converged.
 
-use super::{C64, DenseModel, InputPattern, Layout, SolveError, coordinate_response, input_vector, output};
+use super::{
+    C64, DenseModel, InputPattern, Layout, SmallSystem, SolveError, coordinate_response, form_and_solve, input_vector,
+    output,
+};
 use crate::model::element::ElementKind;
 use crate::model::{LinearDamping, RideModel};
 use crate::numeric::anderson::{ANDERSON_DEPTH, Anderson};
@@ -411,16 +414,20 @@ impl Linearizer {
         u: &[C64],
     ) -> Result<Vec<C64>, SolveError> {
         let w = std::f64::consts::TAU * frequency_hz;
-        let mut system = dense.system(frequency_hz, u);
-        for (e, &x) in self.elements.iter().zip(coeffs) {
-            // A bump stop adds stiffness (real part), every other element damping (jω c).
-            let (target, factor) =
-                if matches!(e.law, Equivalent::Stop { .. }) { (&mut system.re, x) } else { (&mut system.im, w * x) };
-            for &(i, j, rr) in &e.pairs {
-                target[i][j] += factor * rr;
+        let add_elements = |system: &mut SmallSystem<N>| {
+            for (e, &x) in self.elements.iter().zip(coeffs) {
+                // A bump stop adds stiffness (real part), every other element damping (jω c).
+                let (target, factor) = if matches!(e.law, Equivalent::Stop { .. }) {
+                    (&mut system.re, x)
+                } else {
+                    (&mut system.im, w * x)
+                };
+                for &(i, j, rr) in &e.pairs {
+                    target[i][j] += factor * rr;
+                }
             }
-        }
-        system.solve().map_err(|cause| cause.at(frequency_hz))
+        };
+        form_and_solve(dense, w, u, add_elements).map_err(|cause| cause.at(frequency_hz))
     }
 
     /// New coefficients from the response (per metre of input) `q` at angular frequency `w`.

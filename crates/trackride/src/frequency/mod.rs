@@ -297,17 +297,9 @@ impl<const N: usize> DenseModel<N> {
         })
     }
 
-    /// The system (K − ω²M + jωC) q = K_f u at `frequency_hz` (Hz), loaded into a fresh
-    /// [`SmallSystem`].
-    pub fn system(&self, frequency_hz: f64, u: &[C64]) -> SmallSystem<N> {
-        let mut system = SmallSystem::<N>::new(self.n);
-        system.load(self, std::f64::consts::TAU * frequency_hz, u);
-        system
-    }
-
     /// [`coordinate_response`] of this model at `frequency_hz` (Hz) for the input pattern `u`.
     pub fn solve(&self, frequency_hz: f64, u: &[C64]) -> Result<Vec<C64>, SolveError> {
-        self.system(frequency_hz, u).solve().map_err(|cause| cause.at(frequency_hz))
+        form_and_solve(self, std::f64::consts::TAU * frequency_hz, u, |_| {}).map_err(|cause| cause.at(frequency_hz))
     }
 }
 
@@ -378,9 +370,8 @@ impl InPlace<'_> {
         if !fits::<N>(&self.0.mass, &self.0.input) {
             return None;
         }
-        let mut system = SmallSystem::<N>::new(self.0.mass.nrows());
-        system.load(self, std::f64::consts::TAU * frequency_hz, u);
-        Some(system.solve().map_err(|cause| cause.at(frequency_hz)))
+        let w = std::f64::consts::TAU * frequency_hz;
+        Some(form_and_solve::<N, _>(self, w, u, |_| {}).map_err(|cause| cause.at(frequency_hz)))
     }
 }
 
@@ -409,6 +400,34 @@ impl<const N: usize> Entries<N> for InPlace<'_> {
     fn input(&self, i: usize, k: usize) -> f64 {
         Self::entry(&self.0.input, i, k)
     }
+}
+
+/// Forms the system of `model` at the angular frequency `w` (rad/s) for the input pattern `u`
+/// ([`SmallSystem::load`]), lets `adjust` add to it, and solves it ([`SmallSystem::solve`]), all
+/// in the copy [`widest`] chooses. One kernel for the three: the system is written and read by
+/// the same instructions (four-wide stores read back by four-wide loads; a system formed by the
+/// two-wide baseline and read four-wide stalls every load on the store it spans).
+#[inline(always)]
+pub(crate) fn form_and_solve<const N: usize, E: Entries<N>>(
+    model: &E,
+    w: f64,
+    u: &[C64],
+    adjust: impl FnOnce(&mut SmallSystem<N>),
+) -> Result<Vec<C64>, SolveCause> {
+    /// [`form_and_solve`] as a kernel.
+    struct FormAndSolve<'a, const N: usize, E, A>(&'a E, f64, &'a [C64], A);
+    impl<const N: usize, E: Entries<N>, A: FnOnce(&mut SmallSystem<N>)> Kernel for FormAndSolve<'_, N, E, A> {
+        type Output = Result<Vec<C64>, SolveCause>;
+        #[inline(always)]
+        fn run(self) -> Self::Output {
+            let FormAndSolve(model, w, u, adjust) = self;
+            let mut system = SmallSystem::<N>::new(model.order());
+            system.load(model, w, u);
+            adjust(&mut system);
+            system.solve()
+        }
+    }
+    widest(FormAndSolve(model, w, u, adjust))
 }
 
 /// Largest system solved on the stack.
@@ -440,22 +459,8 @@ impl<const N: usize> SmallSystem<N> {
     /// Re A = K − ω²M, Im A = ωC (zero without a damping matrix) and b = K_f u at the angular
     /// frequency `w` (rad/s), from the entries of `model` (zero past the order, so whole rows
     /// are computed).
-    pub fn load(&mut self, model: &impl Entries<N>, w: f64, u: &[C64]) {
-        /// [`SmallSystem::load_rows`] as a kernel.
-        struct Load<'a, const N: usize, E>(&'a mut SmallSystem<N>, &'a E, f64, &'a [C64]);
-        impl<const N: usize, E: Entries<N>> Kernel for Load<'_, N, E> {
-            type Output = ();
-            #[inline(always)]
-            fn run(self) {
-                self.0.load_rows(self.1, self.2, self.3);
-            }
-        }
-        widest(Load(self, model, w, u));
-    }
-
-    /// [`SmallSystem::load`]'s arithmetic, inlined into the copy [`widest`] chooses.
     #[inline(always)]
-    fn load_rows(&mut self, model: &impl Entries<N>, w: f64, u: &[C64]) {
+    pub fn load(&mut self, model: &impl Entries<N>, w: f64, u: &[C64]) {
         debug_assert_eq!(model.order(), self.n);
         let w2 = w * w;
         for i in 0..self.n {
@@ -484,23 +489,8 @@ impl<const N: usize> SmallSystem<N> {
     /// small) that their squares would leave the floating-point range is first scaled, A and b
     /// alike, by a power of two (exact: x is unchanged; systems within 1e-140..1e140 are not
     /// touched).
-    pub fn solve(mut self) -> Result<Vec<C64>, SolveCause> {
-        /// [`SmallSystem::eliminate`] as a kernel.
-        struct Eliminate<'a, const N: usize>(&'a mut SmallSystem<N>);
-        impl<const N: usize> Kernel for Eliminate<'_, N> {
-            type Output = Result<Vec<C64>, SolveCause>;
-            #[inline(always)]
-            fn run(self) -> Self::Output {
-                self.0.eliminate()
-            }
-        }
-        widest(Eliminate(&mut self))
-    }
-
-    /// [`SmallSystem::solve`]'s arithmetic (on the system in place), inlined into the copy
-    /// [`widest`] chooses.
     #[inline(always)]
-    fn eliminate(&mut self) -> Result<Vec<C64>, SolveCause> {
+    pub fn solve(mut self) -> Result<Vec<C64>, SolveCause> {
         let n = self.n;
         let modulus2 = |s: &Self, i: usize, j: usize| s.re[i][j] * s.re[i][j] + s.im[i][j] * s.im[i][j];
         // One pass: every entry finite, and each row's scale (its largest |Re| or |Im|). A pivot
@@ -547,9 +537,9 @@ impl<const N: usize> SmallSystem<N> {
         // lies within √2 of its largest |Re| or |Im|).
         let mut row_scale2 = row_scale.map(|x| x * x);
         for col in 0..n {
-            let (mut pivot, mut best) = (col, modulus2(self, col, col));
+            let (mut pivot, mut best) = (col, modulus2(&self, col, col));
             for row in col + 1..n {
-                let m = modulus2(self, row, col);
+                let m = modulus2(&self, row, col);
                 if m > best {
                     (pivot, best) = (row, m);
                 }
@@ -679,8 +669,8 @@ mod tests {
     /// The copy of the formation and the elimination compiled for AVX2 (chosen at run time
     /// where the processor has it) gives the baseline copy's bits: here the baseline is the
     /// same arithmetic inlined into this test, compiled without AVX2. 2 000 seeded systems of
-    /// orders 1 to 16 at frequencies from 0 to 50 Hz. (On a processor without AVX2 both are the
-    /// baseline.)
+    /// orders 1 to 16 at frequencies from 0 to 50 Hz, some with an added term as the
+    /// linearizer's. (On a processor without AVX2 both are the baseline.)
     #[test]
     fn the_vector_copy_of_the_solver_gives_the_baseline_bits() {
         let mut rng = crate::numeric::rng::SplitMix64::new(17);
@@ -691,18 +681,19 @@ mod tests {
             let model = seeded_model(&mut rng, n, wheels);
             let u: Vec<C64> = (0..wheels).map(|_| C64::new(rng.next_f64() - 0.5, rng.next_f64() - 0.5)).collect();
             let w = std::f64::consts::TAU * 50.0 * rng.next_f64();
+            let extra = rng.next_f64() * 1e3;
+            let adjust = |s: &mut SmallSystem<SMALL>| {
+                if case % 3 == 0 {
+                    s.im[0][0] += w * extra;
+                }
+            };
             let dense =
                 DenseModel::<SMALL>::new(&model.stiffness, &model.mass, Some(&model.damping), &model.input).unwrap();
-            let mut dispatched = SmallSystem::<SMALL>::new(n);
-            dispatched.load(&dense, w, &u);
+            let dispatched = form_and_solve(&dense, w, &u, adjust);
             let mut baseline = SmallSystem::<SMALL>::new(n);
-            baseline.load_rows(&dense, w, &u);
-            let bits = |a: &[[f64; SMALL]; SMALL]| a.iter().flatten().map(|x| x.to_bits()).collect::<Vec<_>>();
-            assert_eq!(bits(&dispatched.re), bits(&baseline.re), "case {case}: Re A");
-            assert_eq!(bits(&dispatched.im), bits(&baseline.im), "case {case}: Im A");
-            assert_eq!((dispatched.b_re, dispatched.b_im), (baseline.b_re, baseline.b_im), "case {case}: b");
-            let reference = baseline.eliminate();
-            match (dispatched.solve(), reference) {
+            baseline.load(&dense, w, &u);
+            adjust(&mut baseline);
+            match (dispatched, baseline.solve()) {
                 (Ok(x), Ok(y)) => {
                     solved += 1;
                     let bits = |v: &[C64]| v.iter().flat_map(|z| [z.re.to_bits(), z.im.to_bits()]).collect::<Vec<_>>();
