@@ -128,19 +128,6 @@ pub fn steady_state_with_progress(
     if let Some(f) = frequencies_hz.iter().find(|f| !(f.is_finite() && **f > 0.0)) {
         return Err(TransientError::Invalid { option: "frequency", reason: format!("must be positive, got {f} Hz") });
     }
-    // The fixed steps of the first block of cycles, which always runs, within a transient RK4's
-    // cap (a maximum step of 1e-9 s used to run for hours, with nothing to stop it).
-    if let Some(f) = frequencies_hz.iter().find(|f| first_block_s(**f) / options.max_step_s > RK4_MAX_STEPS) {
-        return Err(TransientError::Invalid {
-            option: "max step",
-            reason: format!(
-                "{} s needs more than 1e8 steps for the first block of whole cycles at {} Hz ({} s)",
-                crate::numbers::compact(options.max_step_s),
-                crate::numbers::compact(*f),
-                crate::numbers::compact(first_block_s(*f))
-            ),
-        });
-    }
     if let Some((k, row)) = rows.iter().enumerate().find(|(_, r)| r.len() != model.dof()) {
         return Err(TransientError::Invalid {
             option: "output rows",
@@ -170,6 +157,19 @@ pub fn steady_state_with_progress(
                 crate::numbers::compact(*f),
                 crate::numbers::compact(first_block_s(*f)),
                 crate::numbers::compact(options.max_duration_s)
+            ),
+        });
+    }
+    // The fixed steps of the first block of cycles, which always runs, within a transient RK4's
+    // cap (a maximum step of 1e-9 s used to run for hours, with nothing to stop it).
+    if let Some(f) = frequencies_hz.iter().find(|f| first_block_s(**f) / options.max_step_s > RK4_MAX_STEPS) {
+        return Err(TransientError::Invalid {
+            option: "max step",
+            reason: format!(
+                "{} s needs more than 1e8 steps for the first block of whole cycles at {} Hz ({} s)",
+                crate::numbers::compact(options.max_step_s),
+                crate::numbers::compact(*f),
+                crate::numbers::compact(first_block_s(*f))
             ),
         });
     }
