@@ -149,6 +149,24 @@ impl Default for LinearizationOptions {
 /// naming the friction, when they stall the integration.
 pub const MIN_FRICTION_BAND_M_PER_S: f64 = 1e-9;
 
+/// Bins per run of [`Start::Neighbour`].
+pub const CHAIN: usize = 25;
+
+/// Where the iteration at each frequency bin starts ([`Linearizer::over_bins`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Start {
+    /// From the initial coefficients (the low-velocity slopes, no bump-stop contact), at
+    /// every bin: each bin's result is independent of the others.
+    Cold,
+    /// From the fixed points of the bins below (extrapolated from the last two), within runs
+    /// of [`CHAIN`] bins (the first of each run starts cold, and so does a bin whose neighbour
+    /// did not converge). For one input amplitude over the grid the neighbouring fixed points
+    /// are close, and the iteration takes about half the steps; the results are the same fixed
+    /// points to the iteration's tolerance. The runs do not depend on the number of threads,
+    /// so neither do the results.
+    Neighbour,
+}
+
 /// Why [`LinearizationOptions`] cannot be used.
 #[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
 pub enum LinearizationError {
@@ -479,10 +497,82 @@ impl Linearizer {
         u_response: &[C64],
         amplitude_m: f64,
     ) -> Result<LinearizedPoint, SolveError> {
+        Ok(self.point_from(None, frequency_hz, u_linearize, u_response, amplitude_m)?.0)
+    }
+
+    /// Linearizes at each frequency of `frequencies` (Hz) for its input pattern `input(f)` and
+    /// its amplitude `amplitude(k)` (m, bin k), as [`Linearizer::at_amplitude`] does, every
+    /// iteration starting as `start` says (in parallel over the bins, or over runs of
+    /// [`CHAIN`] bins). The first failed frequency's error if any fails ([`SolveError`]).
+    pub fn over_bins(
+        &self,
+        frequencies: &[f64],
+        input: impl Fn(f64) -> Vec<C64> + Sync,
+        amplitude: impl Fn(usize) -> f64 + Sync,
+        start: Start,
+    ) -> Result<Vec<LinearizedPoint>, SolveError> {
+        let run_length = match start {
+            Start::Cold => 1,
+            Start::Neighbour => CHAIN,
+        };
+        let runs: Vec<Result<Vec<LinearizedPoint>, SolveError>> = frequencies
+            .par_chunks(run_length)
+            .enumerate()
+            .map(|(run, bins)| {
+                // The fixed points of the last two bins, the nearer first.
+                let mut last: (Option<Vec<f64>>, Option<Vec<f64>>) = (None, None);
+                let mut points = Vec::with_capacity(bins.len());
+                for (k, &f) in bins.iter().enumerate() {
+                    let u = input(f);
+                    let guess = self.predicted(&last);
+                    let (point, coeffs) =
+                        self.point_from(guess.as_deref(), f, &u, &u, amplitude(run * run_length + k))?;
+                    // Only a converged fixed point is a start worth taking.
+                    last = if point.converged { (Some(coeffs), last.0) } else { (None, None) };
+                    points.push(point);
+                }
+                Ok(points)
+            })
+            .collect();
+        let mut points = Vec::with_capacity(frequencies.len());
+        for run in runs {
+            points.extend(run?);
+        }
+        Ok(points)
+    }
+
+    /// The start for the next bin from the fixed points of the last two (`last`, the nearer
+    /// first): their straight-line extrapolation (about an eighth fewer iterations than the
+    /// nearer alone), kept within each coefficient's range; the nearer alone if there is one;
+    /// `None` (the cold start) if none.
+    fn predicted(&self, last: &(Option<Vec<f64>>, Option<Vec<f64>>)) -> Option<Vec<f64>> {
+        match last {
+            (Some(near), Some(far)) => Some(
+                near.iter()
+                    .zip(far)
+                    .zip(self.ranges(&self.options))
+                    .map(|((a, b), (lo, hi))| (2.0 * a - b).clamp(lo, hi))
+                    .collect(),
+            ),
+            (near, _) => near.clone(),
+        }
+    }
+
+    /// As [`Linearizer::at_amplitude_for`], the iteration starting from `start` (the initial
+    /// coefficients when `None`): the point and its element coefficients.
+    fn point_from(
+        &self,
+        start: Option<&[f64]>,
+        frequency_hz: f64,
+        u_linearize: &[C64],
+        u_response: &[C64],
+        amplitude_m: f64,
+    ) -> Result<(LinearizedPoint, Vec<f64>), SolveError> {
         let w = std::f64::consts::TAU * frequency_hz;
         let o = &LinearizationOptions { amplitude_m, ..self.options };
         let mut failed = None;
-        let (coeffs, converged, iterations) = self.fixed_point(o, |coeffs| {
+        let start = start.map_or_else(|| self.initial(), <[f64]>::to_vec);
+        let (coeffs, converged, iterations) = self.fixed_point_from(start, o, |coeffs| {
             match self.response(coeffs, frequency_hz, u_linearize) {
                 Ok(q) => self.update(&q, w, amplitude_m),
                 // No change ends the iteration at once; the failure is returned below.
@@ -496,14 +586,14 @@ impl Linearizer {
             return Err(e);
         }
         let r = self.response(&coeffs, frequency_hz, u_response)?;
-        Ok(self.point(frequency_hz, r, coeffs, converged, iterations, amplitude_m))
+        Ok((self.point(frequency_hz, r, &coeffs, converged, iterations, amplitude_m), coeffs))
     }
 
     fn point(
         &self,
         frequency_hz: f64,
         q: Vec<C64>,
-        coeffs: Vec<f64>,
+        coeffs: &[f64],
         converged: bool,
         iterations: usize,
         y0: f64,
@@ -512,7 +602,7 @@ impl Linearizer {
         let mut damper_coefficients = Vec::new();
         let mut beyond_break = Vec::new();
         let mut bump_contact = Vec::new();
-        for (e, c) in self.elements.iter().zip(&coeffs) {
+        for (e, c) in self.elements.iter().zip(coeffs) {
             let y = e.output(&q).norm() * y0;
             match e.law {
                 Equivalent::Damper { v_p, .. } => {

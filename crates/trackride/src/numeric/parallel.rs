@@ -36,6 +36,17 @@ mod sequential {
         }
     }
 
+    /// `par_chunks()` as `chunks()`.
+    pub(crate) trait ParallelChunks<T> {
+        fn par_chunks(&self, size: usize) -> std::slice::Chunks<'_, T>;
+    }
+
+    impl<T> ParallelChunks<T> for [T] {
+        fn par_chunks(&self, size: usize) -> std::slice::Chunks<'_, T> {
+            self.chunks(size)
+        }
+    }
+
     /// `par_bridge()` as the iterator itself.
     pub(crate) trait ParallelBridge: Iterator + Sized {
         fn par_bridge(self) -> Bridge<Self> {

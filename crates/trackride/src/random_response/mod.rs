@@ -25,11 +25,10 @@
 //!   whole band, iterated to convergence. The physically consistent reading: it agrees with
 //!   direct integration over a synthesized terrain (Monte Carlo) to 2 %.
 
-use crate::frequency::linearize::{LinearizationOptions, Linearizer};
+use crate::frequency::linearize::{LinearizationOptions, Linearizer, Start};
 use crate::frequency::{self, C64, InputPattern};
 use crate::model::{LinearDamping, RideModel};
 use crate::numbers::compact;
-use crate::numeric::parallel::*;
 use crate::speed::Speed;
 use crate::terrain::contact::ContactModel;
 use crate::terrain::spectrum::TerrainSpectrum;
@@ -396,12 +395,16 @@ pub fn random_response(
                 _ => (s * options.step_hz).sqrt().max(1e-12),
             };
             let lin = Linearizer::new(model, options.elements)?;
-            let points: Vec<_> = frequencies
-                .par_iter()
-                .zip(&input_psd)
-                .map(|(&f, s)| lin.at_amplitude(f, &pattern(f), amplitude(*s)))
-                .collect();
-            let points = points.into_iter().collect::<Result<Vec<_>, _>>()?;
+            let start = match options.linearization {
+                // One amplitude at every bin: neighbouring bins' fixed points are close, and
+                // starting from them takes about half the iterations.
+                RandomLinearization::Harmonic { .. } => Start::Neighbour,
+                // Eq 4.59's amplitude falls by decades over the grid, and with Coulomb friction a
+                // neighbour's fixed point can lead the iteration elsewhere (seen: responses 1e3
+                // times the cold start's), so every bin starts cold.
+                _ => Start::Cold,
+            };
+            let points = lin.over_bins(&frequencies, pattern, |k| amplitude(input_psd[k]), start)?;
             let any = |pick: fn(&crate::frequency::linearize::LinearizedPoint) -> &Vec<bool>| -> Vec<bool> {
                 let len = points.first().map_or(0, |p| pick(p).len());
                 (0..len).map(|k| points.iter().any(|p| pick(p)[k])).collect()
