@@ -306,7 +306,7 @@ pub fn validate_linearization(
     let linearization = linearization_options(py, amplitude, friction_band, no_friction, bump_stops)?;
     let frequencies_hz = match grid {
         Some(g) => g.read(py, "grid")?,
-        None => trackride::frequency::linear_grid(0.5, 20.0, 0.5),
+        None => trackride::frequency::response_grid(),
     };
     let check = LinearizationCheck {
         outputs,

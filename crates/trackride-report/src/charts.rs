@@ -115,19 +115,21 @@ pub fn ride_chart(what: &str, results: &[RideAtSpeed], over_speed: bool) -> Char
 
 /// The roughness PSD of `spectrum` (named `name`, m³), log-log: a curve over the range of the
 /// spatial `frequencies` (cycles/m; a factor 3 either side of a single one) and markers at
-/// `frequencies` themselves.
-pub fn spectrum_chart(name: &str, spectrum: &TerrainSpectrum, frequencies: &[f64]) -> Chart {
+/// `frequencies` themselves. An error if the range cannot be gridded (frequencies not positive,
+/// or so large that the range overflows).
+pub fn spectrum_chart(name: &str, spectrum: &TerrainSpectrum, frequencies: &[f64]) -> crate::Result<Chart> {
     let lo = frequencies.iter().copied().fold(f64::INFINITY, f64::min);
     let hi = frequencies.iter().copied().fold(0.0_f64, f64::max);
     let (lo, hi) = if hi > lo { (lo, hi) } else { (lo / 3.0, lo * 3.0) };
-    let curve = trackride::frequency::log_grid(lo, hi, 200).into_iter().map(|w| (w, spectrum.psd(w))).collect();
+    let grid = trackride::frequency::log_grid(lo, hi, 200).map_err(trackride::Error::from)?;
+    let curve = grid.into_iter().map(|w| (w, spectrum.psd(w))).collect();
     let marks = frequencies.iter().map(|&w| (w, spectrum.psd(w))).collect();
-    Chart::new(
+    Ok(Chart::new(
         format!("Roughness spectrum: {name}"),
         Axis::log("spatial frequency Ω (cycles/m)"),
         Axis::log("roughness PSD Φ(Ω) (m³)"),
         vec![Series::line(name, curve, 0), Series::line("listed frequencies", marks, 1).styled(Style::Markers)],
-    )
+    ))
 }
 
 /// The `ride-limit` plot: for one roughness, the swept total absorbed power against speed, the

@@ -251,7 +251,7 @@ fn report_figures() -> Result<Vec<Placed>, Error> {
 
 fn terrain_figures() -> Result<Vec<Placed>, Error> {
     use trackride::terrain::spectrum::{NAMES, TerrainSpectrum};
-    let grid = frequency::log_grid(0.01, 10.0, 200);
+    let grid = frequency::log_grid(0.01, 10.0, 200).map_err(trackride::Error::from)?;
     let curves = |names: &[&str]| -> Result<Vec<Series>, Error> {
         names
             .iter()

@@ -35,7 +35,7 @@ fn envf(k: &str, d: f64) -> f64 {
 fn powers(model: &RideModel, terrain: &TerrainSpectrum, v: f64) -> Result<[f64; 4]> {
     let step = 0.1;
     let fmax = envf("FMAX", 20.0);
-    let freqs = frequency::linear_grid(step, fmax, step);
+    let freqs = frequency::linear_grid(step, fmax, step)?;
     let s: Vec<f64> = freqs.iter().map(|&f| terrain.temporal_psd(f, v)).collect();
     let wheels: Vec<f64> = model.contact_points()[..model.station_count()].to_vec();
     let amp = env("AMP", "bin");

@@ -57,6 +57,9 @@ pub enum Error {
     /// A frequency-domain solve failed.
     #[error(transparent)]
     Solve(#[from] crate::frequency::SolveError),
+    /// A frequency grid cannot be formed.
+    #[error(transparent)]
+    Grid(#[from] crate::frequency::GridError),
     /// A time-domain simulation could not run or finish.
     #[error(transparent)]
     Transient(#[from] crate::transient::TransientError),
@@ -153,7 +156,8 @@ fn frequency_is_bad_input(e: &crate::frequency::request::FrequencyRequestError) 
 /// A singular frequency response is a failed solve; a non-finite matrix comes from a value
 /// beyond the floating-point range: bad input.
 fn solve_is_bad_input(e: &crate::frequency::SolveError) -> bool {
-    matches!(e.cause, crate::frequency::SolveCause::NonFinite | crate::frequency::SolveCause::InputLength { .. })
+    use crate::frequency::SolveCause as C;
+    !matches!(e.cause, C::Singular)
 }
 
 fn random_is_bad_input(e: &crate::random_response::RandomError) -> bool {

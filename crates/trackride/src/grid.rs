@@ -24,7 +24,7 @@ impl FromStr for Grid {
             if ((stop - start) / step + 1e-9).floor() as usize + 1 > 1_000_000 {
                 return Err(ParseError::new("grid", s, format!("grid `{s}` has more than a million points")));
             }
-            return Ok(Grid(crate::frequency::linear_grid(start, stop, step)));
+            return Ok(Grid(crate::frequency::grid_points(start, stop, step)));
         }
         let values: Vec<f64> =
             s.split(',').map(|p| p.trim().parse::<f64>().map_err(|_| bad())).collect::<Result<_, _>>()?;

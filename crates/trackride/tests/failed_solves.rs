@@ -319,24 +319,85 @@ fn invalid_linearization_options_and_contact_lengths_are_refused() {
     }
 }
 
-/// A statistical linearization whose update is not a number (a NaN or negative bin width here)
-/// is never "converged": the change of a NaN coefficient used to count as zero, and the run
-/// returned NaN coefficients marked converged after one iteration. Now it iterates on to its
-/// cap and says it did not converge (or a solve reports the NaN).
+/// A statistical linearization's spectral input is checked before any solve: a bin width that
+/// is not a positive number (NaN or negative here: the update was NaN and the run iterated to
+/// its cap), a spectrum of another length than the grid (3 values on 50 bins silently used 3
+/// bins), a negative or non-finite value. Each is refused naming the cause, as bad input.
 #[test]
-fn a_non_finite_statistical_update_is_not_converged() {
+fn a_statistical_spectrum_that_does_not_fit_its_grid_is_refused() {
     let m = model(&[], ModelKind::I);
     let lin = Linearizer::new(&m, LinearizationOptions::default()).unwrap();
-    let grid = frequency::linear_grid(0.1, 5.0, 0.1);
+    let grid = frequency::linear_grid(0.1, 5.0, 0.1).unwrap();
     let psd = vec![1e-4; grid.len()];
     let pattern = InputPattern::Moving { speed_m_per_s: 4.0 };
-    for step_hz in [f64::NAN, -0.1] {
-        match lin.statistical(&grid, step_hz, &psd, pattern) {
-            Err(e) => assert_eq!(e.cause, SolveCause::NonFinite, "{e}"),
-            Ok(r) => assert!(!r.converged, "step {step_hz}: converged with {:?}", r.damper_coefficients),
-        }
+    let refused = |step_hz: f64, psd: &[f64]| lin.statistical(&grid, step_hz, psd, pattern).unwrap_err();
+    for step_hz in [f64::NAN, -0.1, 0.0, f64::INFINITY] {
+        assert_eq!(refused(step_hz, &psd).cause, SolveCause::BinWidth, "step {step_hz}");
+    }
+    let e = refused(0.1, &psd[..3]);
+    assert_eq!(e.cause, SolveCause::SpectrumLength { bins: grid.len(), values: 3 });
+    assert_eq!(
+        e.to_string(),
+        "the frequency response cannot be solved at 0.1 Hz: the input spectrum has 3 values for 50 frequency bins"
+    );
+    for bad in [-1e-4, f64::NAN, f64::INFINITY] {
+        let mut p = psd.clone();
+        p[7] = bad;
+        let e = refused(0.1, &p);
+        assert_eq!((e.cause, e.frequency_hz), (SolveCause::SpectrumValue, grid[7]), "value {bad}");
+        assert!(trackride::Error::from(e).is_bad_input());
     }
     assert!(lin.statistical(&grid, 0.1, &psd, pattern).unwrap().converged);
+}
+
+/// A harmonic linearization at an amplitude that is not positive used to read as the
+/// small-amplitude limit (a negative amplitude gave negative velocity amplitudes, below every
+/// break); now refused, naming the amplitude.
+#[test]
+fn a_linearization_amplitude_that_is_not_positive_is_refused() {
+    let m = model(&[], ModelKind::IV);
+    let lin = Linearizer::new(&m, LinearizationOptions::default()).unwrap();
+    let wheels = m.contact_points()[..m.station_count()].to_vec();
+    let u = frequency::input_vector(InputPattern::InPhase, &wheels, 2.0);
+    for amplitude_m in [0.0, -0.0254, f64::NAN, f64::INFINITY] {
+        let e = lin.at_amplitude(2.0, &u, amplitude_m).unwrap_err();
+        assert_eq!(e, SolveCause::Amplitude.at(2.0), "amplitude {amplitude_m}");
+        assert!(trackride::Error::from(e).is_bad_input());
+    }
+    assert!(lin.at_amplitude(2.0, &u, 0.0254).unwrap().converged);
+}
+
+/// A grid the library cannot form is an error, not an abort or NaN: a step of 1e-12 Hz over
+/// 1 Hz asked for 8 TB, a NaN start gave `[NaN]`, a logarithmic grid from 0 Hz gave NaN.
+#[test]
+fn frequency_grids_refuse_what_they_cannot_form() {
+    use frequency::{GridError, MAX_GRID_POINTS, linear_grid, log_grid};
+    assert_eq!(linear_grid(0.0, 1.0, 1e-12), Err(GridError::TooMany { count: 1_000_000_000_001 }));
+    assert_eq!(linear_grid(0.0, 1e300, 1e-300), Err(GridError::TooMany { count: usize::MAX }));
+    for (start, stop, step) in
+        [(f64::NAN, 1.0, 0.1), (0.0, f64::INFINITY, 0.1), (1.0, 0.5, 0.1), (0.0, 1.0, 0.0), (0.0, 1.0, -0.1)]
+    {
+        let e = linear_grid(start, stop, step).unwrap_err();
+        assert!(matches!(e, GridError::Linear { .. }), "{start}:{stop}:{step} gave {e:?}");
+    }
+    assert_eq!(linear_grid(0.1, 20.0, 0.1).unwrap(), frequency::thesis_grid());
+    assert_eq!(linear_grid(2.0, 2.0, 0.5).unwrap(), vec![2.0]);
+    for (start, stop, count) in
+        [(0.0, 1.0, 10), (1.0, 1.0, 10), (1.0, 10.0, 1), (1.0, f64::INFINITY, 10), (f64::NAN, 1.0, 10)]
+    {
+        let e = log_grid(start, stop, count).unwrap_err();
+        assert!(matches!(e, GridError::Log { .. }), "{start}..{stop} x {count} gave {e:?}");
+    }
+    assert_eq!(log_grid(1.0, 10.0, MAX_GRID_POINTS + 1), Err(GridError::TooMany { count: MAX_GRID_POINTS + 1 }));
+    let g = log_grid(0.01, 10.0, 200).unwrap();
+    assert_eq!((g.len(), g[0]), (200, 0.01));
+    assert!((g[199] - 10.0).abs() < 1e-12 && g.windows(2).all(|w| w[1] > w[0]));
+    let message = GridError::Log { start_hz: 0.0, stop_hz: 1.0, count: 10 }.to_string();
+    assert_eq!(
+        message,
+        "a logarithmic frequency grid of 10 points from 0 to 1 Hz: need 0 < start < stop (finite) and at least 2 points"
+    );
+    assert!(trackride::Error::from(GridError::TooMany { count: 2 }).is_bad_input());
 }
 
 /// A wheel mass of 2.2e-308 kg passes as positive and finite, but the reduction of the

@@ -147,7 +147,7 @@ fn linearization_equals_direct_integration_in_the_linear_range() {
     };
     let rows: Vec<Vec<f64>> =
         [OutputKind::HullBounce, OutputKind::PitchAtFirstStation].iter().map(|k| m.output_row(*k).unwrap()).collect();
-    let grid = frequency::linear_grid(0.5, 20.0, 1.5);
+    let grid = frequency::linear_grid(0.5, 20.0, 1.5).unwrap();
     let direct =
         steady_state(&m, &rows, &grid, &HarmonicOptions { amplitude_m: y0, laws, ..HarmonicOptions::default() })
             .unwrap();
@@ -194,7 +194,7 @@ fn linearization_tracks_direct_integration_of_the_nonlinear_model() {
             .iter()
             .map(|k| m.output_row(*k).unwrap())
             .collect();
-        let grid = frequency::linear_grid(0.5, 20.0, 0.5);
+        let grid = frequency::linear_grid(0.5, 20.0, 0.5).unwrap();
         let y0 = options.amplitude_m;
         let direct =
             steady_state(&m, &rows, &grid, &HarmonicOptions { amplitude_m: y0, laws, ..HarmonicOptions::default() })

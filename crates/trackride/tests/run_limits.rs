@@ -400,3 +400,40 @@ fn the_harmonic_run_refuses_a_step_it_could_not_finish_and_rows_of_the_wrong_len
         assert!(e.to_string().contains(&expected), "{e}");
     }
 }
+
+/// An obstacle the height function cannot take is refused before any step: a semicircle's
+/// height is its radius, so a negative or zero one read as flat ground (|s| ≤ h never holds)
+/// and the shock-limited speed "over" it was that of flat ground; a block needs a positive
+/// length. A negative block (a trench) is a shape the function takes, and runs.
+#[test]
+fn an_obstacle_the_height_function_cannot_take_is_refused() {
+    let model = model_with(&[]);
+    let options = TransientOptions { duration_s: 0.5, ..TransientOptions::default() };
+    let run = |terrain: Terrain| {
+        let excitation = Excitation::drive(terrain, 5.0, &model.contact_points(), 0.2);
+        simulate(&model, &excitation, &options)
+    };
+    let bad = [
+        Terrain::Semicircle { height_m: -0.2 },
+        Terrain::Semicircle { height_m: 0.0 },
+        Terrain::Semicircle { height_m: f64::NAN },
+        Terrain::Block { height_m: 0.1, length_m: 0.0 },
+        Terrain::Block { height_m: f64::INFINITY, length_m: 0.3 },
+    ];
+    for terrain in bad {
+        match run(terrain.clone()) {
+            Err(TransientError::Invalid { option: "obstacle", reason }) => eprintln!("{terrain:?}: {reason}"),
+            other => panic!("{terrain:?}: {other:?}"),
+        }
+    }
+    assert!(run(Terrain::Block { height_m: -0.1, length_m: 0.3 }).is_ok());
+    let shock = trackride::mobility::shock::ShockOptions { speeds_kmh: vec![5.0, 10.0], ..Default::default() };
+    let e = trackride::mobility::shock::shock_limited_speed(&model, &Terrain::Semicircle { height_m: -0.2 }, &shock);
+    assert_eq!(
+        e.unwrap_err(),
+        TransientError::Invalid {
+            option: "obstacle",
+            reason: "a semicircle's height must be positive, got -0.2 m".into()
+        }
+    );
+}

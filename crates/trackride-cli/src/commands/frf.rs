@@ -354,7 +354,7 @@ pub fn run_validate(args: &FrequencyArgs) -> CliResult {
     let model = args.target.build(&vehicle)?;
     let check = LinearizationCheck {
         outputs: args.outputs()?,
-        frequencies_hz: args.grid.as_ref().map_or_else(|| frequency::linear_grid(0.5, 20.0, 0.5), |g| g.0.clone()),
+        frequencies_hz: args.grid.as_ref().map_or_else(frequency::response_grid, |g| g.0.clone()),
         options: args.linearization(),
         max_frequencies: if args.force { MAX_FREQUENCIES } else { DEFAULT_MAX_CHECK_FREQUENCIES },
     };

@@ -51,7 +51,7 @@ pub fn run_terrain(action: &TerrainAction) -> CliResult {
                 )));
             }
             if let Some(path) = plot {
-                trackride_report::charts::spectrum_chart(name, &s, &frequencies.0).write(path)?;
+                trackride_report::charts::spectrum_chart(name, &s, &frequencies.0)?.write(path)?;
             }
             let mut t = TextTable::new(&["spatial_frequency_cycles_per_m", "psd_m3"]);
             for f in &frequencies.0 {

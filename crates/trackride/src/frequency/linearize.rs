@@ -22,8 +22,8 @@
 //! `max_iterations`, which is then reported as not converged.
 
 use super::{
-    C64, DenseModel, InputPattern, Layout, SmallSystem, SolveError, coordinate_response, form_and_solve, input_vector,
-    output,
+    C64, DenseModel, InputPattern, Layout, SmallSystem, SolveCause, SolveError, coordinate_response, form_and_solve,
+    input_vector, output,
 };
 use crate::model::element::ElementKind;
 use crate::model::{LinearDamping, RideModel};
@@ -568,6 +568,10 @@ impl Linearizer {
         u_response: &[C64],
         amplitude_m: f64,
     ) -> Result<(LinearizedPoint, Vec<f64>), SolveError> {
+        // A zero or negative amplitude would read as the small-amplitude limit, silently.
+        if !(amplitude_m.is_finite() && amplitude_m > 0.0) {
+            return Err(SolveCause::Amplitude.at(frequency_hz));
+        }
         let w = std::f64::consts::TAU * frequency_hz;
         let o = &LinearizationOptions { amplitude_m, ..self.options };
         let mut failed = None;
@@ -682,7 +686,9 @@ impl Linearizer {
     /// stops) whose variance is the integral of its response spectrum over `frequencies`
     /// (bins of width `step_hz`), for the input PSD `input_psd` (m²/Hz, at the first wheel) and
     /// the road-wheel input `pattern` (the wheelbase delays); iterated to a fixed point. An
-    /// error as soon as the response at some frequency cannot be solved ([`SolveError`]).
+    /// error as soon as the response at some frequency cannot be solved, and before any, for
+    /// a spectrum of another length than the grid, a negative or non-finite spectral value or
+    /// a bin width that is not positive and finite ([`SolveError`]).
     pub fn statistical(
         &self,
         frequencies: &[f64],
@@ -690,6 +696,7 @@ impl Linearizer {
         input_psd: &[f64],
         pattern: InputPattern,
     ) -> Result<StatisticalLinearization, SolveError> {
+        check_spectrum(frequencies, step_hz, input_psd)?;
         // One hand-over to the thread pool for the whole iteration, rather than one per
         // iteration's parallel loop (each costs a wake-up of the pool's threads).
         crate::numeric::parallel::scope(|_| self.statistical_in_pool(frequencies, step_hz, input_psd, pattern))
@@ -870,6 +877,22 @@ impl Linearizer {
     }
 }
 
+/// A spectral input's [`SolveError`], if any: its length against the grid's, each value (≥ 0,
+/// finite), the bin width (> 0, finite).
+fn check_spectrum(frequencies: &[f64], step_hz: f64, input_psd: &[f64]) -> Result<(), SolveError> {
+    let first = frequencies.first().copied().unwrap_or(0.0);
+    if input_psd.len() != frequencies.len() {
+        return Err(SolveCause::SpectrumLength { bins: frequencies.len(), values: input_psd.len() }.at(first));
+    }
+    if let Some((&f, _)) = frequencies.iter().zip(input_psd).find(|(_, s)| !(s.is_finite() && **s >= 0.0)) {
+        return Err(SolveCause::SpectrumValue.at(f));
+    }
+    if !(step_hz.is_finite() && step_hz > 0.0) {
+        return Err(SolveCause::BinWidth.at(first));
+    }
+    Ok(())
+}
+
 /// Largest relative difference between two coefficient vectors; NaN if any is NaN (so that a
 /// non-finite update never counts as converged: `f64::max` would pass over it).
 fn max_relative_change(a: &[f64], b: &[f64]) -> f64 {
@@ -893,7 +916,7 @@ mod tests {
     /// coefficients to the iteration's tolerance, for the A1 and A2 in Models I and IV.
     #[test]
     fn warm_and_cold_starts_reach_one_statistical_fixed_point() {
-        use crate::frequency::{InputPattern, input_vector, linear_grid};
+        use crate::frequency::{InputPattern, input_vector};
         use crate::model::{ModelKind, RideModel};
         use crate::terrain::spectrum::TerrainSpectrum;
         use crate::vehicle::Vehicle;
@@ -902,7 +925,7 @@ mod tests {
             let model = RideModel::new(&Vehicle::load(vehicle).expect("preset"), kind).expect("model");
             let lin = Linearizer::new(&model, LinearizationOptions::default()).unwrap();
             let (v, step) = (15.0 / 3.6, 0.1);
-            let f = linear_grid(step, 20.0, step);
+            let f = super::super::grid_points(step, 20.0, step);
             let psd: Vec<f64> = f.iter().map(|&x| pasture.temporal_psd(x, v)).collect();
             let wheels: Vec<f64> = model.contact_points()[..model.station_count()].to_vec();
             let patterns: Vec<Vec<C64>> =

@@ -49,6 +49,20 @@ pub enum SolveCause {
         /// Entries of the pattern.
         entries: usize,
     },
+    /// A spectral input (the statistical linearization's) has another number of values than
+    /// the grid has frequency bins.
+    SpectrumLength {
+        /// Frequency bins of the grid.
+        bins: usize,
+        /// Values of the input spectrum.
+        values: usize,
+    },
+    /// A spectral input's value at this frequency is negative or not finite.
+    SpectrumValue,
+    /// The width of the frequency bins of a spectral input is not a positive finite number.
+    BinWidth,
+    /// The input amplitude of a harmonic linearization is not a positive finite number.
+    Amplitude,
 }
 
 impl std::fmt::Display for SolveCause {
@@ -67,6 +81,12 @@ impl std::fmt::Display for SolveCause {
             SolveCause::InputLength { wheels, entries } => {
                 return write!(f, "the input pattern has {entries} entries for the model's {wheels} road wheels");
             }
+            SolveCause::SpectrumLength { bins, values } => {
+                return write!(f, "the input spectrum has {values} values for {bins} frequency bins");
+            }
+            SolveCause::SpectrumValue => "the input spectrum's value there is negative or not finite",
+            SolveCause::BinWidth => "the width of the frequency bins is not a positive finite number",
+            SolveCause::Amplitude => "the input amplitude of the linearization is not a positive finite number",
         })
     }
 }
@@ -594,20 +614,92 @@ pub fn output(row: &[f64], response: &[C64]) -> C64 {
 /// The thesis's frequency grid: 0.1 to 20 Hz by 0.1 Hz (docs/thesis-reading.md#frequency-grid: the
 /// published peaks depend on it).
 pub fn thesis_grid() -> Vec<f64> {
-    linear_grid(0.1, 20.0, 0.1)
+    grid_points(0.1, 20.0, 0.1)
 }
 
-/// start, start + step, … ≤ stop (Hz), computed as start + k·step to avoid drift.
-pub fn linear_grid(start: f64, stop: f64, step: f64) -> Vec<f64> {
+/// 0.5 to 20 Hz by 0.5 Hz: the default grid of frequency responses, harmonic steady states and
+/// linearization checks.
+pub fn response_grid() -> Vec<f64> {
+    grid_points(0.5, 20.0, 0.5)
+}
+
+/// Why a frequency grid cannot be formed ([`linear_grid`], [`log_grid`]).
+#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
+pub enum GridError {
+    /// A linear grid's start, stop or step is not a finite number, its step is not positive
+    /// or its stop is below its start.
+    #[error(
+        "a frequency grid from {} to {} Hz by {} Hz: need finite start <= stop and step > 0",
+        crate::numbers::compact(*start_hz), crate::numbers::compact(*stop_hz), crate::numbers::compact(*step_hz)
+    )]
+    Linear {
+        /// First frequency asked, Hz.
+        start_hz: f64,
+        /// Last frequency asked, Hz.
+        stop_hz: f64,
+        /// Step asked, Hz.
+        step_hz: f64,
+    },
+    /// A logarithmic grid's ends are not 0 < start < stop (finite), or its count is under 2.
+    #[error(
+        "a logarithmic frequency grid of {count} points from {} to {} Hz: need 0 < start < stop (finite) and at least 2 points",
+        crate::numbers::compact(*start_hz), crate::numbers::compact(*stop_hz)
+    )]
+    Log {
+        /// First frequency asked, Hz.
+        start_hz: f64,
+        /// Last frequency asked, Hz.
+        stop_hz: f64,
+        /// Points asked.
+        count: usize,
+    },
+    /// The grid would hold more than [`MAX_GRID_POINTS`] frequencies.
+    #[error("a frequency grid of {count} points: at most {} allowed", MAX_GRID_POINTS)]
+    TooMany {
+        /// Points the grid would hold (saturated at `usize::MAX`).
+        count: usize,
+    },
+}
+
+/// Most frequencies [`linear_grid`] and [`log_grid`] form.
+pub const MAX_GRID_POINTS: usize = 1_000_000;
+
+/// start, start + step, … ≤ stop (Hz, within 1e-9 of a step), computed as start + k·step to
+/// avoid drift. An error for a start, stop or step that is not finite, a step that is not
+/// positive, a stop below the start, or more than [`MAX_GRID_POINTS`] points.
+pub fn linear_grid(start: f64, stop: f64, step: f64) -> Result<Vec<f64>, GridError> {
+    let finite = start.is_finite() && stop.is_finite() && step.is_finite();
+    if !(finite && step > 0.0 && stop >= start) {
+        return Err(GridError::Linear { start_hz: start, stop_hz: stop, step_hz: step });
+    }
+    // A float to integer cast saturates, so a vast count cannot wrap.
+    let count = (((stop - start) / step + 1e-9).floor() as usize).saturating_add(1);
+    if count > MAX_GRID_POINTS {
+        return Err(GridError::TooMany { count });
+    }
+    Ok(grid_points(start, stop, step))
+}
+
+/// [`linear_grid`] for arguments known to be valid (the program's own grids).
+pub(crate) fn grid_points(start: f64, stop: f64, step: f64) -> Vec<f64> {
     let count = ((stop - start) / step + 1e-9).floor().max(0.0) as usize + 1;
     (0..count).map(|k| start + k as f64 * step).collect()
 }
 
-/// `count` logarithmically spaced frequencies from start to stop (Hz).
-pub fn log_grid(start: f64, stop: f64, count: usize) -> Vec<f64> {
-    if count < 2 {
-        return vec![start];
+/// `count` logarithmically spaced frequencies from start to stop (Hz), both included. An
+/// error unless 0 < start < stop (finite) and 2 ≤ count ≤ [`MAX_GRID_POINTS`].
+pub fn log_grid(start: f64, stop: f64, count: usize) -> Result<Vec<f64>, GridError> {
+    if !(start > 0.0 && stop > start && stop.is_finite() && count >= 2) {
+        return Err(GridError::Log { start_hz: start, stop_hz: stop, count });
     }
+    if count > MAX_GRID_POINTS {
+        return Err(GridError::TooMany { count });
+    }
+    Ok(log_points(start, stop, count))
+}
+
+/// [`log_grid`] for arguments known to be valid.
+pub(crate) fn log_points(start: f64, stop: f64, count: usize) -> Vec<f64> {
     let ratio = (stop / start).ln() / (count - 1) as f64;
     (0..count).map(|k| start * (ratio * k as f64).exp()).collect()
 }

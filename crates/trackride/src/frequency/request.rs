@@ -19,7 +19,7 @@
 //! ```
 
 use super::linearize::{LinearizationError, LinearizationOptions, LinearizedPoint, Linearizer};
-use super::{C64, InputPattern, SolveError, coordinate_responses, input_vector, log_grid, low_high_peaks, output};
+use super::{C64, InputPattern, SolveError, coordinate_responses, input_vector, low_high_peaks, output};
 use crate::model::{LinearDamping, LinearModel, OutputKind, RideModel};
 use crate::numbers::compact;
 use crate::numeric::parallel::*;
@@ -130,7 +130,7 @@ impl FrequencyGrid {
                 if !(ordered && (2..=MAX_FREQUENCIES).contains(&count)) {
                     return Err(FrequencyRequestError::LogGrid { start_hz, stop_hz, count });
                 }
-                log_grid(start_hz, stop_hz, count)
+                super::log_points(start_hz, stop_hz, count)
             }
         };
         match grid.iter().find(|f| !(f.is_finite() && **f > 0.0)) {

@@ -284,7 +284,7 @@ pub fn spectrum_coverage(
     if !valid {
         return None;
     }
-    let bins = frequency::linear_grid(options.step_hz, options.max_hz, options.step_hz);
+    let bins = frequency::grid_points(options.step_hz, options.max_hz, options.step_hz);
     let (first, last) = (*bins.first()?, *bins.last()?);
     let inside: Vec<f64> = bins.iter().copied().filter(|f| (lo..=hi).contains(&(f / speed_m_per_s))).collect();
     Some(SpectrumCoverage {
@@ -356,7 +356,7 @@ pub fn random_response(
     {
         return Err(RandomError::OutsideSpectrum(coverage));
     }
-    let frequencies = frequency::linear_grid(options.step_hz, options.max_hz, options.step_hz);
+    let frequencies = frequency::grid_points(options.step_hz, options.max_hz, options.step_hz);
     let gain = |f: f64| crate::terrain::contact::contact_length_gain(f, speed_m_per_s, options.contact_length_m);
     let envelope = envelope_gain(model, spectrum, speed_m_per_s, &frequencies, options)?;
     let input_psd: Vec<f64> = frequencies

@@ -103,7 +103,7 @@ fn laws(options: &LinearizationOptions) -> ForceLaws {
 /// Fig 4.18 for the three presets, Model IV, at the default linearization options.
 pub fn linearization_check() -> Result<LinearizationCheck, ThesisError> {
     let options = LinearizationOptions::default();
-    let grid = frequency::linear_grid(GRID_HZ.0, GRID_HZ.1, GRID_HZ.2);
+    let grid = frequency::grid_points(GRID_HZ.0, GRID_HZ.1, GRID_HZ.2);
     let per_vehicle = VEHICLES
         .par_iter()
         .map(|vehicle| check_vehicle(vehicle, &options, &grid))

@@ -19,6 +19,7 @@ use crate::model::element::ElementKind;
 use crate::model::forces::{ElementForces, ForceLaws, FrictionLaw, NonlinearModel};
 use crate::numeric::linalg;
 use crate::speed::Speed;
+use crate::terrain::Terrain;
 use crate::terrain::contact::{ContactModel, EnvelopeTable};
 use excitation::Excitation;
 use integrate::{Halt, Limits, Method, Monitor, OdeSystem, Schedule, Stats};
@@ -718,6 +719,7 @@ fn check_options(excitation: &Excitation, o: &TransientOptions) -> Result<(), Tr
         Excitation::Path { speed_m_per_s, .. } if !(speed_m_per_s.is_finite() && *speed_m_per_s > 0.0) => {
             bad("speed", format!("must be positive, got {} km/h", Speed::from_m_per_s(*speed_m_per_s).kmh()))
         }
+        Excitation::Path { terrain, .. } => check_obstacle(terrain),
         Excitation::Harmonic { amplitude_m, frequency_hz }
             if !(amplitude_m.is_finite() && frequency_hz.is_finite() && *frequency_hz > 0.0) =>
         {
@@ -727,6 +729,26 @@ fn check_options(excitation: &Excitation, o: &TransientOptions) -> Result<(), Tr
                     "amplitude {amplitude_m} m and frequency {frequency_hz} Hz must be finite, the frequency positive"
                 ),
             )
+        }
+        _ => Ok(()),
+    }
+}
+
+/// Refuses an obstacle whose shape the height function cannot take: a semicircle's height is
+/// its radius, so one not positive and finite would read as flat ground (|s| ≤ h never holds);
+/// a block needs a positive finite length and a finite height (a negative one is a trench).
+fn check_obstacle(terrain: &Terrain) -> Result<(), TransientError> {
+    let bad = |reason: String| Err(TransientError::Invalid { option: "obstacle", reason });
+    match *terrain {
+        Terrain::Semicircle { height_m } if !(height_m.is_finite() && height_m > 0.0) => {
+            bad(format!("a semicircle's height must be positive, got {} m", crate::numbers::compact(height_m)))
+        }
+        Terrain::Block { height_m, length_m } if !(height_m.is_finite() && length_m.is_finite() && length_m > 0.0) => {
+            bad(format!(
+                "a block needs a finite height and a positive length, got {} m by {} m",
+                crate::numbers::compact(height_m),
+                crate::numbers::compact(length_m)
+            ))
         }
         _ => Ok(()),
     }

@@ -385,7 +385,7 @@ pub struct HarmonicRequest {
 
 /// The frequencies of the harmonic requests by default: 0.5 to 20 Hz by 0.5 Hz.
 fn harmonic_grid() -> Vec<f64> {
-    crate::frequency::linear_grid(0.5, 20.0, 0.5)
+    crate::frequency::response_grid()
 }
 
 impl Default for HarmonicRequest {
