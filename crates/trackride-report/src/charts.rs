@@ -121,7 +121,14 @@ pub fn spectrum_chart(name: &str, spectrum: &TerrainSpectrum, frequencies: &[f64
     let lo = frequencies.iter().copied().fold(f64::INFINITY, f64::min);
     let hi = frequencies.iter().copied().fold(0.0_f64, f64::max);
     let (lo, hi) = if hi > lo { (lo, hi) } else { (lo / 3.0, lo * 3.0) };
-    let grid = trackride::frequency::log_grid(lo, hi, 200).map_err(trackride::Error::from)?;
+    let grid = trackride::frequency::log_grid(lo, hi, 200).map_err(|_| {
+        let compact = trackride::numbers::compact;
+        crate::Error::Refused(format!(
+            "spatial frequencies from {} to {} cycles/m cannot be drawn on a logarithmic axis",
+            compact(lo),
+            compact(hi)
+        ))
+    })?;
     let curve = grid.into_iter().map(|w| (w, spectrum.psd(w))).collect();
     let marks = frequencies.iter().map(|&w| (w, spectrum.psd(w))).collect();
     Ok(Chart::new(

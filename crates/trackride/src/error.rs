@@ -154,10 +154,19 @@ fn frequency_is_bad_input(e: &crate::frequency::request::FrequencyRequestError) 
 }
 
 /// A singular frequency response is a failed solve; a non-finite matrix comes from a value
-/// beyond the floating-point range: bad input.
+/// beyond the floating-point range, and an input that does not fit the solve (pattern,
+/// spectrum, bin width, amplitude) is the caller's: bad input.
 fn solve_is_bad_input(e: &crate::frequency::SolveError) -> bool {
     use crate::frequency::SolveCause as C;
-    !matches!(e.cause, C::Singular)
+    match e.cause {
+        C::Singular => false,
+        C::NonFinite
+        | C::InputLength { .. }
+        | C::SpectrumLength { .. }
+        | C::SpectrumValue
+        | C::BinWidth
+        | C::Amplitude => true,
+    }
 }
 
 fn random_is_bad_input(e: &crate::random_response::RandomError) -> bool {

@@ -21,7 +21,8 @@ impl FromStr for Grid {
             if !(start.is_finite() && stop.is_finite() && step.is_finite() && step > 0.0 && stop >= start) {
                 return Err(ParseError::new("grid", s, format!("grid `{s}`: need finite start <= stop and step > 0")));
             }
-            if ((stop - start) / step + 1e-9).floor() as usize + 1 > 1_000_000 {
+            // The cast saturates at usize::MAX, so the count must not wrap adding one.
+            if (((stop - start) / step + 1e-9).floor() as usize).saturating_add(1) > 1_000_000 {
                 return Err(ParseError::new("grid", s, format!("grid `{s}` has more than a million points")));
             }
             return Ok(Grid(crate::frequency::grid_points(start, stop, step)));

@@ -382,9 +382,15 @@ fn frequency_grids_refuse_what_they_cannot_form() {
     }
     assert_eq!(linear_grid(0.1, 20.0, 0.1).unwrap(), frequency::thesis_grid());
     assert_eq!(linear_grid(2.0, 2.0, 0.5).unwrap(), vec![2.0]);
-    for (start, stop, count) in
-        [(0.0, 1.0, 10), (1.0, 1.0, 10), (1.0, 10.0, 1), (1.0, f64::INFINITY, 10), (f64::NAN, 1.0, 10)]
-    {
+    for (start, stop, count) in [
+        (0.0, 1.0, 10),
+        (1.0, 1.0, 10),
+        (1.0, 10.0, 1),
+        (1.0, f64::INFINITY, 10),
+        (f64::NAN, 1.0, 10),
+        (1e-200, 1e200, 3),
+        (5e-324, 1.0, 10),
+    ] {
         let e = log_grid(start, stop, count).unwrap_err();
         assert!(matches!(e, GridError::Log { .. }), "{start}..{stop} x {count} gave {e:?}");
     }
@@ -395,9 +401,13 @@ fn frequency_grids_refuse_what_they_cannot_form() {
     let message = GridError::Log { start_hz: 0.0, stop_hz: 1.0, count: 10 }.to_string();
     assert_eq!(
         message,
-        "a logarithmic frequency grid of 10 points from 0 to 1 Hz: need 0 < start < stop (finite) and at least 2 points"
+        "a logarithmic frequency grid of 10 points from 0 to 1 Hz: need 0 < start < stop, a finite ratio stop/start and at least 2 points"
     );
     assert!(trackride::Error::from(GridError::TooMany { count: 2 }).is_bad_input());
+    // The text grids share the count's arithmetic: a count that saturates is refused, not
+    // wrapped to an empty grid (or an overflow panic in a debug build).
+    let e = "0:1e300:1e-300".parse::<trackride::grid::Grid>().unwrap_err();
+    assert!(e.to_string().contains("more than a million points"), "{e}");
 }
 
 /// A wheel mass of 2.2e-308 kg passes as positive and finite, but the reduction of the

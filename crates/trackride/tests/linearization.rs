@@ -246,7 +246,7 @@ fn linearization_converges_everywhere_on_the_thesis_grid() {
 /// iteration's own accuracy, in fewer iterations, and gives the same bits on one thread as on
 /// two. Both are compared with a reference iterated to 1e-13: over 3 vehicles, Models I–IV,
 /// 5 terrains and 3 speeds, the cold start's largest difference was 7.6e-7 of the largest
-/// response coordinate and the neighbour start's 8.4e-7.
+/// response coordinate and the neighbour start's 7.2e-7.
 #[test]
 fn starting_from_the_neighbouring_bin_reaches_the_cold_starts_fixed_points() {
     let grid: Vec<f64> = (1..=200).map(|k| 0.1 * k as f64).collect();

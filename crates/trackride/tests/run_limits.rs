@@ -401,10 +401,11 @@ fn the_harmonic_run_refuses_a_step_it_could_not_finish_and_rows_of_the_wrong_len
     }
 }
 
-/// An obstacle the height function cannot take is refused before any step: a semicircle's
-/// height is its radius, so a negative or zero one read as flat ground (|s| ≤ h never holds)
-/// and the shock-limited speed "over" it was that of flat ground; a block needs a positive
-/// length. A negative block (a trench) is a shape the function takes, and runs.
+/// An obstacle the height function cannot take is refused before any step, naming the
+/// obstacle (not the duration derived from its extent): a semicircle's height is its radius,
+/// so a negative or zero one read as flat ground and the shock-limited speed "over" it was
+/// that of flat ground; a block of zero height or length is flat ground too, and a negative
+/// one (a trench) is not a shape the envelope contact reads.
 #[test]
 fn an_obstacle_the_height_function_cannot_take_is_refused() {
     let model = model_with(&[]);
@@ -417,8 +418,12 @@ fn an_obstacle_the_height_function_cannot_take_is_refused() {
         Terrain::Semicircle { height_m: -0.2 },
         Terrain::Semicircle { height_m: 0.0 },
         Terrain::Semicircle { height_m: f64::NAN },
+        Terrain::Semicircle { height_m: -5.0 },
         Terrain::Block { height_m: 0.1, length_m: 0.0 },
+        Terrain::Block { height_m: 0.1, length_m: f64::NAN },
         Terrain::Block { height_m: f64::INFINITY, length_m: 0.3 },
+        Terrain::Block { height_m: -0.1, length_m: 0.3 },
+        Terrain::Block { height_m: 0.0, length_m: 0.3 },
     ];
     for terrain in bad {
         match run(terrain.clone()) {
@@ -426,7 +431,7 @@ fn an_obstacle_the_height_function_cannot_take_is_refused() {
             other => panic!("{terrain:?}: {other:?}"),
         }
     }
-    assert!(run(Terrain::Block { height_m: -0.1, length_m: 0.3 }).is_ok());
+    assert!(run(Terrain::Block { height_m: 0.1, length_m: 0.3 }).is_ok());
     let shock = trackride::mobility::shock::ShockOptions { speeds_kmh: vec![5.0, 10.0], ..Default::default() };
     let e = trackride::mobility::shock::shock_limited_speed(&model, &Terrain::Semicircle { height_m: -0.2 }, &shock);
     assert_eq!(

@@ -158,7 +158,8 @@ pub enum Start {
     /// From the initial coefficients (the low-velocity slopes, no bump-stop contact), at
     /// every bin: each bin's result is independent of the others.
     Cold,
-    /// From the fixed points of the bins below (extrapolated from the last two), within runs
+    /// From the fixed points of the bins below (extrapolated from the last two, by bin: meant
+    /// for a grid of even steps, the random response's), within runs
     /// of [`CHAIN`] bins (the first of each run starts cold, and so does a bin whose neighbour
     /// did not converge). For one input amplitude over the grid the neighbouring fixed points
     /// are close, and the iteration takes about half the steps; the results are the same fixed
@@ -481,7 +482,8 @@ impl Linearizer {
         self.at_amplitude(frequency_hz, u, self.options.amplitude_m)
     }
 
-    /// As [`Linearizer::at`] for the input amplitude `amplitude_m` (m) instead of the options'.
+    /// As [`Linearizer::at`] for the input amplitude `amplitude_m` (m) instead of the options';
+    /// [`SolveCause::Amplitude`] unless it is positive and finite.
     pub fn at_amplitude(&self, frequency_hz: f64, u: &[C64], amplitude_m: f64) -> Result<LinearizedPoint, SolveError> {
         self.at_amplitude_for(frequency_hz, u, u, amplitude_m)
     }
@@ -489,7 +491,8 @@ impl Linearizer {
     /// Linearizes at `frequency_hz` (Hz) for the input pattern `u_linearize` and amplitude
     /// `amplitude_m` (m), then returns the response of that linearized model to `u_response`
     /// (e.g. coefficients from the in-phase input, response to the moving vehicle's input).
-    /// An error as soon as a solve of the iteration or the final response fails.
+    /// An error as soon as a solve of the iteration or the final response fails, and before
+    /// any for an amplitude that is not positive and finite ([`SolveCause::Amplitude`]).
     pub fn at_amplitude_for(
         &self,
         frequency_hz: f64,
@@ -522,9 +525,10 @@ impl Linearizer {
                 // The fixed points of the last two bins, the nearer first.
                 let mut last: (Option<Vec<f64>>, Option<Vec<f64>>) = (None, None);
                 let mut points = Vec::with_capacity(bins.len());
+                let ranges = self.ranges(&self.options);
                 for (k, &f) in bins.iter().enumerate() {
                     let u = input(f);
-                    let guess = self.predicted(&last);
+                    let guess = self.predicted(&last, &ranges);
                     let (point, coeffs) =
                         self.point_from(guess.as_deref(), f, &u, &u, amplitude(run * run_length + k))?;
                     // Only a converged fixed point is a start worth taking.
@@ -545,15 +549,11 @@ impl Linearizer {
     /// first): their straight-line extrapolation (about an eighth fewer iterations than the
     /// nearer alone), kept within each coefficient's range; the nearer alone if there is one;
     /// `None` (the cold start) if none.
-    fn predicted(&self, last: &(Option<Vec<f64>>, Option<Vec<f64>>)) -> Option<Vec<f64>> {
+    fn predicted(&self, last: &(Option<Vec<f64>>, Option<Vec<f64>>), ranges: &[(f64, f64)]) -> Option<Vec<f64>> {
         match last {
-            (Some(near), Some(far)) => Some(
-                near.iter()
-                    .zip(far)
-                    .zip(self.ranges(&self.options))
-                    .map(|((a, b), (lo, hi))| (2.0 * a - b).clamp(lo, hi))
-                    .collect(),
-            ),
+            (Some(near), Some(far)) => {
+                Some(near.iter().zip(far).zip(ranges).map(|((a, b), &(lo, hi))| (2.0 * a - b).clamp(lo, hi)).collect())
+            }
             (near, _) => near.clone(),
         }
     }

@@ -19,18 +19,21 @@ pub fn dynamic_stiffness(model: &LinearModel, frequency_hz: f64) -> CMatrix {
 }
 
 /// Why the frequency response at one frequency could not be solved: the dynamic stiffness
-/// K − ω²M + jωC (eq 4.8) is singular to working precision or holds a non-finite entry. Never
-/// replaced by a zero response: the caller must report it.
+/// K − ω²M + jωC (eq 4.8) is singular to working precision or holds a non-finite entry, or the
+/// input the solve was given does not fit (its pattern, spectrum or amplitude; for a spectrum's
+/// length or bin width the frequency is the grid's first). Never replaced by a zero response:
+/// the caller must report it.
 #[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
 #[error("the frequency response cannot be solved at {} Hz: {}", crate::numbers::compact(*.frequency_hz), .cause)]
 pub struct SolveError {
     /// The frequency, Hz.
     pub frequency_hz: f64,
-    /// What is wrong with the dynamic stiffness there.
+    /// What is wrong with the dynamic stiffness or the input there.
     pub cause: SolveCause,
 }
 
-/// What makes the dynamic stiffness K − ω²M + jωC unsolvable at a frequency.
+/// What makes the dynamic stiffness K − ω²M + jωC unsolvable at a frequency, or the input of
+/// the solve unusable.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum SolveCause {
     /// Singular to working precision (a pivot of the elimination below 1e-13 of the largest
@@ -617,8 +620,8 @@ pub fn thesis_grid() -> Vec<f64> {
     grid_points(0.1, 20.0, 0.1)
 }
 
-/// 0.5 to 20 Hz by 0.5 Hz: the default grid of frequency responses, harmonic steady states and
-/// linearization checks.
+/// 0.5 to 20 Hz by 0.5 Hz: the default grid of harmonic steady states and linearization checks
+/// (a frequency response's default is [`thesis_grid`]).
 pub fn response_grid() -> Vec<f64> {
     grid_points(0.5, 20.0, 0.5)
 }
@@ -640,9 +643,10 @@ pub enum GridError {
         /// Step asked, Hz.
         step_hz: f64,
     },
-    /// A logarithmic grid's ends are not 0 < start < stop (finite), or its count is under 2.
+    /// A logarithmic grid's ends are not 0 < start < stop with a finite ratio, or its count is
+    /// under 2.
     #[error(
-        "a logarithmic frequency grid of {count} points from {} to {} Hz: need 0 < start < stop (finite) and at least 2 points",
+        "a logarithmic frequency grid of {count} points from {} to {} Hz: need 0 < start < stop, a finite ratio stop/start and at least 2 points",
         crate::numbers::compact(*start_hz), crate::numbers::compact(*stop_hz)
     )]
     Log {
@@ -687,9 +691,12 @@ pub(crate) fn grid_points(start: f64, stop: f64, step: f64) -> Vec<f64> {
 }
 
 /// `count` logarithmically spaced frequencies from start to stop (Hz), both included. An
-/// error unless 0 < start < stop (finite) and 2 ≤ count ≤ [`MAX_GRID_POINTS`].
+/// error unless 0 < start < stop with a finite ratio stop/start, and 2 ≤ count ≤
+/// [`MAX_GRID_POINTS`].
 pub fn log_grid(start: f64, stop: f64, count: usize) -> Result<Vec<f64>, GridError> {
-    if !(start > 0.0 && stop > start && stop.is_finite() && count >= 2) {
+    // The ratio of the ends must be finite too (1e-200 to 1e200 overflows it, and the grid
+    // would be NaN then infinite).
+    if !(start > 0.0 && stop > start && (stop / start).is_finite() && count >= 2) {
         return Err(GridError::Log { start_hz: start, stop_hz: stop, count });
     }
     if count > MAX_GRID_POINTS {

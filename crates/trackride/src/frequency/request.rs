@@ -126,7 +126,7 @@ impl FrequencyGrid {
             FrequencyGrid::Thesis => super::thesis_grid(),
             FrequencyGrid::Frequencies(f) => f.clone(),
             &FrequencyGrid::Log { start_hz, stop_hz, count } => {
-                let ordered = start_hz > 0.0 && stop_hz > start_hz && stop_hz.is_finite();
+                let ordered = start_hz > 0.0 && stop_hz > start_hz && (stop_hz / start_hz).is_finite();
                 if !(ordered && (2..=MAX_FREQUENCIES).contains(&count)) {
                     return Err(FrequencyRequestError::LogGrid { start_hz, stop_hz, count });
                 }
@@ -381,7 +381,9 @@ impl FrequencyRequest {
                         point.response.iter_mut().for_each(|z| *z *= g);
                         Ok(point)
                     })
-                    .collect::<Result<_, SolveError>>()?;
+                    .collect::<Vec<Result<_, SolveError>>>()
+                    .into_iter()
+                    .collect::<Result<_, _>>()?;
                 let (responses, states) = points.into_iter().map(LinearizationState::split).unzip();
                 (responses, Some(states))
             }

@@ -240,7 +240,9 @@ pub fn shock_limited_speed(
 ) -> Result<ShockLimit, TransientError> {
     check(options)?;
     let peak = |v: f64| filtered_peak(model, obstacle, v, options);
-    let peaks: Vec<f64> = options.speeds_kmh.par_iter().map(|&v| peak(v)).collect::<Result<_, _>>()?;
+    // Collected first, so that the error is the lowest failed speed's, whatever the threads.
+    let peaks: Vec<Result<f64, TransientError>> = options.speeds_kmh.par_iter().map(|&v| peak(v)).collect();
+    let peaks: Vec<f64> = peaks.into_iter().collect::<Result<_, _>>()?;
     let scan: Vec<(f64, f64)> = options.speeds_kmh.iter().copied().zip(peaks).collect();
     let limit = options.limit_m_s2;
     let windows = limit_windows(&scan, limit, SHOCK_TOLERANCE_KMH, peak)?;
@@ -261,7 +263,8 @@ pub fn shock_limit_curve(
     options: &ShockOptions,
 ) -> Result<Vec<ShockLimit>, TransientError> {
     check(options)?;
-    obstacles.par_iter().map(|o| shock_limited_speed(model, o, options)).collect()
+    let limits: Vec<_> = obstacles.par_iter().map(|o| shock_limited_speed(model, o, options)).collect();
+    limits.into_iter().collect()
 }
 
 #[cfg(test)]

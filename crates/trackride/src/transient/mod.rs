@@ -659,6 +659,11 @@ fn run(
 }
 
 fn check_options(excitation: &Excitation, o: &TransientOptions) -> Result<(), TransientError> {
+    // First: a crossing's duration is derived from the obstacle's extent, and a NaN or
+    // negative one would otherwise be reported as the duration's fault.
+    if let Excitation::Path { terrain, .. } = excitation {
+        check_obstacle(terrain)?;
+    }
     let bad = |option, reason: String| Err(TransientError::Invalid { option, reason });
     if !(o.duration_s.is_finite() && o.duration_s > 0.0) {
         return bad("duration", format!("must be positive, got {} s", o.duration_s));
@@ -719,7 +724,6 @@ fn check_options(excitation: &Excitation, o: &TransientOptions) -> Result<(), Tr
         Excitation::Path { speed_m_per_s, .. } if !(speed_m_per_s.is_finite() && *speed_m_per_s > 0.0) => {
             bad("speed", format!("must be positive, got {} km/h", Speed::from_m_per_s(*speed_m_per_s).kmh()))
         }
-        Excitation::Path { terrain, .. } => check_obstacle(terrain),
         Excitation::Harmonic { amplitude_m, frequency_hz }
             if !(amplitude_m.is_finite() && frequency_hz.is_finite() && *frequency_hz > 0.0) =>
         {
@@ -734,22 +738,22 @@ fn check_options(excitation: &Excitation, o: &TransientOptions) -> Result<(), Tr
     }
 }
 
-/// Refuses an obstacle whose shape the height function cannot take: a semicircle's height is
-/// its radius, so one not positive and finite would read as flat ground (|s| ≤ h never holds);
-/// a block needs a positive finite length and a finite height (a negative one is a trench).
+/// Refuses an obstacle the height function and the contact models do not take: a semicircle's
+/// height is its radius, so one not positive (or NaN) would read as flat ground; a block of
+/// zero height or length is flat ground too, and a negative block (a trench) is not a shape the
+/// envelope and track contact models read (their breakpoints assume a bump).
 fn check_obstacle(terrain: &Terrain) -> Result<(), TransientError> {
+    let positive = |x: f64| x.is_finite() && x > 0.0;
     let bad = |reason: String| Err(TransientError::Invalid { option: "obstacle", reason });
     match *terrain {
-        Terrain::Semicircle { height_m } if !(height_m.is_finite() && height_m > 0.0) => {
+        Terrain::Semicircle { height_m } if !positive(height_m) => {
             bad(format!("a semicircle's height must be positive, got {} m", crate::numbers::compact(height_m)))
         }
-        Terrain::Block { height_m, length_m } if !(height_m.is_finite() && length_m.is_finite() && length_m > 0.0) => {
-            bad(format!(
-                "a block needs a finite height and a positive length, got {} m by {} m",
-                crate::numbers::compact(height_m),
-                crate::numbers::compact(length_m)
-            ))
-        }
+        Terrain::Block { height_m, length_m } if !(positive(height_m) && positive(length_m)) => bad(format!(
+            "a block's height and length must be positive, got {} m high and {} m long",
+            crate::numbers::compact(height_m),
+            crate::numbers::compact(length_m)
+        )),
         _ => Ok(()),
     }
 }
