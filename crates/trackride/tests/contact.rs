@@ -422,6 +422,12 @@ fn a_contact_length_is_a_sinc_filter() {
     // The window 0.2..0.6 m overlaps the block (to 0.3 m) by 0.1 m of its 0.4 m.
     assert!((averaged_height(&block, 0.4, 0.4) - 0.1 * 0.1 / 0.4).abs() < 1e-12);
     assert_eq!(averaged_height(&block, 0.0, 0.2), 0.1);
+    // A semicircle of no positive height reads as flat ground here as in `Terrain::height`
+    // (the mean's primitive used to panic on a clamp with reversed bounds).
+    for h in [-0.2, 0.0, f64::NAN] {
+        let bump = Terrain::Semicircle { height_m: h };
+        assert_eq!((averaged_height(&bump, 0.3, 0.05), bump.height(0.05)), (0.0, 0.0), "h = {h}");
+    }
 }
 
 /// The time domain reads a wheel's envelope over a profile from a table prepared once per

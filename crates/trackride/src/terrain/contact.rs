@@ -335,6 +335,9 @@ pub fn taut_band_energy(vertices: &[(f64, f64)], left: (f64, f64), right: (f64, 
 fn height_integral(terrain: &Terrain, a: f64, b: f64) -> f64 {
     match terrain {
         Terrain::Flat => 0.0,
+        // A semicircle of no positive height is flat ground, as `Terrain::height` reads it
+        // (and `clamp` below would panic on its reversed bounds).
+        Terrain::Semicircle { height_m: h } if h.is_nan() || *h <= 0.0 => 0.0,
         Terrain::Semicircle { height_m: h } => {
             // ∫ √(h² − s²) ds = ½ (s √(h² − s²) + h² asin(s/h)) over the part within |s| ≤ h.
             let primitive = |s: f64| {
