@@ -1,6 +1,7 @@
 //! Lists of values given as text: frequencies, speeds, amplitudes, scales.
 
 use crate::ParseError;
+use crate::frequency::GridError;
 use std::str::FromStr;
 
 /// A list of values from `start:stop:step` (inclusive of `stop` within round-off, at most a
@@ -18,14 +19,15 @@ impl FromStr for Grid {
         if let [start, stop, step] = parts[..] {
             let number = |p: &str| p.trim().parse::<f64>().map_err(|_| bad());
             let (start, stop, step) = (number(start)?, number(stop)?, number(step)?);
-            if !(start.is_finite() && stop.is_finite() && step.is_finite() && step > 0.0 && stop >= start) {
-                return Err(ParseError::new("grid", s, format!("grid `{s}`: need finite start <= stop and step > 0")));
-            }
-            // The cast saturates at usize::MAX, so the count must not wrap adding one.
-            if (((stop - start) / step + 1e-9).floor() as usize).saturating_add(1) > 1_000_000 {
-                return Err(ParseError::new("grid", s, format!("grid `{s}` has more than a million points")));
-            }
-            return Ok(Grid(crate::frequency::grid_points(start, stop, step)));
+            // The library's checked grid, with messages in the grid's own terms (a grid also
+            // holds speeds, heights and scales, not only frequencies).
+            return crate::frequency::linear_grid(start, stop, step).map(Grid).map_err(|e| {
+                let reason = match e {
+                    GridError::TooMany { .. } => format!("grid `{s}` has more than a million points"),
+                    _ => format!("grid `{s}`: need finite start <= stop and step > 0"),
+                };
+                ParseError::new("grid", s, reason)
+            });
         }
         let values: Vec<f64> =
             s.split(',').map(|p| p.trim().parse::<f64>().map_err(|_| bad())).collect::<Result<_, _>>()?;

@@ -371,7 +371,7 @@ fn a_linearization_amplitude_that_is_not_positive_is_refused() {
 /// 1 Hz asked for 8 TB, a NaN start gave `[NaN]`, a logarithmic grid from 0 Hz gave NaN.
 #[test]
 fn frequency_grids_refuse_what_they_cannot_form() {
-    use frequency::{GridError, MAX_GRID_POINTS, linear_grid, log_grid};
+    use frequency::{GridError, MAX_FREQUENCIES, linear_grid, log_grid};
     assert_eq!(linear_grid(0.0, 1.0, 1e-12), Err(GridError::TooMany { count: 1_000_000_000_001 }));
     assert_eq!(linear_grid(0.0, 1e300, 1e-300), Err(GridError::TooMany { count: usize::MAX }));
     for (start, stop, step) in
@@ -394,7 +394,7 @@ fn frequency_grids_refuse_what_they_cannot_form() {
         let e = log_grid(start, stop, count).unwrap_err();
         assert!(matches!(e, GridError::Log { .. }), "{start}..{stop} x {count} gave {e:?}");
     }
-    assert_eq!(log_grid(1.0, 10.0, MAX_GRID_POINTS + 1), Err(GridError::TooMany { count: MAX_GRID_POINTS + 1 }));
+    assert_eq!(log_grid(1.0, 10.0, MAX_FREQUENCIES + 1), Err(GridError::TooMany { count: MAX_FREQUENCIES + 1 }));
     let g = log_grid(0.01, 10.0, 200).unwrap();
     assert_eq!((g.len(), g[0]), (200, 0.01));
     assert!((g[199] - 10.0).abs() < 1e-12 && g.windows(2).all(|w| w[1] > w[0]));

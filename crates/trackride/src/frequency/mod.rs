@@ -657,20 +657,20 @@ pub enum GridError {
         /// Points asked.
         count: usize,
     },
-    /// The grid would hold more than [`MAX_GRID_POINTS`] frequencies.
-    #[error("a frequency grid of {count} points: at most {} allowed", MAX_GRID_POINTS)]
+    /// The grid would hold more than [`MAX_FREQUENCIES`] frequencies.
+    #[error("a frequency grid of {count} points: at most {} allowed", MAX_FREQUENCIES)]
     TooMany {
         /// Points the grid would hold (saturated at `usize::MAX`).
         count: usize,
     },
 }
 
-/// Most frequencies [`linear_grid`] and [`log_grid`] form.
-pub const MAX_GRID_POINTS: usize = 1_000_000;
+/// Most frequencies any grid may hold, those [`linear_grid`] and [`log_grid`] form among them.
+pub use request::MAX_FREQUENCIES;
 
 /// start, start + step, … ≤ stop (Hz, within 1e-9 of a step), computed as start + k·step to
 /// avoid drift. An error for a start, stop or step that is not finite, a step that is not
-/// positive, a stop below the start, or more than [`MAX_GRID_POINTS`] points.
+/// positive, a stop below the start, or more than [`MAX_FREQUENCIES`] points.
 pub fn linear_grid(start: f64, stop: f64, step: f64) -> Result<Vec<f64>, GridError> {
     let finite = start.is_finite() && stop.is_finite() && step.is_finite();
     if !(finite && step > 0.0 && stop >= start) {
@@ -678,7 +678,7 @@ pub fn linear_grid(start: f64, stop: f64, step: f64) -> Result<Vec<f64>, GridErr
     }
     // A float to integer cast saturates, so a vast count cannot wrap.
     let count = (((stop - start) / step + 1e-9).floor() as usize).saturating_add(1);
-    if count > MAX_GRID_POINTS {
+    if count > MAX_FREQUENCIES {
         return Err(GridError::TooMany { count });
     }
     Ok(grid_points(start, stop, step))
@@ -692,23 +692,18 @@ pub(crate) fn grid_points(start: f64, stop: f64, step: f64) -> Vec<f64> {
 
 /// `count` logarithmically spaced frequencies from start to stop (Hz), both included. An
 /// error unless 0 < start < stop with a finite ratio stop/start, and 2 ≤ count ≤
-/// [`MAX_GRID_POINTS`].
+/// [`MAX_FREQUENCIES`].
 pub fn log_grid(start: f64, stop: f64, count: usize) -> Result<Vec<f64>, GridError> {
     // The ratio of the ends must be finite too (1e-200 to 1e200 overflows it, and the grid
     // would be NaN then infinite).
     if !(start > 0.0 && stop > start && (stop / start).is_finite() && count >= 2) {
         return Err(GridError::Log { start_hz: start, stop_hz: stop, count });
     }
-    if count > MAX_GRID_POINTS {
+    if count > MAX_FREQUENCIES {
         return Err(GridError::TooMany { count });
     }
-    Ok(log_points(start, stop, count))
-}
-
-/// [`log_grid`] for arguments known to be valid.
-pub(crate) fn log_points(start: f64, stop: f64, count: usize) -> Vec<f64> {
     let ratio = (stop / start).ln() / (count - 1) as f64;
-    (0..count).map(|k| start * (ratio * k as f64).exp()).collect()
+    Ok((0..count).map(|k| start * (ratio * k as f64).exp()).collect())
 }
 
 /// A peak of a response curve: a local maximum.

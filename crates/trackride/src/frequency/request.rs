@@ -125,13 +125,8 @@ impl FrequencyGrid {
         let grid = match self {
             FrequencyGrid::Thesis => super::thesis_grid(),
             FrequencyGrid::Frequencies(f) => f.clone(),
-            &FrequencyGrid::Log { start_hz, stop_hz, count } => {
-                let ordered = start_hz > 0.0 && stop_hz > start_hz && (stop_hz / start_hz).is_finite();
-                if !(ordered && (2..=MAX_FREQUENCIES).contains(&count)) {
-                    return Err(FrequencyRequestError::LogGrid { start_hz, stop_hz, count });
-                }
-                super::log_points(start_hz, stop_hz, count)
-            }
+            &FrequencyGrid::Log { start_hz, stop_hz, count } => super::log_grid(start_hz, stop_hz, count)
+                .map_err(|_| FrequencyRequestError::LogGrid { start_hz, stop_hz, count })?,
         };
         match grid.iter().find(|f| !(f.is_finite() && **f > 0.0)) {
             Some(&frequency_hz) => Err(FrequencyRequestError::Frequency { frequency_hz }),

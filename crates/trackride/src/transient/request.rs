@@ -383,18 +383,13 @@ pub struct HarmonicRequest {
     pub comfort: bool,
 }
 
-/// The frequencies of the harmonic requests by default: 0.5 to 20 Hz by 0.5 Hz.
-fn harmonic_grid() -> Vec<f64> {
-    crate::frequency::response_grid()
-}
-
 impl Default for HarmonicRequest {
     /// Hull bounce and pitch at the first station, 0.5 to 20 Hz by 0.5 Hz, the default
     /// [`HarmonicOptions`], no comfort rating.
     fn default() -> Self {
         HarmonicRequest {
             outputs: TRANSMISSIBILITY_OUTPUTS.to_vec(),
-            frequencies_hz: harmonic_grid(),
+            frequencies_hz: crate::frequency::response_grid(),
             options: HarmonicOptions::default(),
             comfort: false,
         }
@@ -477,7 +472,7 @@ impl Default for LinearizationCheck {
     fn default() -> Self {
         LinearizationCheck {
             outputs: TRANSMISSIBILITY_OUTPUTS.to_vec(),
-            frequencies_hz: harmonic_grid(),
+            frequencies_hz: crate::frequency::response_grid(),
             options: LinearizationOptions::default(),
             max_frequencies: DEFAULT_MAX_CHECK_FREQUENCIES,
         }
